@@ -8,7 +8,6 @@ PYTHON ?= python3
 VENV := .venv
 VENV_STAMP := $(VENV)/.requirements-installed
 TARGET_DIR := $(or $(CARGO_TARGET_DIR),target)
-CDYLIB := $(TARGET_DIR)/release/libspacerobot_fmu.so
 # libclang-dev: bindgen in fmi-sys (the rust-fmi importer the Rust tests use); binutils: nm.
 DEB_PACKAGES := libclang-dev binutils
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -34,16 +33,23 @@ $(VENV_STAMP): requirements.txt
 	$(VENV)/bin/pip install --disable-pip-version-check --no-input -q -r requirements.txt
 	touch $@
 
-# One cdylib serves every FMU; the packager copies it into dist/<modelIdentifier>.fmu.
-# dist/ is emptied first so that it holds exactly the models of models::ALL.
+# The exporter and the one cdylib that serves every FMU.
+EXPORTER := $(TARGET_DIR)/release/spacerobot-fmu
+# The robots shipped in robots/ whose model descriptions are committed as golden files.
+GOLDEN_ROBOTS := robots/paper.toml robots/example3d.toml
+
+# dist/ gets the paper robot's FMUs (SpaceRobot, PolynomialPlanner) and the layer's test model;
+# it is emptied first so that it holds exactly those.
 fmus:
-	cargo build --release --lib
+	cargo build --release --lib --bin spacerobot-fmu
 	rm -f dist/*.fmu
-	cargo run --release --quiet --bin package_fmus -- --lib $(CDYLIB) --out dist
+	$(EXPORTER) export robots/paper.toml --out dist
+	$(EXPORTER) oscillator --out dist
 
 # Rewrites the committed golden files modelDescription/<modelIdentifier>.xml.
 model-descriptions:
-	cargo run --release --quiet --bin package_fmus -- --model-descriptions --out modelDescription
+	cargo build --release --bin spacerobot-fmu
+	$(EXPORTER) model-descriptions --out modelDescription $(GOLDEN_ROBOTS)
 
 test: setup rust-test fmus python-test
 

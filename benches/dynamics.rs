@@ -13,42 +13,52 @@
 //! kind of motion.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use spacerobot_fmu::dynamics::{Drive, Inputs, ServoGains, Simulator, State, Tolerance};
+use spacerobot_fmu::dynamics::{BasePose, Drive, Inputs, ServoGains, Simulator, State, Tolerance};
+use spacerobot_fmu::fmi2::ModelFactory;
 use spacerobot_fmu::fmi2::abi::{
     Status, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2String,
 };
 use spacerobot_fmu::models::{self as dll, space_robot};
-use spacerobot_fmu::robot::{Arm, Joint, RobotParams};
+use spacerobot_fmu::robot::description::{RESOURCE_FILE, RobotDescription, load, shipped};
+use spacerobot_fmu::robot::{Arm, Robot};
 use std::ffi::CString;
 use std::hint::black_box;
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
 use std::time::{Duration, Instant};
 
 /// Steps of a running simulation between rewinds to its start.
 const REWIND_EVERY: u64 = 100;
 
-fn simulator(params: &RobotParams, drive: Drive) -> Simulator {
+fn paper() -> RobotDescription {
+    load(&shipped("paper.toml")).unwrap()
+}
+
+fn simulator(params: &Robot, drive: Drive) -> Simulator {
     Simulator::new(params, drive, ServoGains::default(), Tolerance::default()).unwrap()
 }
 
-/// `arms` planar arms of `links` Table-2-like links, shoulders spread around the base.
-fn robot(arms: usize, links: usize) -> RobotParams {
-    let template = RobotParams::default().arms[0].clone();
-    let joint: Joint = template.joints[1].clone();
+/// `arms` planar arms of `links` Table-2-like links (the paper's link 2), shoulders spread
+/// around the base.
+fn robot(arms: usize, links: usize) -> Robot {
+    let paper = paper().robot;
+    let template = paper.arms[0].joints[1].clone();
+    let length = paper.arms[0].tip;
     let arms = (0..arms)
         .map(|a| {
             let angle = std::f64::consts::TAU * a as f64 / arms as f64;
+            let mut joints = vec![template.clone(); links];
+            joints[0].origin.xyz = [0.5 * angle.cos(), 0.5 * angle.sin(), 0.0];
+            for joint in &mut joints[1..] {
+                joint.origin.xyz = length;
+            }
             Arm {
                 name: format!("arm{a}"),
-                mount: nalgebra::Vector3::new(0.5 * angle.cos(), 0.5 * angle.sin(), 0.0),
-                joints: vec![joint.clone(); links],
+                joints,
+                tip: length,
             }
         })
         .collect();
-    RobotParams {
-        arms,
-        ..RobotParams::default()
-    }
+    Robot { arms, ..paper }
 }
 
 const Q0: [f64; 4] = [0.3, 0.5, 0.7, 0.9];
@@ -58,7 +68,11 @@ fn moving_state(sim: &mut Simulator) -> (State, Inputs) {
     let n = sim.n_joints();
     let q: Vec<f64> = (0..n).map(|k| 0.3 + 0.2 * k as f64).collect();
     let dq: Vec<f64> = (0..n).map(|k| 0.1 - 0.05 * k as f64).collect();
-    let state = sim.initial_state(0.0, 0.0, 0.1, &q, &dq).unwrap();
+    let base = BasePose {
+        rpy: [0.0, 0.0, 0.1],
+        ..BasePose::default()
+    };
+    let state = sim.initial_state(&base, &q, &dq).unwrap();
     let mut inputs = Inputs::zeros(n);
     inputs.voltage.iter_mut().for_each(|v| *v = 0.2);
     inputs.q_ref.copy_from_slice(&q);
@@ -78,7 +92,7 @@ fn voltage(k: usize, step: u64) -> f64 {
 }
 
 fn default_robot(c: &mut Criterion) {
-    let params = RobotParams::default();
+    let params = paper().robot;
     for (name, drive) in [("voltage", Drive::Voltage), ("servo", Drive::Servo)] {
         let mut sim = simulator(&params, drive);
         let (mut state, inputs) = moving_state(&mut sim);
@@ -169,10 +183,14 @@ unsafe extern "C" {
     );
 }
 
-/// A SpaceRobot instance made and driven only through the exported C functions.
+/// A robot FMU instance made and driven only through the exported C functions, its robot
+/// description in a temporary resources folder.
 struct CFmu {
     c: fmi2Component,
     vr: std::collections::HashMap<String, u32>,
+    /// `<arm>.<var>[i]` name patterns of the joints, `{}` for the variable.
+    joints: Vec<String>,
+    _resources: tempdir::Dir,
     /// A warm state (100 steps after initialization, the step-size guess adapted) at time
     /// `t0`, to rewind to.
     start: fmi2FMUstate,
@@ -181,10 +199,18 @@ struct CFmu {
 }
 
 impl CFmu {
-    fn new(servo: bool) -> CFmu {
+    fn new(desc: &RobotDescription, servo: bool) -> CFmu {
         // Keeps fmi-sys (and its static C library) linked into the bench binary.
         let _linked = fmi::fmi2::binding::logger::callback_logger_handler as *const ();
-        let description = space_robot::description();
+        let resources = tempdir::Dir::new(&desc.model);
+        std::fs::write(resources.0.join(RESOURCE_FILE), desc.to_resource()).unwrap();
+        let location = CString::new(format!("file://{}", resources.0.display())).unwrap();
+        let description = space_robot::factory(desc).description().clone();
+        let joints: Vec<String> = desc
+            .robot
+            .joint_indices()
+            .map(|(a, j)| format!("{}.{{}}[{}]", desc.robot.arms[a].name, j + 1))
+            .collect();
         let vr = description
             .variables
             .iter()
@@ -203,7 +229,7 @@ impl CFmu {
                 c"bench".as_ptr(),
                 1,
                 guid.as_ptr(),
-                null(),
+                location.as_ptr(),
                 &*functions,
                 0,
                 0,
@@ -213,6 +239,8 @@ impl CFmu {
         let mut fmu = CFmu {
             c,
             vr,
+            joints,
+            _resources: resources,
             start: null_mut(),
             t0: 0.0,
             _functions: functions,
@@ -223,11 +251,11 @@ impl CFmu {
                 let drive = [fmu.vr["drive"]];
                 assert_eq!(dll::fmi2SetInteger(c, drive.as_ptr(), 1, &2), Status::OK);
             }
-            for (k, name) in joint_names().iter().enumerate() {
-                fmu.set(&format!("{name}.q"), k, Q0[k]);
-                fmu.set(&format!("{name}.dq"), k, DQ0[k]);
-                fmu.set(&format!("{name}.V"), k, 0.2);
-                fmu.set(&format!("{name}.q_ref"), k, Q0[k]);
+            for k in 0..fmu.joints.len() {
+                fmu.set("q", k, Q0[k % 4]);
+                fmu.set("dq", k, DQ0[k % 4]);
+                fmu.set("V", k, 0.2);
+                fmu.set("q_ref", k, Q0[k % 4]);
             }
             assert_eq!(dll::fmi2EnterInitializationMode(c), Status::OK);
             assert_eq!(dll::fmi2ExitInitializationMode(c), Status::OK);
@@ -240,19 +268,23 @@ impl CFmu {
         fmu
     }
 
+    fn name(&self, var: &str, k: usize) -> String {
+        self.joints[k].replacen("{}", var, 1)
+    }
+
     /// Sets `<arm>.<var>[i]` of joint `k` (arm order, then joint order).
-    fn set(&self, var_of_arm: &str, k: usize, value: f64) {
-        let (prefix, var) = var_of_arm.split_once('.').unwrap();
-        let name = format!("{prefix}.{var}[{}]", k % 2 + 1);
-        let vr = [self.vr[&name]];
+    fn set(&self, var: &str, k: usize, value: f64) {
+        let vr = [self.vr[&self.name(var, k)]];
         unsafe {
             assert_eq!(dll::fmi2SetReal(self.c, vr.as_ptr(), 1, &value), Status::OK);
         }
     }
 
-    fn vrs(&self, var: &str) -> [u32; 4] {
-        let names = joint_names();
-        std::array::from_fn(|k| self.vr[&format!("{}.{var}[{}]", names[k], k % 2 + 1)])
+    /// The value references of `<arm>.<var>[i]` of every joint.
+    fn vrs(&self, var: &str) -> Vec<u32> {
+        (0..self.joints.len())
+            .map(|k| self.vr[&self.name(var, k)])
+            .collect()
     }
 
     fn rewind(&self) {
@@ -269,9 +301,23 @@ impl Drop for CFmu {
     }
 }
 
-/// The default robot's joints: mission 1, 2, balance 1, 2.
-fn joint_names() -> [&'static str; 4] {
-    ["mission", "mission", "balance", "balance"]
+/// A temporary folder removed on drop.
+mod tempdir {
+    pub struct Dir(pub std::path::PathBuf);
+
+    impl Dir {
+        pub fn new(tag: &str) -> Dir {
+            let dir = std::env::temp_dir().join(format!("bench-{tag}-{}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            Dir(dir)
+        }
+    }
+
+    impl Drop for Dir {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
 }
 
 /// `fmi2DoStep` of 1 ms; before each step (timed with it) `fmi2SetReal` of `vrs` with the
@@ -313,44 +359,50 @@ fn bench_do_step(
 }
 
 fn fmu_do_step(c: &mut Criterion) {
-    let voltage_fmu = CFmu::new(false);
-    bench_do_step(
-        c,
-        "fmi2DoStep_1ms/voltage/held",
-        &voltage_fmu,
-        &[],
-        |_, _, _| {},
-    );
-    bench_do_step(
-        c,
-        "fmi2DoStep_1ms/voltage/new_inputs",
-        &voltage_fmu,
-        &voltage_fmu.vrs("V"),
-        |step, _, values| {
-            for (k, v) in values.iter_mut().enumerate() {
-                *v = voltage(k, step);
-            }
-        },
-    );
-    drop(voltage_fmu);
+    for (robot, desc) in [
+        ("paper", paper()),
+        ("example3d", load(&shipped("example3d.toml")).unwrap()),
+    ] {
+        let voltage_fmu = CFmu::new(&desc, false);
+        bench_do_step(
+            c,
+            &format!("fmi2DoStep_1ms/{robot}/voltage/held"),
+            &voltage_fmu,
+            &[],
+            |_, _, _| {},
+        );
+        bench_do_step(
+            c,
+            &format!("fmi2DoStep_1ms/{robot}/voltage/new_inputs"),
+            &voltage_fmu,
+            &voltage_fmu.vrs("V"),
+            |step, _, values| {
+                for (k, v) in values.iter_mut().enumerate() {
+                    *v = voltage(k, step);
+                }
+            },
+        );
+        drop(voltage_fmu);
 
-    let servo_fmu = CFmu::new(true);
-    let vrs: Vec<u32> = ["q_ref", "dq_ref", "ddq_ref"]
-        .iter()
-        .flat_map(|var| servo_fmu.vrs(var))
-        .collect();
-    bench_do_step(
-        c,
-        "fmi2DoStep_1ms/servo/new_inputs",
-        &servo_fmu,
-        &vrs,
-        |_, t, values| {
-            for k in 0..4 {
-                let (q, dq, ddq) = reference(k, t);
-                (values[k], values[4 + k], values[8 + k]) = (q, dq, ddq);
-            }
-        },
-    );
+        let servo_fmu = CFmu::new(&desc, true);
+        let n = servo_fmu.joints.len();
+        let vrs: Vec<u32> = ["q_ref", "dq_ref", "ddq_ref"]
+            .iter()
+            .flat_map(|var| servo_fmu.vrs(var))
+            .collect();
+        bench_do_step(
+            c,
+            &format!("fmi2DoStep_1ms/{robot}/servo/new_inputs"),
+            &servo_fmu,
+            &vrs,
+            |_, t, values| {
+                for k in 0..n {
+                    let (q, dq, ddq) = reference(k % 4, t);
+                    (values[k], values[n + k], values[2 * n + k]) = (q, dq, ddq);
+                }
+            },
+        );
+    }
 }
 
 criterion_group! {

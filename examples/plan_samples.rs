@@ -1,14 +1,15 @@
-//! Prints the planner core's references for the default (paper) plan at the times given on
+//! Prints the planner core's references for the paper robot's default plan at the times given on
 //! the command line, one JSON object per line: the independent reference the Python tests
 //! compare PolynomialPlanner.fmu against.
 
-use spacerobot_fmu::models::polynomial_planner::table::PlanParameters;
+use spacerobot_fmu::models::polynomial_planner::default_spec;
 use spacerobot_fmu::planner;
-use spacerobot_fmu::robot::RobotParams;
+use spacerobot_fmu::robot::description::{load, shipped};
 
 fn main() {
-    let spec = PlanParameters::default().spec();
-    let plan = planner::plan(&RobotParams::default(), &spec).expect("the default plan is feasible");
+    let desc = load(&shipped("paper.toml")).expect("the paper robot loads");
+    let spec = default_spec(&desc).expect("the paper robot has a planner");
+    let plan = planner::plan(&desc.robot, &spec).expect("the default plan is feasible");
     for arg in std::env::args().skip(1) {
         let t: f64 = arg.parse().expect("a time in seconds");
         let s = plan.sample(t);
@@ -16,7 +17,7 @@ fn main() {
             format!("\"t\": {t:?}"),
             format!("\"base.theta_plan\": {:?}", s.base_theta_plan),
         ];
-        for (arm, a) in RobotParams::default().arms.iter().zip(&s.arms) {
+        for (arm, a) in desc.robot.arms.iter().zip(&s.arms) {
             let n = &arm.name;
             for j in 0..2 {
                 let i = j + 1;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{50f9e49d-bbc5-560c-b6cf-ffb89f4a0a08}" description="Damped spring-mass oscillator m x&apos;&apos; + c x&apos; + k x = F, solved exactly over each communication step" version="1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{80422d65-ab7b-5a6b-b0e2-2d4fcd12c8ea}" description="Damped spring-mass oscillator m x&apos;&apos; + c x&apos; + k x = F, solved exactly over each communication step" version="1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Oscillator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

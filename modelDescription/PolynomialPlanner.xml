@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{a5828002-12ef-5487-9d58-87f2a95c1f67}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{b1447044-df71-5f49-a765-e3e2e90d9ad6}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PolynomialPlanner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -44,15 +44,15 @@
       <Real unit="kg" start="4.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="base.I.xx" valueReference="1" description="base principal moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.I.xx" valueReference="1" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="base.I.yy" valueReference="2" description="base principal moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.I.yy" valueReference="2" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="base.I.zz" valueReference="3" description="base principal moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.I.zz" valueReference="3" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 5 -->
@@ -60,15 +60,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="mission.l[1]" valueReference="6" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[1]" valueReference="6" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 9 -->
@@ -76,15 +76,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="mission.l[2]" valueReference="10" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[2]" valueReference="10" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 13 -->
@@ -92,15 +92,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="balance.l[1]" valueReference="14" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[1]" valueReference="14" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 17 -->
@@ -108,15 +108,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="balance.l[2]" valueReference="18" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[2]" valueReference="18" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 21 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{2318da0b-7bf7-5ef9-9750-c622b3f1fc4f}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{5f8073a9-3807-5bd4-812a-a517da6d1d37}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -80,15 +80,15 @@
       <Real unit="kg" start="4.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="base.I.xx" valueReference="1" description="base principal moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.I.xx" valueReference="1" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="base.I.yy" valueReference="2" description="base principal moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.I.yy" valueReference="2" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="base.I.zz" valueReference="3" description="base principal moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.I.zz" valueReference="3" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 5 -->
@@ -96,15 +96,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="mission.l[1]" valueReference="6" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[1]" valueReference="6" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 9 -->
@@ -112,15 +112,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="mission.l[2]" valueReference="10" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[2]" valueReference="10" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 13 -->
@@ -128,15 +128,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="balance.l[1]" valueReference="14" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[1]" valueReference="14" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 17 -->
@@ -144,15 +144,15 @@
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length, joint to joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="balance.l[2]" valueReference="18" description="distance of the link CM from its proximal joint" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[2]" valueReference="18" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 21 -->
@@ -324,35 +324,35 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="mission.q[1]" valueReference="57" description="relative joint angle (link 1 to base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.q[1]" valueReference="57" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="mission.q[2]" valueReference="58" description="relative joint angle (link 1 to base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.q[2]" valueReference="58" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="balance.q[1]" valueReference="59" description="relative joint angle (link 1 to base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.q[1]" valueReference="59" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="balance.q[2]" valueReference="60" description="relative joint angle (link 1 to base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.q[2]" valueReference="60" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="mission.dq[1]" valueReference="61" description="relative joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.dq[1]" valueReference="61" description="joint rate" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="mission.dq[2]" valueReference="62" description="relative joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.dq[2]" valueReference="62" description="joint rate" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="balance.dq[1]" valueReference="63" description="relative joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.dq[1]" valueReference="63" description="joint rate" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="balance.dq[2]" valueReference="64" description="relative joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.dq[2]" valueReference="64" description="joint rate" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->

@@ -1,7 +1,7 @@
 //! `advance`, `rhs` and `outputs` must not touch the heap once the simulator is built.
 
-use spacerobot_fmu::dynamics::{Drive, Inputs, ServoGains, Simulator, Tolerance};
-use spacerobot_fmu::robot::RobotParams;
+use spacerobot_fmu::dynamics::{BasePose, Drive, Inputs, ServoGains, Simulator, Tolerance};
+use spacerobot_fmu::robot::description::{load, shipped};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -41,14 +41,14 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn advance_rhs_and_outputs_do_not_allocate() {
-    let mut params = RobotParams::default();
+    let mut params = load(&shipped("paper.toml")).unwrap().robot;
     params.arms[1].joints[1].lock = true;
     for drive in [Drive::Voltage, Drive::Servo] {
         let mut sim =
             Simulator::new(&params, drive, ServoGains::default(), Tolerance::default()).unwrap();
         let q = [0.0, 0.5, 3.0, -0.5];
         let mut state = sim
-            .initial_state(0.0, 0.0, 0.0, &q, &[0.1, 0.0, 0.2, 0.0])
+            .initial_state(&BasePose::default(), &q, &[0.1, 0.0, 0.2, 0.0])
             .unwrap();
         let mut inputs = Inputs::zeros(4);
         inputs.voltage.copy_from_slice(&[0.2, -0.1, 0.3, 0.1]);

@@ -47,6 +47,7 @@ fn import_oscillator(dir: &TempDir) -> Fmi2Import {
     let docs = FmuDocs {
         intro_html: "",
         about_html: "",
+        resources: &[],
     };
     write_fmu(&oscillator::description(), &cdylib(), &docs, &fmu).unwrap();
     fmi::import::from_path(&fmu).expect("rust-fmi imports the FMU")

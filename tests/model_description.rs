@@ -6,12 +6,22 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use fmi_schema::fmi2::{Fmi2ModelDescription, ScalarVariableElement};
+use spacerobot_fmu::export::fmu_descriptions;
 use spacerobot_fmu::fmi2::xml::{effective_initial, model_description_xml};
 use spacerobot_fmu::fmi2::{Causality, Initial, ModelDescription, Value, VarType, guid};
-use spacerobot_fmu::models::ALL;
+use spacerobot_fmu::models::oscillator;
+use spacerobot_fmu::robot::description::{load, shipped};
+
+/// The robots whose FMUs' descriptions are committed (the Makefile's GOLDEN_ROBOTS).
+const GOLDEN_ROBOTS: &[&str] = &["paper.toml", "example3d.toml"];
 
 fn descriptions() -> Vec<ModelDescription> {
-    ALL.iter().map(|entry| (entry.description)()).collect()
+    let mut out: Vec<ModelDescription> = GOLDEN_ROBOTS
+        .iter()
+        .flat_map(|file| fmu_descriptions(&load(&shipped(file)).expect("a shipped robot loads")))
+        .collect();
+    out.push(oscillator::description());
+    out
 }
 
 #[test]

@@ -5,7 +5,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::*;
-use crate::robot::{Arm, Base, Joint, Link, Motor, RobotParams};
+use crate::robot::tests::paper;
+use crate::robot::{Arm, Base, Inertia, Joint, Link, Motor, Pose, Robot};
 use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Unit, Vector3};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -14,41 +15,51 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 /// The paper's start configuration (DESIGN.md §1): mission (0°, 30°), balance (180°, -30°).
 const Q_PAPER: [f64; 4] = [0.0, 30.0 * DEG, 180.0 * DEG, -30.0 * DEG];
 
-fn simulator(params: &RobotParams, drive: Drive) -> Simulator {
+/// A base pose in the plane: position `(x, y, 0)`, rotated by `theta` about z.
+fn base(x: f64, y: f64, theta: f64) -> BasePose {
+    BasePose {
+        position: [x, y, 0.0],
+        rpy: [0.0, 0.0, theta],
+    }
+}
+
+fn simulator(params: &Robot, drive: Drive) -> Simulator {
     Simulator::new(params, drive, ServoGains::default(), Tolerance::default()).unwrap()
 }
 
 /// Kinetic energy from body velocities computed the naive way (nalgebra rotations, geometric
 /// Jacobian columns `axis × (point - joint)`), independent of the spatial-vector code.
 /// `nu = [ω_base, v_base (base frame), dq]`.
-fn naive_kinetic_energy(p: &RobotParams, q: &[f64], nu: &[f64]) -> f64 {
+fn naive_kinetic_energy(p: &Robot, q: &[f64], nu: &[f64]) -> f64 {
     let w0 = Vector3::new(nu[0], nu[1], nu[2]);
     let v0 = Vector3::new(nu[3], nu[4], nu[5]);
-    let mut ke = 0.5 * p.base.m * v0.norm_squared()
-        + 0.5 * w0.dot(&(Matrix3::from_diagonal(&p.base.inertia) * w0));
+    let mut ke =
+        0.5 * p.base.mass * v0.norm_squared() + 0.5 * w0.dot(&(p.base.inertia.matrix() * w0));
     let mut k = 0;
     for arm in &p.arms {
         let mut rot = Rotation3::identity();
-        let mut origin = arm.mount;
+        let mut origin = Vector3::zeros();
         let mut omega = w0;
         let mut columns: Vec<(Vector3<f64>, Vector3<f64>, f64)> = Vec::new();
         for joint in &arm.joints {
             let dq = nu[6 + k];
-            let axis = rot * joint.axis;
-            let rotor_w = omega + axis * (joint.motor.n * dq);
-            let rotor_i = (Matrix3::identity() + axis * axis.transpose()) * (joint.motor.j / 2.0);
+            origin += rot * joint.origin.translation();
+            let frame = rot * joint.origin.rotation();
+            let axis = frame * Vector3::from(joint.axis);
+            let rotor_w = omega + axis * (joint.motor.N * dq);
+            let rotor_i = (Matrix3::identity() + axis * axis.transpose()) * (joint.motor.J / 2.0);
             ke += 0.5 * rotor_w.dot(&(rotor_i * rotor_w));
             columns.push((axis, origin, dq));
-            rot *= Rotation3::from_axis_angle(&Unit::new_normalize(joint.axis), q[k]);
+            rot = frame
+                * Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::from(joint.axis)), q[k]);
             omega += axis * dq;
-            let cm = origin + rot * Vector3::new(joint.link.l, 0.0, 0.0);
+            let cm = origin + rot * Vector3::from(joint.link.cm);
             let mut v = v0 + w0.cross(&cm);
             for (a, at, rate) in &columns {
                 v += a.cross(&(cm - at)) * *rate;
             }
-            ke += 0.5 * joint.link.m * v.norm_squared()
-                + 0.5 * joint.link.inertia * omega.norm_squared();
-            origin += rot * Vector3::new(joint.link.a, 0.0, 0.0);
+            let i_world = rot.matrix() * joint.link.inertia.matrix() * rot.matrix().transpose();
+            ke += 0.5 * joint.link.mass * v.norm_squared() + 0.5 * omega.dot(&(i_world * omega));
             k += 1;
         }
     }
@@ -68,47 +79,68 @@ fn unit_vector(rng: &mut StdRng) -> Vector3<f64> {
     }
 }
 
-/// A random 3D robot: 1–3 arms of 1–4 links, random axes, mounts, masses and gear ratios.
-fn random_robot(rng: &mut StdRng) -> RobotParams {
-    let i = Vector3::new(
-        rng.random_range(1.0..2.0),
-        rng.random_range(1.0..2.0),
-        rng.random_range(1.0..2.0),
-    );
+/// A random physical inertia tensor: principal moments satisfying the triangle inequality
+/// strictly, in random principal axes.
+fn random_inertia(rng: &mut StdRng, scale: f64) -> Inertia {
+    let (a, b): (f64, f64) = (rng.random_range(0.5..1.0), rng.random_range(0.5..1.0));
+    let c: f64 = rng.random_range(f64::abs(a - b) + 0.1..a + b - 0.1);
+    let r = Rotation3::from_scaled_axis(unit_vector(rng) * rng.random_range(0.0..3.0));
+    let m = r.matrix()
+        * Matrix3::from_diagonal(&Vector3::new(a, b, c))
+        * scale
+        * r.matrix().transpose();
+    Inertia::from_matrix(&m)
+}
+
+fn random_pose(rng: &mut StdRng, reach: f64) -> Pose {
+    Pose {
+        xyz: std::array::from_fn(|_| rng.random_range(-reach..reach)),
+        rpy: std::array::from_fn(|_| rng.random_range(-3.0..3.0)),
+    }
+}
+
+/// A random 3D robot: 1–3 arms of 1–4 links, random origins (with rotations), axes, CMs,
+/// full inertia tensors, masses and gear ratios.
+fn random_robot(rng: &mut StdRng) -> Robot {
+    let table1 = paper().arms[0].joints[0].motor.clone();
     let arms = (0..rng.random_range(1..=3))
-        .map(|a| Arm {
-            name: format!("arm{a}"),
-            mount: Vector3::new(
-                rng.random_range(-0.6..0.6),
-                rng.random_range(-0.6..0.6),
-                rng.random_range(-0.6..0.6),
-            ),
-            joints: (0..rng.random_range(1..=4))
-                .map(|_| {
-                    let a = rng.random_range(0.2..0.8);
-                    Joint {
-                        axis: unit_vector(rng),
-                        link: Link {
-                            m: rng.random_range(0.2..2.0),
-                            a,
-                            l: a * rng.random_range(0.0..1.0),
-                            inertia: rng.random_range(0.01..0.2),
+        .map(|a| {
+            let joints = (0..rng.random_range(1..=4))
+                .map(|j| Joint {
+                    name: format!("arm{a}_joint{j}"),
+                    origin: random_pose(rng, 0.6),
+                    axis: unit_vector(rng).into(),
+                    link: Link {
+                        mass: rng.random_range(0.2..2.0),
+                        cm: std::array::from_fn(|_| rng.random_range(-0.3..0.3)),
+                        inertia: {
+                            let scale = rng.random_range(0.01..0.2);
+                            random_inertia(rng, scale)
                         },
-                        motor: Motor {
-                            j: rng.random_range(0.0..0.02),
-                            n: rng.random_range(1.0..50.0),
-                            ..Motor::table1()
-                        },
-                        lock: false,
-                    }
+                    },
+                    motor: Motor {
+                        J: rng.random_range(0.0..0.02),
+                        N: rng.random_range(1.0..50.0),
+                        ..table1.clone()
+                    },
+                    q0: 0.0,
+                    lock: false,
                 })
-                .collect(),
+                .collect();
+            Arm {
+                name: format!("arm{a}"),
+                joints,
+                tip: std::array::from_fn(|_| rng.random_range(-0.5..0.5)),
+            }
         })
         .collect();
-    RobotParams {
+    Robot {
         base: Base {
-            m: rng.random_range(2.0..10.0),
-            inertia: i,
+            mass: rng.random_range(2.0..10.0),
+            inertia: {
+                let scale = rng.random_range(1.0..2.0);
+                random_inertia(rng, scale)
+            },
         },
         arms,
     }
@@ -129,7 +161,7 @@ fn mass_matrix_is_the_hessian_of_the_naive_kinetic_energy() {
         let params = random_robot(&mut rng);
         let mut sim = simulator(&params, Drive::Voltage);
         let n = sim.n_joints();
-        let dim = sim.n_dof();
+        let dim = 6 + sim.n_joints();
         let q = random_vec(&mut rng, n, 3.0);
         let h = sim.mass_matrix(&q);
         let ke = |nu: &[f64]| naive_kinetic_energy(&params, &q, nu);
@@ -157,7 +189,7 @@ fn mass_matrix_is_the_hessian_of_the_naive_kinetic_energy() {
         );
         // a random ν: ½ νᵀ H ν is the naive energy
         let nu = random_vec(&mut rng, dim, 1.0);
-        let e = sim.kinetic_energy(&q, &nu);
+        let e = 0.5 * DVector::from_column_slice(&nu).dot(&(&h * DVector::from_column_slice(&nu)));
         assert!((e - ke(&nu)).abs() <= 1e-12 * e);
     }
 }
@@ -171,7 +203,7 @@ fn bias_force_matches_christoffel_symbols_of_the_mass_matrix() {
         let params = random_robot(&mut rng);
         let mut sim = simulator(&params, Drive::Voltage);
         let n = sim.n_joints();
-        let dim = sim.n_dof();
+        let dim = 6 + sim.n_joints();
         let q = random_vec(&mut rng, n, 3.0);
         let nu = DVector::from_vec(random_vec(&mut rng, dim, 1.0));
         // ∂H/∂q_j by the 4th-order central difference
@@ -216,7 +248,7 @@ fn bias_force_matches_christoffel_symbols_of_the_mass_matrix() {
 
 #[test]
 fn planar_mass_matrix_has_the_structure_of_the_papers_eq_8() {
-    let params = RobotParams::default();
+    let params = paper();
     let mut sim = simulator(&params, Drive::Voltage);
     let h = sim.mass_matrix(&Q_PAPER);
     let m_total = params.total_mass();
@@ -238,8 +270,9 @@ fn planar_mass_matrix_has_the_structure_of_the_papers_eq_8() {
     assert_eq!(h[(7, 9)], 0.0);
     // elbow row: I2 + m2 l2² + N² J (rotor 2 on link 1, N = 1)
     let link = &params.arms[0].joints[1].link;
-    let j = params.arms[0].joints[1].motor.j;
-    assert!((h[(7, 7)] - (link.inertia + link.m * link.l * link.l + j)).abs() < 1e-12);
+    let j = params.arms[0].joints[1].motor.J;
+    let l = link.cm[0];
+    assert!((h[(7, 7)] - (link.inertia.zz + link.mass * l * l + j)).abs() < 1e-12);
 }
 
 /// Natural scales of the momenta: √(2 m_T E) and √(2 E tr I_cm) (with I_cm the system's
@@ -261,11 +294,11 @@ fn momentum_scales(sim: &mut Simulator, state: &State, energy: f64) -> (f64, f64
 
 #[test]
 fn momentum_is_conserved_and_cm_fixed_under_random_voltages() {
-    let params = RobotParams::default();
+    let params = paper();
     let mut sim = simulator(&params, Drive::Voltage);
     let mut rng = StdRng::seed_from_u64(1);
     let mut state = sim
-        .initial_state(0.3, -0.2, 0.4, &Q_PAPER, &[0.0; 4])
+        .initial_state(&base(0.3, -0.2, 0.4), &Q_PAPER, &[0.0; 4])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     let cm0 = sim.outputs(&state, &inputs).unwrap().cm;
@@ -302,13 +335,13 @@ fn momentum_and_energy_are_conserved_for_random_3d_robots_with_gears() {
         // lossless and nearly uncoupled motors for the energy check
         for joint in params.arms.iter_mut().flat_map(|a| a.joints.iter_mut()) {
             joint.motor.b = 0.0;
-            joint.motor.k = 1e-12;
+            joint.motor.K = 1e-12;
         }
         let mut sim = simulator(&params, Drive::Voltage);
         let n = sim.n_joints();
         let dq = random_vec(&mut rng, n, 1.0);
         let q = random_vec(&mut rng, n, 3.0);
-        let mut state = sim.initial_state(0.1, 0.2, 0.3, &q, &dq).unwrap();
+        let mut state = sim.initial_state(&base(0.1, 0.2, 0.3), &q, &dq).unwrap();
         let inputs = Inputs::zeros(n);
         let out0 = sim.outputs(&state, &inputs).unwrap().clone();
         let (mut worst_p, mut worst_l, mut worst_e, mut worst_cm) =
@@ -331,15 +364,15 @@ fn momentum_and_energy_are_conserved_for_random_3d_robots_with_gears() {
 
 #[test]
 fn energy_is_conserved_in_free_motion() {
-    let mut params = RobotParams::default();
+    let mut params = paper();
     for joint in params.arms.iter_mut().flat_map(|a| a.joints.iter_mut()) {
         // motors practically disconnected (validate wants K > 0), no friction
-        joint.motor.k = 1e-12;
+        joint.motor.K = 1e-12;
         joint.motor.b = 0.0;
     }
     let mut sim = simulator(&params, Drive::Voltage);
     let mut state = sim
-        .initial_state(0.0, 0.0, 0.0, &Q_PAPER, &[0.5, -1.0, 0.8, 1.5])
+        .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.5, -1.0, 0.8, 1.5])
         .unwrap();
     let inputs = Inputs::zeros(4);
     let e0 = sim.outputs(&state, &inputs).unwrap().energy;
@@ -356,10 +389,10 @@ fn energy_is_conserved_in_free_motion() {
 
 #[test]
 fn default_robot_stays_in_its_plane() {
-    let params = RobotParams::default();
+    let params = paper();
     let mut sim = simulator(&params, Drive::Voltage);
     let mut state = sim
-        .initial_state(0.0, 0.0, 0.2, &Q_PAPER, &[0.1, -0.2, 0.3, 0.0])
+        .initial_state(&base(0.0, 0.0, 0.2), &Q_PAPER, &[0.1, -0.2, 0.3, 0.0])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     inputs.voltage.copy_from_slice(&[0.3, -0.2, 0.1, 0.4]);
@@ -397,27 +430,35 @@ fn default_robot_stays_in_its_plane() {
 /// arm's term is `M_B l_B/m_T ≈ 0.55 mm` here).
 #[test]
 fn fig2_tips_move_on_circles_of_the_virtual_link_lengths() {
-    let mut params = RobotParams {
+    let mut params = Robot {
         base: Base {
-            m: 400.0,
-            inertia: Vector3::new(300.0, 300.0, 300.0),
+            mass: 400.0,
+            inertia: Inertia::diagonal(300.0, 300.0, 300.0),
         },
-        ..RobotParams::default()
+        ..paper()
     };
     for arm in &mut params.arms {
         arm.joints[1].lock = true;
     }
     let mut sim = simulator(&params, Drive::Voltage);
     let q0 = [0.0, 0.0, 180.0 * DEG, 0.0];
-    let mut state = sim.initial_state(0.0, 0.0, 0.0, &q0, &[0.0; 4]).unwrap();
+    let mut state = sim
+        .initial_state(&base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
+        .unwrap();
     let mut inputs = Inputs::zeros(4);
     inputs.voltage.copy_from_slice(&[0.2, 0.0, 0.2, 0.0]);
     let m_total = params.total_mass();
     let arm_terms = |arm: &Arm| {
         let (j1, j2) = (&arm.joints[0].link, &arm.joints[1].link);
-        let mass = j1.m + j2.m;
-        let first_moment = j1.m * j1.l + j2.m * (j1.a + j2.l);
-        (mass, first_moment, j1.a + j2.a, arm.mount)
+        let (a1, a2) = (arm.joints[1].origin.xyz[0], arm.tip[0]);
+        let mass = j1.mass + j2.mass;
+        let first_moment = j1.mass * j1.cm[0] + j2.mass * (a1 + j2.cm[0]);
+        (
+            mass,
+            first_moment,
+            a1 + a2,
+            arm.joints[0].origin.translation(),
+        )
     };
     let terms = [arm_terms(&params.arms[0]), arm_terms(&params.arms[1])];
     let u = |t: f64| Vector3::new(t.cos(), t.sin(), 0.0);
@@ -462,40 +503,43 @@ fn fig2_tips_move_on_circles_of_the_virtual_link_lengths() {
 /// into one body (planar, so only the z inertia matters; the locked rotor 2 adds its axial J).
 #[test]
 fn locked_joint_behaves_as_one_rigid_link() {
-    let mut locked = RobotParams::default();
+    let mut locked = paper();
     locked.arms[0].joints[1].lock = true;
     let mut merged = locked.clone();
     let (l1, l2) = (
         locked.arms[0].joints[0].link.clone(),
         locked.arms[0].joints[1].link.clone(),
     );
-    let m = l1.m + l2.m;
-    let l = (l1.m * l1.l + l2.m * (l1.a + l2.l)) / m;
-    let inertia = l1.inertia
-        + l1.m * (l - l1.l).powi(2)
-        + l2.inertia
-        + l2.m * (l1.a + l2.l - l).powi(2)
-        + locked.arms[0].joints[1].motor.j;
+    let (a1, a2) = (
+        locked.arms[0].joints[1].origin.xyz[0],
+        locked.arms[0].tip[0],
+    );
+    let m = l1.mass + l2.mass;
+    let l = (l1.mass * l1.cm[0] + l2.mass * (a1 + l2.cm[0])) / m;
+    // planar: only the z inertia matters; the locked rotor 2 adds its axial J
+    let inertia = l1.inertia.zz
+        + l1.mass * (l - l1.cm[0]).powi(2)
+        + l2.inertia.zz
+        + l2.mass * (a1 + l2.cm[0] - l).powi(2)
+        + locked.arms[0].joints[1].motor.J;
     merged.arms[0].joints.truncate(1);
     merged.arms[0].joints[0].link = Link {
-        m,
-        a: l1.a + l2.a,
-        l,
-        inertia,
+        mass: m,
+        cm: [l, 0.0, 0.0],
+        inertia: Inertia::diagonal(inertia, inertia, inertia),
     };
+    merged.arms[0].tip = [a1 + a2, 0.0, 0.0];
     let mut sim_locked = simulator(&locked, Drive::Voltage);
     let mut sim_merged = simulator(&merged, Drive::Voltage);
     let mut s_locked = sim_locked
         .initial_state(
-            0.0,
-            0.0,
-            0.0,
+            &base(0.0, 0.0, 0.0),
             &[0.2, 0.0, 3.0, -0.5],
             &[0.1, 0.0, 0.2, -0.3],
         )
         .unwrap();
     let mut s_merged = sim_merged
-        .initial_state(0.0, 0.0, 0.0, &[0.2, 3.0, -0.5], &[0.1, 0.2, -0.3])
+        .initial_state(&base(0.0, 0.0, 0.0), &[0.2, 3.0, -0.5], &[0.1, 0.2, -0.3])
         .unwrap();
     let mut in_locked = Inputs::zeros(4);
     in_locked.voltage.copy_from_slice(&[0.3, 0.5, -0.2, 0.1]);
@@ -541,11 +585,11 @@ fn quintic(q0: f64, q1: f64, t: f64, duration: f64) -> (f64, f64, f64) {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "10 s at 1 ms steps: run with --release")]
 fn servo_tracks_a_quintic_rest_to_rest_motion() {
-    let params = RobotParams::default();
+    let params = paper();
     let mut sim = simulator(&params, Drive::Servo);
     let q_final = [30.0 * DEG, 30.0 * DEG, 140.0 * DEG, -40.0 * DEG];
     let mut state = sim
-        .initial_state(0.0, 0.0, 0.0, &Q_PAPER, &[0.0; 4])
+        .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     let (duration, dt) = (10.0, 1e-3);
@@ -566,13 +610,15 @@ fn servo_tracks_a_quintic_rest_to_rest_motion() {
         worst_v = v.fold(worst_v, |a, j| a.max(j.voltage.abs()));
         sim.advance(&mut state, t, dt, &inputs).unwrap();
         // the voltage applied at the end of the step is the one the next step starts with
+        inputs.age = dt;
         let v_end: Vec<f64> = sim
-            .outputs_at(&state, &inputs, dt)
+            .outputs(&state, &inputs)
             .unwrap()
             .joints
             .iter()
             .map(|j| j.voltage)
             .collect();
+        inputs.age = 0.0;
         set_refs(&mut inputs, t + dt);
         let out = sim.outputs(&state, &inputs).unwrap();
         for k in 0..4 {
@@ -626,10 +672,10 @@ fn run_voltage_schedule(sim: &mut Simulator, state: &mut State, dt: f64, t_end: 
 #[test]
 #[cfg_attr(debug_assertions, ignore = "10 s at 1 ms steps: run with --release")]
 fn results_do_not_depend_on_the_communication_step() {
-    let params = RobotParams::default();
+    let params = paper();
     let mut sim = simulator(&params, Drive::Voltage);
     let start = sim
-        .initial_state(0.0, 0.0, 0.0, &Q_PAPER, &[0.0; 4])
+        .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
         .unwrap();
     let mut fine = start.clone();
     run_voltage_schedule(&mut sim, &mut fine, 1e-3, 10.0);
@@ -648,10 +694,10 @@ fn results_do_not_depend_on_the_communication_step() {
 
 #[test]
 fn restored_state_replays_bit_identically() {
-    let params = RobotParams::default();
+    let params = paper();
     let mut sim = simulator(&params, Drive::Servo);
     let mut state = sim
-        .initial_state(0.0, 0.0, 0.0, &Q_PAPER, &[0.0; 4])
+        .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     let run = |sim: &mut Simulator, state: &mut State, inputs: &mut Inputs, from: usize| {
@@ -685,7 +731,7 @@ fn restored_state_replays_bit_identically() {
 
 #[test]
 fn bad_parameters_and_inputs_are_refused() {
-    let params = RobotParams::default();
+    let params = paper();
     let gains = ServoGains::default();
     let tol = Tolerance::default();
     let bad_vmax = ServoGains {
@@ -698,30 +744,30 @@ fn bad_parameters_and_inputs_are_refused() {
     let bad_tol = Tolerance { rtol: 0.0, ..tol };
     assert!(Simulator::new(&params, Drive::Voltage, gains, bad_tol).is_err());
     let mut bad_params = params.clone();
-    bad_params.arms[0].joints[0].link.m = -1.0;
+    bad_params.arms[0].joints[0].link.mass = -1.0;
     assert!(Simulator::new(&bad_params, Drive::Voltage, gains, tol).is_err());
 
     let mut locked = params.clone();
     locked.arms[1].joints[1].lock = true;
     let mut sim = simulator(&locked, Drive::Voltage);
     let err = sim
-        .initial_state(0.0, 0.0, 0.0, &Q_PAPER, &[0.0, 0.0, 0.0, 0.1])
+        .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0, 0.0, 0.0, 0.1])
         .unwrap_err();
     assert!(
         err.starts_with("balance.dq[2]") && err.contains("locked"),
         "{err}"
     );
     assert!(
-        sim.initial_state(f64::NAN, 0.0, 0.0, &Q_PAPER, &[0.0; 4])
+        sim.initial_state(&base(f64::NAN, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
             .is_err()
     );
     assert!(
-        sim.initial_state(0.0, 0.0, 0.0, &Q_PAPER[..3], &[0.0; 3])
+        sim.initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER[..3], &[0.0; 3])
             .is_err()
     );
 
     let mut state = sim
-        .initial_state(0.0, 0.0, 0.0, &Q_PAPER, &[0.0; 4])
+        .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
         .unwrap();
     let before = state.clone();
     let mut inputs = Inputs::zeros(4);
@@ -743,10 +789,14 @@ fn bad_parameters_and_inputs_are_refused() {
 
 #[test]
 fn outputs_at_the_start_are_consistent() {
-    let params = RobotParams::default();
+    let params = paper();
     let mut sim = simulator(&params, Drive::Voltage);
     let state = sim
-        .initial_state(1.0, 2.0, 10.0 * DEG, &Q_PAPER, &[0.2, 0.0, -0.1, 0.3])
+        .initial_state(
+            &base(1.0, 2.0, 10.0 * DEG),
+            &Q_PAPER,
+            &[0.2, 0.0, -0.1, 0.3],
+        )
         .unwrap();
     let inputs = Inputs::zeros(4);
     let out = sim.outputs(&state, &inputs).unwrap();
@@ -771,20 +821,22 @@ fn outputs_at_the_start_are_consistent() {
 
 #[test]
 fn arms_without_free_joints_are_handled() {
-    let mut params = RobotParams::default();
-    params.arms[0].joints.clear();
-    params.arms[1].joints[0].lock = true;
-    params.arms[1].joints[1].lock = true;
+    let mut params = paper();
+    for joint in params.arms.iter_mut().flat_map(|a| a.joints.iter_mut()) {
+        joint.lock = true;
+    }
     let mut sim = simulator(&params, Drive::Servo);
+    let q = [0.3, 0.2, 1.0, 0.5];
     let mut state = sim
-        .initial_state(0.0, 0.0, 0.0, &[1.0, 0.5], &[0.0; 2])
+        .initial_state(&base(0.0, 0.0, 0.0), &q, &[0.0; 4])
         .unwrap();
-    let inputs = Inputs::zeros(2);
+    let inputs = Inputs::zeros(4);
+    let tip0 = sim.outputs(&state, &inputs).unwrap().tips[0].position;
     sim.advance(&mut state, 0.0, 0.5, &inputs).unwrap();
     let out = sim.outputs(&state, &inputs).unwrap();
-    // a rigid robot at rest stays at rest; the empty arm's tip is its mount point
-    assert_eq!(out.tips[0].position, Vector3::new(0.5, 0.0, 0.0));
-    assert_eq!(out.joints[0].q, 1.0);
+    // a rigid robot at rest stays at rest
+    assert_eq!(out.tips[0].position, tip0);
+    assert_eq!(out.joints[2].q, 1.0);
     assert!(out.energy == 0.0);
 }
 
@@ -793,14 +845,14 @@ fn arms_without_free_joints_are_handled() {
 /// zero acceleration of that joint.
 #[test]
 fn locked_joint_torque_is_the_holding_torque() {
-    let mut locked = RobotParams::default();
+    let mut locked = paper();
     locked.arms[0].joints[1].lock = true;
     let mut free = locked.clone();
     free.arms[0].joints[1].lock = false;
     let mut sim_locked = simulator(&locked, Drive::Voltage);
     let mut sim_free = simulator(&free, Drive::Voltage);
     let mut state = sim_locked
-        .initial_state(0.0, 0.0, 0.3, &Q_PAPER, &[0.4, 0.0, -0.2, 0.6])
+        .initial_state(&base(0.0, 0.0, 0.3), &Q_PAPER, &[0.4, 0.0, -0.2, 0.6])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     inputs.voltage.copy_from_slice(&[0.3, 0.2, -0.2, 0.1]);
@@ -809,7 +861,7 @@ fn locked_joint_torque_is_the_holding_torque() {
     assert!(hold.abs() > 1e-4);
     let motor = &locked.arms[0].joints[1].motor;
     let mut x_free = state.x.clone();
-    x_free[13 + 2 * 4 + 1] = hold / (motor.n * motor.k); // current giving N K i = hold (dq = 0)
+    x_free[13 + 2 * 4 + 1] = hold / (motor.N * motor.K); // current giving N K i = hold (dq = 0)
     let mut dx_locked = vec![0.0; state.x.len()];
     let mut dx_free = vec![0.0; state.x.len()];
     sim_locked
@@ -834,11 +886,11 @@ fn locked_joint_torque_is_the_holding_torque() {
 /// or the same one after the inputs changed in between).
 #[test]
 fn reused_first_stage_gives_the_same_bits_as_a_fresh_evaluation() {
-    let mut params = RobotParams::default();
-    params.arms[1].joints[1].motor.n = 3.0; // a geared rotor, so every term is exercised
+    let mut params = paper();
+    params.arms[1].joints[1].motor.N = 3.0; // a geared rotor, so every term is exercised
     let mut sim = simulator(&params, Drive::Voltage);
     let mut state = sim
-        .initial_state(0.1, 0.0, 0.2, &Q_PAPER, &[0.3, -0.1, 0.0, 0.2])
+        .initial_state(&base(0.1, 0.0, 0.2), &Q_PAPER, &[0.3, -0.1, 0.0, 0.2])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     inputs.voltage.copy_from_slice(&[0.3, -0.2, 0.1, 0.25]);

@@ -404,6 +404,9 @@ pub fn instantiate_with_sink(
         );
         None
     };
+    // A resource location that cannot be read leaves the models that need resources
+    // unable to load; the refusal below then says so.
+    let resources = resource_location.map(parse_resource_location);
     let outcome = catch_unwind(AssertUnwindSafe(|| -> Result<_, String> {
         let name = match instance_name {
             None => return Err("instanceName is NULL".into()),
@@ -420,26 +423,34 @@ pub fn instantiate_with_sink(
             other => return Err(format!("unknown fmuType {other}")),
         }
         let guid = guid.ok_or("fmuGUID is NULL")?;
-        let described: Vec<(ModelEntry, ModelDescription, String)> = registry
-            .iter()
-            .map(|entry| {
-                let description = (entry.description)();
-                let id = super::guid(&description);
-                (*entry, description, id)
-            })
-            .collect();
-        let Some(index) = described.iter().position(|(_, _, id)| id == guid) else {
-            let served: Vec<&str> = described.iter().map(|(_, _, id)| id.as_str()).collect();
-            return Err(format!(
-                "GUID mismatch: got {guid}, this binary serves {}",
-                served.join(", ")
-            ));
+        let folder = match &resources {
+            Some(Ok(path)) => Some(path.as_path()),
+            _ => None,
         };
-        let (entry, description, id) = described.into_iter().nth(index).expect("found");
-        let model = (entry.create)();
-        Ok((name.to_string(), entry, description, id, model))
+        let mut served = Vec::new();
+        for entry in registry {
+            match (entry.load)(folder) {
+                Ok(factory) => {
+                    let id = super::guid(factory.description());
+                    if id == guid {
+                        return Ok((name.to_string(), factory, id));
+                    }
+                    served.push(format!("{} {id}", factory.description().model_identifier));
+                }
+                Err(reason) => served.push(format!("{}: {reason}", entry.name)),
+            }
+        }
+        let location = match &resources {
+            None => "no fmuResourceLocation given".to_string(),
+            Some(Ok(path)) => format!("resources at {}", path.display()),
+            Some(Err(message)) => message.clone(),
+        };
+        Err(format!(
+            "GUID mismatch: got {guid}; with {location} this binary serves: {}",
+            served.join("; ")
+        ))
     }));
-    let (name, entry, description, id, model) = match outcome {
+    let (name, factory, id) = match outcome {
         Ok(Ok(found)) => found,
         Ok(Err(message)) => return refuse(message),
         Err(payload) => {
@@ -449,29 +460,24 @@ pub fn instantiate_with_sink(
             ));
         }
     };
-    let logger = Logger::new(sink, &description.log_categories, logging_on);
-    // A resource location we cannot read is no reason to refuse: the models need none yet.
-    let resources = match resource_location.map(parse_resource_location) {
-        None => None,
-        Some(Ok(path)) => Some(path),
-        Some(Err(message)) => {
+    let logger = Logger::new(sink, &factory.description().log_categories, logging_on);
+    let model = match catch_unwind(AssertUnwindSafe(|| factory.create())) {
+        Ok(model) => model,
+        Err(payload) => {
             logger.log(
-                Status::Warning,
-                log::CATEGORY_WARNING,
-                &format!("fmi2Instantiate: {message}; continuing without resources"),
+                Status::Error,
+                log::CATEGORY_ERROR,
+                &format!(
+                    "fmi2Instantiate: internal error (panic): {}",
+                    panic_text(payload.as_ref())
+                ),
             );
-            None
+            return None;
         }
     };
+    let resources = resources.and_then(Result::ok);
     Some(Box::new(Instance::new(
-        entry,
-        model,
-        &description,
-        id,
-        name,
-        resources,
-        visible,
-        logger,
+        factory, model, id, name, resources, visible, logger,
     )))
 }
 

@@ -213,6 +213,7 @@ mod tests {
 
     fn desc() -> ModelDescription {
         ModelDescription {
+            identity: String::new(),
             model_name: "Pendulum <test>".into(),
             model_identifier: "Pendulum".into(),
             description: "A & B".into(),

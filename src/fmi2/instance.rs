@@ -204,7 +204,7 @@ impl VarInfo {
 }
 
 pub struct Instance {
-    pub entry: ModelEntry,
+    pub factory: std::sync::Arc<dyn ModelFactory>,
     pub guid: String,
     pub name: String,
     pub model: Box<dyn Model>,
@@ -224,22 +224,22 @@ pub struct Instance {
 impl Instance {
     #[allow(clippy::too_many_arguments)]
     pub fn new(
-        entry: ModelEntry,
+        factory: std::sync::Arc<dyn ModelFactory>,
         model: Box<dyn Model>,
-        description: &ModelDescription,
         guid: String,
         name: String,
         resource_location: Option<PathBuf>,
         visible: bool,
         logger: Logger,
     ) -> Self {
-        let vars = description
+        let vars = factory
+            .description()
             .variables
             .iter()
             .map(|v| ((v.ty, v.vr), VarInfo::new(v)))
             .collect();
         Instance {
-            entry,
+            factory,
             guid,
             name,
             model,
@@ -282,7 +282,7 @@ impl Instance {
 
     /// fmi2Reset: a fresh model from the entry, back to instantiated; logging settings stay.
     pub fn reset(&mut self) {
-        self.model = (self.entry.create)();
+        self.model = self.factory.create();
         self.state = State::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;
@@ -302,7 +302,7 @@ impl Instance {
     }
 
     /// The complete state as framed bytes.
-    pub fn snapshot(&self) -> Vec<u8> {
+    pub fn snapshot(&mut self) -> Vec<u8> {
         state::encode(&self.guid, &self.layer_state(), &self.model.save_state())
     }
 

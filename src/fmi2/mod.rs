@@ -7,9 +7,11 @@ pub mod documentation;
 pub mod model;
 pub mod package;
 pub mod units;
+pub mod variables;
 pub mod xml;
 
 pub use model::*;
+pub use variables::{Declaration, DeclaredFactory, DeclaredModel};
 
 /// The GUID of a model: a name-based UUID (v5) of its whole description, so that any change
 /// of the variable table or defaults gives a new GUID and an old binary refuses a new XML.

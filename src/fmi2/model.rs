@@ -141,6 +141,9 @@ pub struct ModelDescription {
     /// (`logStatusError`, `logStatusWarning`, `logCalls`, ...).
     pub log_categories: Vec<(String, String)>,
     pub variables: Vec<Variable>,
+    /// What identifies the model beyond the description (e.g. the normalized robot it was
+    /// built from); part of the GUID, not of the XML.
+    pub identity: String,
 }
 
 /// Severity of a message a model sends to the layer's logger.
@@ -196,16 +199,28 @@ pub trait Model: Send {
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String>;
 
     /// The model's complete state as bytes (the layer adds framing, GUID and checksum).
-    fn save_state(&self) -> Vec<u8>;
+    fn save_state(&mut self) -> Vec<u8>;
 
     /// Restore from bytes made by `save_state` of the same model; all or nothing.
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String>;
 }
 
-/// One model that a library serves: its description and how to make an instance.
-/// A new instance (and `fmi2Reset`) starts from `create()`.
+/// A model type a library can instantiate: its description and fresh instances (a new
+/// instance and `fmi2Reset` start from `create()`).
+pub trait ModelFactory: Send + Sync {
+    fn description(&self) -> &ModelDescription;
+    fn create(&self) -> Box<dyn Model>;
+}
+
+/// One kind of model a library serves. `load` makes its model type from the FMU's unpacked
+/// `resources/` folder (`None` when the importer gave no usable location); a model without
+/// resources ignores it. `Err` says why this entry serves nothing for these resources.
 #[derive(Clone, Copy)]
 pub struct ModelEntry {
-    pub description: fn() -> ModelDescription,
-    pub create: fn() -> Box<dyn Model>,
+    pub name: &'static str,
+    pub load: LoadFn,
 }
+
+/// How a [`ModelEntry`] makes its model type from the FMU's resources folder.
+pub type LoadFn =
+    fn(resources: Option<&std::path::Path>) -> Result<std::sync::Arc<dyn ModelFactory>, String>;

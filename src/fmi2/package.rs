@@ -37,12 +37,14 @@ pub fn cdylib_file_name() -> String {
     )
 }
 
-/// What goes into an FMU besides the binary.
+/// What goes into an FMU besides the binary and the modelDescription.xml.
 pub struct FmuDocs<'a> {
-    /// What the model is (hand-written HTML fragment, `fmu/<modelIdentifier>/intro.html`).
+    /// What the model is (an HTML fragment).
     pub intro_html: &'a str,
     /// References and licence, shared by every FMU of the project.
     pub about_html: &'a str,
+    /// Files under `resources/`: (path inside `resources/`, contents).
+    pub resources: &'a [(String, Vec<u8>)],
 }
 
 /// The archive paths and contents of an FMU, in the order they are written.
@@ -53,7 +55,7 @@ pub fn fmu_entries(
 ) -> Result<Vec<(String, Vec<u8>)>, String> {
     let xml = try_model_description_xml(desc)?;
     let (folder, ext) = platform();
-    Ok(vec![
+    let mut entries = vec![
         ("modelDescription.xml".into(), xml.into_bytes()),
         (
             format!("binaries/{folder}/{}.{ext}", desc.model_identifier),
@@ -63,7 +65,11 @@ pub fn fmu_entries(
             "documentation/index.html".into(),
             documentation_html(desc, docs.intro_html, docs.about_html).into_bytes(),
         ),
-    ])
+    ];
+    for (path, data) in docs.resources {
+        entries.push((format!("resources/{path}"), data.clone()));
+    }
+    Ok(entries)
 }
 
 /// Writes the FMU of `desc` to `out` (through a temporary file renamed at the end, so a
@@ -74,6 +80,20 @@ pub fn write_fmu(
     docs: &FmuDocs<'_>,
     out: &Path,
 ) -> io::Result<()> {
+    let partial = write_partial_fmu(desc, cdylib, docs, out)?;
+    fs::rename(&partial, out).inspect_err(|_| {
+        let _ = fs::remove_file(&partial);
+    })
+}
+
+/// Writes the FMU to `<out>.partial` and returns that path, for callers that write several
+/// FMUs and rename them only when all are written. Nothing is left behind on error.
+pub fn write_partial_fmu(
+    desc: &ModelDescription,
+    cdylib: &Path,
+    docs: &FmuDocs<'_>,
+    out: &Path,
+) -> io::Result<PathBuf> {
     let library = fs::read(cdylib)
         .map_err(|e| io::Error::new(e.kind(), format!("reading {}: {e}", cdylib.display())))?;
     let entries = fmu_entries(desc, &library, docs).map_err(io::Error::other)?;
@@ -81,11 +101,11 @@ pub fn write_fmu(
         fs::create_dir_all(dir)?;
     }
     let partial = PathBuf::from(format!("{}.partial", out.display()));
-    let result = write_zip(&partial, &entries).and_then(|()| fs::rename(&partial, out));
-    if result.is_err() {
-        let _ = fs::remove_file(&partial);
-    }
-    result
+    write_zip(&partial, &entries)
+        .map(|()| partial.clone())
+        .inspect_err(|_| {
+            let _ = fs::remove_file(&partial);
+        })
 }
 
 fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> io::Result<()> {
@@ -122,6 +142,7 @@ mod tests {
                 step_size: 0.1,
             },
             log_categories: vec![],
+            identity: String::new(),
             variables: vec![Variable {
                 unit: Some("m"),
                 ..Variable::new(
@@ -152,6 +173,7 @@ mod tests {
         let docs = FmuDocs {
             intro_html: "<p>tiny</p>",
             about_html: "",
+            resources: &[],
         };
         write_fmu(&desc(), &lib, &docs, &out).unwrap();
         assert!(!dir.join("dist/Tiny.fmu.partial").exists());
@@ -196,6 +218,7 @@ mod tests {
         let docs = FmuDocs {
             intro_html: "",
             about_html: "",
+            resources: &[],
         };
         write_fmu(&desc(), &lib, &docs, &dir.join("a.fmu")).unwrap();
         write_fmu(&desc(), &lib, &docs, &dir.join("b.fmu")).unwrap();
@@ -212,6 +235,7 @@ mod tests {
         let docs = FmuDocs {
             intro_html: "",
             about_html: "",
+            resources: &[],
         };
         let out = dir.join("x.fmu");
         let err = write_fmu(&desc(), &dir.join("missing.so"), &docs, &out).unwrap_err();

@@ -53,6 +53,7 @@ fn test_description() -> ModelDescription {
             step_size: 0.1,
         },
         log_categories: vec![("logModel".into(), "model messages".into())],
+        identity: String::new(),
         variables: vec![
             Variable {
                 min: Some(-10.0),
@@ -115,9 +116,29 @@ fn test_create() -> Box<dyn Model> {
     })
 }
 
+/// A model type with a fixed description (the layer's tests need no declarations).
+struct Fixed {
+    description: ModelDescription,
+    create: fn() -> Box<dyn Model>,
+}
+
+impl ModelFactory for Fixed {
+    fn description(&self) -> &ModelDescription {
+        &self.description
+    }
+    fn create(&self) -> Box<dyn Model> {
+        (self.create)()
+    }
+}
+
 const TEST_ENTRY: ModelEntry = ModelEntry {
-    description: test_description,
-    create: test_create,
+    name: "LayerTest",
+    load: |_| {
+        Ok(Arc::new(Fixed {
+            description: test_description(),
+            create: test_create,
+        }))
+    },
 };
 
 /// Two models behind one "binary", as the real cdylib serves several.
@@ -200,7 +221,7 @@ impl Model for TestModel {
         self.t = t + h;
         Ok(())
     }
-    fn save_state(&self) -> Vec<u8> {
+    fn save_state(&mut self) -> Vec<u8> {
         postcard::to_stdvec(self).unwrap()
     }
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
@@ -242,7 +263,7 @@ impl Drop for Fmu {
 impl Fmu {
     fn new(entry: ModelEntry, logging_on: bool) -> Fmu {
         let (sink, messages) = recording_sink();
-        let id = guid(&(entry.description)());
+        let id = guid((entry.load)(None).unwrap().description());
         let inst = instantiate_with_sink(
             REGISTRY,
             Some("test"),
@@ -1428,8 +1449,13 @@ fn panicky_create() -> Box<dyn Model> {
 #[test]
 fn a_model_that_panics_on_creation_is_refused_with_a_logged_reason() {
     let entry = ModelEntry {
-        description: panicky_description,
-        create: panicky_create,
+        name: "Panicky",
+        load: |_| {
+            Ok(Arc::new(Fixed {
+                description: panicky_description(),
+                create: panicky_create,
+            }))
+        },
     };
     let (sink, messages) = recording_sink();
     let id = guid(&panicky_description());

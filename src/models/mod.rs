@@ -1,12 +1,15 @@
-//! The FMUs this library serves: each maps its variable table onto a core.
+//! The FMUs this library serves: each declares its variables once and maps them onto a core.
+//! The robot FMUs read their robot from the FMU's `resources/robot.toml`.
+
+use std::path::Path;
 
 use crate::fmi2::{DefaultExperiment, ModelEntry};
+use crate::robot::description::{RESOURCE_FILE, RobotDescription};
 
 pub mod oscillator;
 pub mod polynomial_planner;
 pub mod robot_parameters;
 pub mod space_robot;
-pub mod table;
 
 /// Every model the cdylib serves; fmi2Instantiate picks one by GUID.
 pub const ALL: &[ModelEntry] = &[
@@ -17,11 +20,26 @@ pub const ALL: &[ModelEntry] = &[
 
 crate::export_fmi2!(crate::models::ALL);
 
-/// The paper's scenario: 10 s at a 1 ms communication step, tight tolerance (the robot's
-/// conservation laws are tested to 1e-10).
-const PAPER_EXPERIMENT: DefaultExperiment = DefaultExperiment {
-    start_time: 0.0,
-    stop_time: 10.0,
-    tolerance: 1e-10,
-    step_size: 1e-3,
-};
+/// The robot description in an FMU's unpacked `resources/` folder.
+pub fn robot_description(resources: Option<&Path>) -> Result<RobotDescription, String> {
+    let folder = resources.ok_or_else(|| {
+        format!(
+            "needs resources/{RESOURCE_FILE}, but the importer gave no usable fmuResourceLocation"
+        )
+    })?;
+    let path = folder.join(RESOURCE_FILE);
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    RobotDescription::from_resource(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The description's default experiment.
+fn experiment(desc: &RobotDescription) -> DefaultExperiment {
+    let e = &desc.experiment;
+    DefaultExperiment {
+        start_time: e.start,
+        stop_time: e.stop,
+        tolerance: e.tolerance,
+        step_size: e.step,
+    }
+}

@@ -2,6 +2,8 @@
 //! layer. Each step is solved exactly for the input held constant over the step, so results
 //! are analytic and do not depend on the step size (up to rounding).
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use crate::fmi2::*;
@@ -18,34 +20,24 @@ pub const VR_V: u32 = 7;
 pub const VR_STEPS: u32 = 0;
 
 pub const ENTRY: ModelEntry = ModelEntry {
-    description,
-    create,
+    name: "Oscillator",
+    load: |_| Ok(factory() as Arc<dyn ModelFactory>),
 };
 
-fn create() -> Box<dyn Model> {
-    Box::new(Oscillator::default())
+/// The Oscillator's model type (it needs no resources).
+pub fn factory() -> Arc<DeclaredFactory<Oscillator>> {
+    Arc::new(DeclaredFactory::new(
+        meta(),
+        declarations(),
+        Oscillator::default,
+    ))
 }
 
 pub fn description() -> ModelDescription {
-    use Causality::*;
-    use Variability::*;
-    let param =
-        |name: &str, vr, start: f64, unit, min: Option<f64>, variability, text: &str| Variable {
-            description: text.into(),
-            unit: Some(unit),
-            start: Some(Value::Real(start)),
-            min,
-            ..Variable::new(name, vr, VarType::Real, Parameter, variability)
-        };
-    // Outputs: no direct feedthrough (they are states of the step, not functions of F), so
-    // they depend on no input. At initialization x and v come from x0 and v0.
-    let output = |name: &str, vr, unit, text: &str| Variable {
-        description: text.into(),
-        unit: Some(unit),
-        initial: Some(Initial::Calculated),
-        dependencies: Some(vec![]),
-        ..Variable::new(name, vr, VarType::Real, Output, Continuous)
-    };
+    factory().description().clone()
+}
+
+fn meta() -> ModelDescription {
     ModelDescription {
         model_name: "Oscillator".into(),
         model_identifier: "Oscillator".into(),
@@ -58,32 +50,66 @@ pub fn description() -> ModelDescription {
             step_size: 0.01,
         },
         log_categories: vec![],
-        variables: vec![
-            param("m", VR_M, 1.0, "kg", Some(0.0), Fixed, "Mass (> 0)"),
-            param("c", VR_C, 0.5, "N.s/m", Some(0.0), Tunable, "Viscous damping (>= 0)"),
-            param("k", VR_K, 4.0, "N/m", Some(0.0), Fixed, "Spring stiffness (> 0)"),
-            param("x0", VR_X0, 1.0, "m", None, Fixed, "Initial position"),
-            param("v0", VR_V0, 0.0, "m/s", None, Fixed, "Initial velocity"),
-            Variable {
-                description: "External force, held constant over each step".into(),
-                unit: Some("N"),
-                start: Some(Value::Real(0.0)),
-                ..Variable::new("F", VR_F, VarType::Real, Input, Continuous)
-            },
-            output("x", VR_X, "m", "Position"),
-            output("v", VR_V, "m/s", "Velocity"),
-            Variable {
-                description: "Number of communication steps taken".into(),
-                initial: Some(Initial::Calculated),
-                dependencies: Some(vec![]),
-                ..Variable::new("steps", VR_STEPS, VarType::Integer, Output, Discrete)
-            },
-        ],
+        variables: vec![],
+        identity: String::new(),
     }
 }
 
+fn declarations() -> Vec<Declaration<Oscillator>> {
+    type D = Declaration<Oscillator>;
+    // Outputs: no direct feedthrough (they are states of the step, not functions of F); before
+    // initialization they follow their start values x0 and v0.
+    vec![
+        D::parameter("m", |o: &mut Oscillator| &mut o.m)
+            .unit("kg")
+            .min(0.0)
+            .describe("Mass (> 0)"),
+        D::parameter("c", |o: &mut Oscillator| &mut o.c)
+            .unit("N.s/m")
+            .min(0.0)
+            .variability(Variability::Tunable)
+            .describe("Viscous damping (>= 0)"),
+        D::parameter("k", |o: &mut Oscillator| &mut o.k)
+            .unit("N/m")
+            .min(0.0)
+            .describe("Spring stiffness (> 0)"),
+        D::parameter("x0", |o: &mut Oscillator| &mut o.x0)
+            .unit("m")
+            .describe("Initial position"),
+        D::parameter("v0", |o: &mut Oscillator| &mut o.v0)
+            .unit("m/s")
+            .describe("Initial velocity"),
+        D::input("F", |o: &mut Oscillator| &mut o.force)
+            .unit("N")
+            .describe("External force, held constant over each step"),
+        calculated_output(
+            D::output("x", |o: &mut Oscillator| {
+                Ok(if o.initialized { o.x } else { o.x0 })
+            })
+            .unit("m")
+            .describe("Position"),
+        ),
+        calculated_output(
+            D::output("v", |o: &mut Oscillator| {
+                Ok(if o.initialized { o.v } else { o.v0 })
+            })
+            .unit("m/s")
+            .describe("Velocity"),
+        ),
+        calculated_output(
+            D::output("steps", |o: &mut Oscillator| Ok(o.steps))
+                .variability(Variability::Discrete)
+                .describe("Number of communication steps taken"),
+        ),
+    ]
+}
+
+fn calculated_output(d: Declaration<Oscillator>) -> Declaration<Oscillator> {
+    d.initial(Initial::Calculated)
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-struct Oscillator {
+pub struct Oscillator {
     m: f64,
     c: f64,
     k: f64,
@@ -111,6 +137,14 @@ impl Default for Oscillator {
             initialized: false,
         }
     }
+}
+
+/// The part of the state the declared variables do not hold.
+#[derive(Serialize, Deserialize)]
+struct Dynamics {
+    x: f64,
+    v: f64,
+    steps: i32,
 }
 
 /// The exact solution of `m x'' + c x' + k x = F` over `h` for constant `F` (`k > 0`):
@@ -147,44 +181,8 @@ pub fn exact_step(m: f64, c: f64, k: f64, force: f64, x: f64, v: f64, h: f64) ->
     (y + force / k, v_new)
 }
 
-impl Model for Oscillator {
-    fn get_real(&mut self, vr: u32) -> Result<f64, String> {
-        Ok(match vr {
-            VR_M => self.m,
-            VR_C => self.c,
-            VR_K => self.k,
-            VR_X0 => self.x0,
-            VR_V0 => self.v0,
-            VR_F => self.force,
-            // Before initialization the outputs follow their start values.
-            VR_X if !self.initialized => self.x0,
-            VR_V if !self.initialized => self.v0,
-            VR_X => self.x,
-            VR_V => self.v,
-            _ => return Err(format!("no Real variable with value reference {vr}")),
-        })
-    }
-
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let slot = match vr {
-            VR_M => &mut self.m,
-            VR_C => &mut self.c,
-            VR_K => &mut self.k,
-            VR_X0 => &mut self.x0,
-            VR_V0 => &mut self.v0,
-            VR_F => &mut self.force,
-            _ => return Err(format!("Real value reference {vr} cannot be set")),
-        };
-        *slot = value;
-        Ok(())
-    }
-
-    fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
-        match vr {
-            VR_STEPS => Ok(self.steps),
-            _ => Err(format!("no Integer variable with value reference {vr}")),
-        }
-    }
+impl DeclaredModel for Oscillator {
+    fn changed(&mut self, _causality: Causality) {}
 
     fn setup_experiment(&mut self, _tolerance: Option<f64>, _start_time: f64) {}
 
@@ -210,12 +208,17 @@ impl Model for Oscillator {
         Ok(())
     }
 
-    fn save_state(&self) -> Vec<u8> {
-        postcard::to_stdvec(self).expect("plain data serializes")
+    fn save_dynamics(&self) -> Vec<u8> {
+        let d = Dynamics {
+            x: self.x,
+            v: self.v,
+            steps: self.steps,
+        };
+        postcard::to_stdvec(&d).expect("plain data serializes")
     }
 
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let (state, rest): (Oscillator, _) = postcard::take_from_bytes(bytes)
+    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
+        let (d, rest): (Dynamics, _) = postcard::take_from_bytes(bytes)
             .map_err(|e| format!("Oscillator state does not decode: {e}"))?;
         if !rest.is_empty() {
             return Err(format!(
@@ -223,7 +226,10 @@ impl Model for Oscillator {
                 rest.len()
             ));
         }
-        *self = state;
+        self.x = d.x;
+        self.v = d.v;
+        self.steps = d.steps;
+        self.initialized = initialized;
         Ok(())
     }
 }
@@ -281,20 +287,25 @@ mod tests {
 
     #[test]
     fn state_round_trips_and_rejects_garbage() {
-        let mut a = Oscillator {
-            x: 0.25,
-            steps: 7,
-            initialized: true,
-            ..Default::default()
-        };
+        let f = factory();
+        let mut a = f.create();
+        a.set_real(VR_X0, 0.25).unwrap();
+        a.exit_initialization(&mut NoLog).unwrap();
+        a.do_step(0.0, 0.5, &mut NoLog).unwrap();
         let bytes = a.save_state();
-        let mut b = Oscillator::default();
+        let mut b = f.create();
         b.restore_state(&bytes).unwrap();
-        assert_eq!(a, b);
+        assert_eq!(a.get_real(VR_X).unwrap(), b.get_real(VR_X).unwrap());
+        assert_eq!(b.get_integer(VR_STEPS).unwrap(), 1);
         let mut longer = bytes.clone();
         longer.push(1);
         assert!(a.restore_state(&longer).is_err());
         assert!(a.restore_state(&bytes[..bytes.len() - 1]).is_err());
         a.restore_state(&bytes).unwrap();
+    }
+
+    struct NoLog;
+    impl Log for NoLog {
+        fn log(&mut self, _: Severity, _: &str, _: &str) {}
     }
 }

@@ -1,213 +1,271 @@
-//! The robot parameters both FMUs expose, with one definition of their FMI names, units and
-//! defaults: a parameter of SpaceRobot and the same-named parameter of PolynomialPlanner are
-//! the same field of [`RobotParams`].
+//! The robot parameters both FMUs declare, each spelled once: a parameter of SpaceRobot and
+//! the same-named parameter of PolynomialPlanner are the same field of [`Robot`].
+//!
+//! Naming rule (README "Interface"): a planar robot (every joint axis along the base z axis)
+//! has DESIGN.md §2's names: `base.m`, `base.I.xx|yy|zz`, `<arm>.mount.x|y`, per link
+//! `<arm>.m[i]`, `<arm>.a[i]` (x of the next joint, or of the tip, in the link frame),
+//! `<arm>.l[i]` (x of the CM in the link frame), `<arm>.I[i]` (the moment about the joint
+//! axis through the CM); a 3D robot has the full vectors and tensors: `base.I.xx..yz`,
+//! `<arm>.mount.x|y|z|roll|pitch|yaw`, `<arm>.cm[i].x|y|z`, `<arm>.I[i].xx..yz`. Motors
+//! `<arm>.motor.J|b|K|R|L|N[i]` and locks `<arm>.lock[i]` for both.
 
-use crate::fmi2::{Causality, Value, VarType, Variability, Variable};
-use crate::robot::RobotParams;
+use crate::fmi2::Declaration;
+use crate::robot::{Inertia, Names, Quantity, Robot};
 
-/// A Real field of [`RobotParams`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum RobotParam {
-    BaseMass,
-    /// 0, 1, 2: xx, yy, zz.
-    BaseInertia(usize),
-    /// Arm, 0 = x / 1 = y.
-    Mount(usize, usize),
-    LinkMass(usize, usize),
-    LinkLength(usize, usize),
-    LinkCm(usize, usize),
-    LinkInertia(usize, usize),
-    MotorJ(usize, usize),
-    MotorB(usize, usize),
-    MotorK(usize, usize),
-    MotorR(usize, usize),
-    MotorL(usize, usize),
-    MotorN(usize, usize),
-}
+/// A lens from a model to its robot.
+pub type Lens<M> = fn(&mut M) -> &mut Robot;
 
-impl RobotParam {
-    pub fn get(self, p: &RobotParams) -> f64 {
-        use RobotParam::*;
-        let joint = |a: usize, j: usize| &p.arms[a].joints[j];
-        match self {
-            BaseMass => p.base.m,
-            BaseInertia(k) => p.base.inertia[k],
-            Mount(a, k) => p.arms[a].mount[k],
-            LinkMass(a, j) => joint(a, j).link.m,
-            LinkLength(a, j) => joint(a, j).link.a,
-            LinkCm(a, j) => joint(a, j).link.l,
-            LinkInertia(a, j) => joint(a, j).link.inertia,
-            MotorJ(a, j) => joint(a, j).motor.j,
-            MotorB(a, j) => joint(a, j).motor.b,
-            MotorK(a, j) => joint(a, j).motor.k,
-            MotorR(a, j) => joint(a, j).motor.r,
-            MotorL(a, j) => joint(a, j).motor.l,
-            MotorN(a, j) => joint(a, j).motor.n,
-        }
-    }
+const TENSOR: [&str; 6] = ["xx", "yy", "zz", "xy", "xz", "yz"];
+const PLANAR_BASE_TENSOR: [&str; 3] = ["xx", "yy", "zz"];
+const VECTOR: [&str; 3] = ["x", "y", "z"];
+const ANGLES: [&str; 3] = ["roll", "pitch", "yaw"];
 
-    pub fn set(self, p: &mut RobotParams, value: f64) {
-        *field(self, p) = value;
-    }
-
-    /// The FMI variable for this parameter, with the default of `p` as start value.
-    pub fn variable(self, p: &RobotParams, vr: u32) -> Variable {
-        use RobotParam::*;
-        // per joint: (name within the arm, unit, description)
-        let per_joint = |a: usize, j: usize, key: &str, unit, description| {
-            (
-                format!("{}.{key}[{}]", p.arms[a].name, j + 1),
-                unit,
-                description,
-            )
-        };
-        let (name, unit, description) = match self {
-            BaseMass => ("base.m".to_string(), "kg", "base mass"),
-            BaseInertia(k) => (
-                format!("base.I.{}", ["xx", "yy", "zz"][k]),
-                "kg.m2",
-                "base principal moment of inertia about its CM",
-            ),
-            Mount(a, k) => (
-                format!("{}.mount.{}", p.arms[a].name, ["x", "y"][k]),
-                "m",
-                "shoulder joint position in the base frame, from the base CM",
-            ),
-            LinkMass(a, j) => per_joint(a, j, "m", "kg", "link mass"),
-            LinkLength(a, j) => per_joint(a, j, "a", "m", "link length, joint to joint"),
-            LinkCm(a, j) => per_joint(
-                a,
-                j,
-                "l",
-                "m",
-                "distance of the link CM from its proximal joint",
-            ),
-            LinkInertia(a, j) => {
-                per_joint(a, j, "I", "kg.m2", "link moment of inertia about its CM")
-            }
-            MotorJ(a, j) => per_joint(
-                a,
-                j,
-                "motor.J",
-                "kg.m2",
-                "rotor moment of inertia about its axis",
-            ),
-            MotorB(a, j) => per_joint(
-                a,
-                j,
-                "motor.b",
-                "N.m.s/rad",
-                "viscous friction on the rotor",
-            ),
-            MotorK(a, j) => per_joint(
-                a,
-                j,
-                "motor.K",
-                "N.m/A",
-                "torque constant = back-EMF constant",
-            ),
-            MotorR(a, j) => per_joint(a, j, "motor.R", "Ohm", "armature resistance"),
-            MotorL(a, j) => per_joint(a, j, "motor.L", "H", "armature inductance"),
-            MotorN(a, j) => per_joint(a, j, "motor.N", "1", "gear ratio: rotor rate / joint rate"),
-        };
-        Variable {
-            description: description.to_string(),
-            unit: Some(unit),
-            start: Some(Value::Real(self.get(p))),
-            ..Variable::new(
-                name,
-                vr,
-                VarType::Real,
-                Causality::Parameter,
-                Variability::Fixed,
-            )
-        }
+fn component<'a>(i: &'a mut Inertia, key: &str) -> &'a mut f64 {
+    match key {
+        "xx" => &mut i.xx,
+        "yy" => &mut i.yy,
+        "zz" => &mut i.zz,
+        "xy" => &mut i.xy,
+        "xz" => &mut i.xz,
+        _ => &mut i.yz,
     }
 }
 
-fn field(param: RobotParam, p: &mut RobotParams) -> &mut f64 {
-    use RobotParam::*;
-    match param {
-        BaseMass => &mut p.base.m,
-        BaseInertia(k) => &mut p.base.inertia[k],
-        Mount(a, k) => &mut p.arms[a].mount[k],
-        LinkMass(a, j) => &mut p.arms[a].joints[j].link.m,
-        LinkLength(a, j) => &mut p.arms[a].joints[j].link.a,
-        LinkCm(a, j) => &mut p.arms[a].joints[j].link.l,
-        LinkInertia(a, j) => &mut p.arms[a].joints[j].link.inertia,
-        MotorJ(a, j) => &mut p.arms[a].joints[j].motor.j,
-        MotorB(a, j) => &mut p.arms[a].joints[j].motor.b,
-        MotorK(a, j) => &mut p.arms[a].joints[j].motor.k,
-        MotorR(a, j) => &mut p.arms[a].joints[j].motor.r,
-        MotorL(a, j) => &mut p.arms[a].joints[j].motor.l,
-        MotorN(a, j) => &mut p.arms[a].joints[j].motor.n,
+/// The point at the far end of link `j` of arm `a`: the next joint's origin or the tip.
+fn distal(robot: &mut Robot, a: usize, j: usize) -> &mut [f64; 3] {
+    let arm = &mut robot.arms[a];
+    if j + 1 < arm.joints.len() {
+        &mut arm.joints[j + 1].origin.xyz
+    } else {
+        &mut arm.tip
     }
 }
 
-/// Base and link inertial parameters (what the planner's model uses), in table order.
-pub fn inertial(p: &RobotParams) -> Vec<RobotParam> {
+/// The inertial parameters (base, links) of `robot`, read and written through `lens`.
+pub fn inertial<M: 'static>(robot: &Robot, lens: Lens<M>) -> Vec<Declaration<M>> {
+    let planar = robot.is_planar();
     let mut out = vec![
-        RobotParam::BaseMass,
-        RobotParam::BaseInertia(0),
-        RobotParam::BaseInertia(1),
-        RobotParam::BaseInertia(2),
+        Declaration::parameter("base.m", move |m: &mut M| &mut lens(m).base.mass)
+            .unit("kg")
+            .describe("base mass"),
     ];
-    for (a, arm) in p.arms.iter().enumerate() {
+    let base_keys: &[&str] = if planar { &PLANAR_BASE_TENSOR } else { &TENSOR };
+    for &key in base_keys {
+        out.push(
+            Declaration::parameter(format!("base.I.{key}"), move |m: &mut M| {
+                component(&mut lens(m).base.inertia, key)
+            })
+            .unit("kg.m2")
+            .describe(
+                if key.len() == 2 && key.as_bytes()[0] == key.as_bytes()[1] {
+                    "base moment of inertia about its CM, base frame"
+                } else {
+                    "base product of inertia about its CM, base frame"
+                },
+            ),
+        );
+    }
+    for (a, arm) in robot.arms.iter().enumerate() {
         for j in 0..arm.joints.len() {
-            out.extend([
-                RobotParam::LinkMass(a, j),
-                RobotParam::LinkLength(a, j),
-                RobotParam::LinkCm(a, j),
-                RobotParam::LinkInertia(a, j),
-            ]);
+            let name = |key: &str| format!("{}.{key}[{}]", arm.name, j + 1);
+            out.push(
+                Declaration::parameter(name("m"), move |m: &mut M| {
+                    &mut lens(m).arms[a].joints[j].link.mass
+                })
+                .unit("kg")
+                .describe("link mass"),
+            );
+            if planar {
+                out.push(
+                    Declaration::parameter(name("a"), move |m: &mut M| {
+                        &mut distal(lens(m), a, j)[0]
+                    })
+                    .unit("m")
+                    .describe("link length: x of the next joint (or the tip) in the link frame"),
+                );
+                out.push(
+                    Declaration::parameter(name("l"), move |m: &mut M| {
+                        &mut lens(m).arms[a].joints[j].link.cm[0]
+                    })
+                    .unit("m")
+                    .describe(
+                        "x of the link CM in the link frame (distance from its proximal joint)",
+                    ),
+                );
+                out.push(
+                    Declaration::parameter(name("I"), move |m: &mut M| {
+                        &mut lens(m).arms[a].joints[j].link.inertia.zz
+                    })
+                    .unit("kg.m2")
+                    .describe("link moment of inertia about its CM about the joint axis"),
+                );
+            } else {
+                for (c, key) in VECTOR.iter().enumerate() {
+                    out.push(
+                        Declaration::parameter(
+                            format!("{}.cm[{}].{key}", arm.name, j + 1),
+                            move |m: &mut M| &mut lens(m).arms[a].joints[j].link.cm[c],
+                        )
+                        .unit("m")
+                        .describe("link CM in the link frame"),
+                    );
+                }
+                for key in TENSOR {
+                    out.push(
+                        Declaration::parameter(
+                            format!("{}.I[{}].{key}", arm.name, j + 1),
+                            move |m: &mut M| {
+                                component(&mut lens(m).arms[a].joints[j].link.inertia, key)
+                            },
+                        )
+                        .unit("kg.m2")
+                        .describe("link inertia tensor about its CM, link frame"),
+                    );
+                }
+            }
         }
     }
     out
 }
 
-/// Shoulder mount points (the planner's model ignores them: DESIGN.md §4).
-pub fn mounts(p: &RobotParams) -> Vec<RobotParam> {
-    (0..p.arms.len())
-        .flat_map(|a| [RobotParam::Mount(a, 0), RobotParam::Mount(a, 1)])
+/// The arms' mount poses on the base (the first joint's origin, relative to the base CM).
+pub fn mounts<M: 'static>(robot: &Robot, lens: Lens<M>) -> Vec<Declaration<M>> {
+    let planar = robot.is_planar();
+    let mut out = Vec::new();
+    for (a, arm) in robot.arms.iter().enumerate() {
+        let axes = if planar { &VECTOR[..2] } else { &VECTOR[..] };
+        for (c, key) in axes.iter().enumerate() {
+            out.push(
+                Declaration::parameter(format!("{}.mount.{key}", arm.name), move |m: &mut M| {
+                    &mut lens(m).arms[a].joints[0].origin.xyz[c]
+                })
+                .unit("m")
+                .describe("shoulder joint position in the base frame, from the base CM"),
+            );
+        }
+        if !planar {
+            for (c, key) in ANGLES.iter().enumerate() {
+                out.push(
+                    Declaration::parameter(
+                        format!("{}.mount.{key}", arm.name),
+                        move |m: &mut M| &mut lens(m).arms[a].joints[0].origin.rpy[c],
+                    )
+                    .unit("rad")
+                    .describe("shoulder joint frame orientation in the base frame (URDF rpy)"),
+                );
+            }
+        }
+    }
+    out
+}
+
+/// The motor constants of every joint.
+pub fn motors<M: 'static>(robot: &Robot, lens: Lens<M>) -> Vec<Declaration<M>> {
+    type Field = fn(&mut crate::robot::Motor) -> &mut f64;
+    let constants: [(&str, &'static str, &str, Field); 6] = [
+        (
+            "J",
+            "kg.m2",
+            "rotor moment of inertia about its axis",
+            |m| &mut m.J,
+        ),
+        ("b", "N.m.s/rad", "viscous friction on the rotor", |m| {
+            &mut m.b
+        }),
+        ("K", "N.m/A", "torque constant = back-EMF constant", |m| {
+            &mut m.K
+        }),
+        ("R", "Ohm", "armature resistance", |m| &mut m.R),
+        ("L", "H", "armature inductance", |m| &mut m.L),
+        ("N", "1", "gear ratio: rotor rate / joint rate", |m| {
+            &mut m.N
+        }),
+    ];
+    let mut out = Vec::new();
+    for (a, arm) in robot.arms.iter().enumerate() {
+        for j in 0..arm.joints.len() {
+            for (key, unit, text, field) in constants {
+                out.push(
+                    Declaration::parameter(
+                        format!("{}.motor.{key}[{}]", arm.name, j + 1),
+                        move |m: &mut M| field(&mut lens(m).arms[a].joints[j].motor),
+                    )
+                    .unit(unit)
+                    .describe(text),
+                );
+            }
+        }
+    }
+    out
+}
+
+/// The joint locks.
+pub fn locks<M: 'static>(robot: &Robot, lens: Lens<M>) -> Vec<Declaration<M>> {
+    robot
+        .joint_indices()
+        .map(|(a, j)| {
+            Declaration::parameter(
+                format!("{}.lock[{}]", robot.arms[a].name, j + 1),
+                move |m: &mut M| &mut lens(m).arms[a].joints[j].lock,
+            )
+            .describe("hold this joint rigidly at its start angle")
+        })
         .collect()
 }
 
-/// Motor parameters of every joint, in table order.
-pub fn motors(p: &RobotParams) -> Vec<RobotParam> {
-    let mut out = Vec::new();
-    for (a, arm) in p.arms.iter().enumerate() {
-        for j in 0..arm.joints.len() {
-            out.extend([
-                RobotParam::MotorJ(a, j),
-                RobotParam::MotorB(a, j),
-                RobotParam::MotorK(a, j),
-                RobotParam::MotorR(a, j),
-                RobotParam::MotorL(a, j),
-                RobotParam::MotorN(a, j),
-            ]);
+/// The robot's quantities by their FMI variable names (for refusals at initialization).
+pub struct FmiNames<'a>(pub &'a Robot);
+
+impl Names for FmiNames<'_> {
+    fn name(&self, q: Quantity) -> String {
+        let robot = self.0;
+        let planar = robot.is_planar();
+        let arm = |a: usize| robot.arms[a].name.as_str();
+        match q {
+            Quantity::BaseMass => "base.m".into(),
+            Quantity::BaseInertia => "base.I".into(),
+            Quantity::Mount(a) => format!("{}.mount", arm(a)),
+            Quantity::Origin(a, j) if planar => format!("{}.a[{j}]", arm(a)),
+            Quantity::Origin(a, j) => format!(
+                "origin of joint {} of {} (fixed by the robot description)",
+                j + 1,
+                arm(a)
+            ),
+            Quantity::Axis(a, j) => format!(
+                "axis of joint {} of {} (fixed by the robot description)",
+                j + 1,
+                arm(a)
+            ),
+            Quantity::LinkMass(a, j) => format!("{}.m[{}]", arm(a), j + 1),
+            Quantity::LinkCm(a, j) if planar => format!("{}.l[{}]", arm(a), j + 1),
+            Quantity::LinkCm(a, j) => format!("{}.cm[{}]", arm(a), j + 1),
+            Quantity::LinkInertia(a, j) => format!("{}.I[{}]", arm(a), j + 1),
+            Quantity::Motor(a, j, key) => format!("{}.motor.{key}[{}]", arm(a), j + 1),
+            Quantity::Tip(a) if planar => format!("{}.a[{}]", arm(a), robot.arms[a].joints.len()),
+            Quantity::Tip(a) => format!("tip of {} (fixed by the robot description)", arm(a)),
+            Quantity::StartAngle(a, j) => format!("{}.q[{}]", arm(a), j + 1),
         }
     }
-    out
-}
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn names_and_round_trip() {
-        let mut p = RobotParams::default();
-        let all: Vec<_> = [inertial(&p), mounts(&p), motors(&p)].concat();
-        let names: Vec<String> = all.iter().map(|r| r.variable(&p, 0).name).collect();
-        assert!(names.contains(&"balance.motor.K[2]".to_string()));
-        assert!(names.contains(&"mission.mount.x".to_string()));
-        let unique: std::collections::HashSet<_> = names.iter().collect();
-        assert_eq!(unique.len(), names.len());
-        for (k, r) in all.iter().enumerate() {
-            r.set(&mut p, k as f64 + 0.5);
-        }
-        for (k, r) in all.iter().enumerate() {
-            assert_eq!(r.get(&p), k as f64 + 0.5);
+    fn tensor_parts(&self, q: Quantity) -> Vec<String> {
+        let planar = self.0.is_planar();
+        match q {
+            Quantity::BaseInertia if planar => PLANAR_BASE_TENSOR
+                .iter()
+                .map(|k| format!("base.I.{k}"))
+                .collect(),
+            Quantity::BaseInertia => TENSOR.iter().map(|k| format!("base.I.{k}")).collect(),
+            Quantity::LinkInertia(a, j) if planar => vec![format!(
+                "ixx and iyy of this link come from the robot description: raise them there to \
+                 allow a larger {}.I[{}]",
+                self.0.arms[a].name,
+                j + 1
+            )],
+            Quantity::LinkInertia(a, j) => TENSOR
+                .iter()
+                .map(|k| format!("{}.I[{}].{k}", self.0.arms[a].name, j + 1))
+                .collect(),
+            _ => Vec::new(),
         }
     }
 }

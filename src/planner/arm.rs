@@ -20,7 +20,7 @@
 //! The length of the share interval is concave in `b4`, so the paper's rule for `b4` (the
 //! widest range of final base attitudes) is a 1-D concave maximization.
 
-use crate::robot::RobotParams;
+use crate::robot::Robot;
 
 use super::math::{
     Deltas, ElbowBranch, EndpointCubic, bisect_boundary, feasible_interval, golden_min, sin_of_acos,
@@ -59,7 +59,7 @@ impl ArmProblem {
     /// refused like [`super::plan`] refuses (non-planar arm, elbow-only motion, singular or
     /// changing elbow branch).
     pub fn of_arm(
-        params: &RobotParams,
+        params: &Robot,
         arm: usize,
         theta_start: [f64; 2],
         theta_final: [f64; 2],

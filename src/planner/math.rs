@@ -5,9 +5,7 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::Vector3;
-
-use crate::robot::RobotParams;
+use crate::robot::Robot;
 
 /// The inertial constants Δ0..Δ3 of eq. (17) for one two-link planar arm.
 ///
@@ -25,7 +23,7 @@ use crate::robot::RobotParams;
 /// ```
 ///
 /// As in the paper (and DESIGN.md §4), `mT` is the total mass of the whole robot
-/// ([`RobotParams::total_mass`], both arms) and `m0` the base mass alone. For the isolated
+/// ([`Robot::total_mass`], both arms) and `m0` the base mass alone. For the isolated
 /// base + one arm system the exact pairwise formula would use `m0 + m1 + m2` instead; the
 /// difference is part of the planner's model error, like the ignored `s0`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,12 +38,12 @@ impl Deltas {
     /// The Δ's of arm `arm` of `params`. Refuses arms the planar planner cannot model: not
     /// exactly two joints, a joint axis other than +z, or `l[2] = 0` (then Δ3 = 0 and the elbow
     /// drops out of the momentum, eq. (23) is undefined). Does not run
-    /// [`RobotParams::validate`]; [`super::plan`] does.
-    pub fn of_arm(params: &RobotParams, arm: usize) -> Result<Self, String> {
-        let spec = params
+    /// [`Robot::validate`]; [`super::plan`] does.
+    pub fn of_arm(robot: &Robot, arm: usize) -> Result<Self, String> {
+        let spec = robot
             .arms
             .get(arm)
-            .ok_or_else(|| format!("arm index {arm}: the robot has {} arms", params.arms.len()))?;
+            .ok_or_else(|| format!("arm index {arm}: the robot has {} arms", robot.arms.len()))?;
         let name = &spec.name;
         if spec.joints.len() != 2 {
             return Err(format!(
@@ -54,27 +52,27 @@ impl Deltas {
             ));
         }
         for (k, joint) in spec.joints.iter().enumerate() {
-            let off_axis = (joint.axis - Vector3::z()).norm();
-            if off_axis.is_nan() || off_axis > 1e-9 {
+            let [roll, pitch, _] = joint.origin.rpy;
+            if joint.axis != [0.0, 0.0, 1.0] || roll != 0.0 || pitch != 0.0 {
                 return Err(format!(
-                    "{name}.axis[{}] = ({}, {}, {}): the planar planner needs every joint axis along +z",
+                    "{name}: joint {} turns about {:?} in a frame with roll {roll} and pitch {pitch}: \
+                     the planar planner needs every joint axis along +z",
                     k + 1,
-                    joint.axis.x,
-                    joint.axis.y,
-                    joint.axis.z
+                    joint.axis
                 ));
             }
         }
         let (link1, link2) = (&spec.joints[0].link, &spec.joints[1].link);
-        let m0 = params.base.m;
-        let mt = params.total_mass();
-        let (m1, m2) = (link1.m, link2.m);
-        let (a1, l1, l2) = (link1.a, link1.l, link2.l);
+        let m0 = robot.base.mass;
+        let mt = robot.total_mass();
+        let (m1, m2) = (link1.mass, link2.mass);
+        // the paper's link geometry: the elbow and the CMs on the links' x axes
+        let (a1, l1, l2) = (spec.joints[1].origin.xyz[0], link1.cm[0], link2.cm[0]);
         let r1 = a1 - l1;
         let deltas = Deltas {
-            d0: params.base.inertia.z,
-            d1: link1.inertia + (m0 * m1 * l1 * l1 + m0 * m2 * a1 * a1 + m1 * m2 * r1 * r1) / mt,
-            d2: link2.inertia + m2 * (m0 + m1) * l2 * l2 / mt,
+            d0: robot.base.inertia.zz,
+            d1: link1.inertia.zz + (m0 * m1 * l1 * l1 + m0 * m2 * a1 * a1 + m1 * m2 * r1 * r1) / mt,
+            d2: link2.inertia.zz + m2 * (m0 + m1) * l2 * l2 / mt,
             d3: (m0 * m2 * a1 * l2 + m1 * m2 * r1 * l2) / mt,
         };
         let all = [deltas.d0, deltas.d1, deltas.d2, deltas.d3];

@@ -1,5 +1,5 @@
 //! The paper's polynomial path planner (section 3, after Papadopoulos et al. 2005), for every
-//! two-link planar arm of a [`RobotParams`](crate::robot::RobotParams).
+//! two-link planar arm of a [`Robot`](crate::robot::Robot).
 //!
 //! Per arm, in absolute link angles θ1, θ2 (from the inertial x axis) and base attitude θ0:
 //! the momentum constraint (18) `Δ0 dθ0 + D1 dθ1 + D2 dθ2 = 0` ([`Deltas`], eq. 16/17)
@@ -46,9 +46,9 @@
 //!
 //! ```
 //! use spacerobot_fmu::planner::{PlanSpec, plan};
-//! use spacerobot_fmu::robot::RobotParams;
+//! use spacerobot_fmu::robot::description::{load, shipped};
 //!
-//! let params = RobotParams::default();
+//! let params = load(&shipped("paper.toml")).unwrap().robot;
 //! let spec = PlanSpec::paper(5f64.to_radians()); // the paper's joint motion, base to 5°
 //! let plan = plan(&params, &spec).unwrap();
 //! println!("{}", plan.summary());

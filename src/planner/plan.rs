@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 
 use super::arm::{ArmProblem, Interval};
 use super::math::{Deltas, ElbowBranch, EndpointCubic, quintic, sin_of_acos};
-use crate::robot::RobotParams;
+use crate::robot::{JointNames, Robot};
 
 /// What to plan. Angles in rad, absolute (from the inertial x axis) as in the paper.
 #[derive(Clone, Debug, PartialEq)]
@@ -162,12 +162,12 @@ pub struct Sample {
 
 /// Plans the motion of `spec` for the robot `params`, or refuses it with a message that names
 /// the arm, the violated condition and what would be feasible.
-pub fn plan(params: &RobotParams, spec: &PlanSpec) -> Result<Plan, String> {
+pub fn plan(params: &Robot, spec: &PlanSpec) -> Result<Plan, String> {
     Plan::new(params, spec)
 }
 
 /// The initialization log text: the plan's [`Plan::summary`] or the refusal.
-pub fn feasibility_report(params: &RobotParams, spec: &PlanSpec) -> String {
+pub fn feasibility_report(params: &Robot, spec: &PlanSpec) -> String {
     match plan(params, spec) {
         Ok(plan) => plan.summary(),
         Err(refusal) => format!("refused: {refusal}"),
@@ -186,8 +186,8 @@ struct Analysis {
 }
 
 impl Plan {
-    pub fn new(params: &RobotParams, spec: &PlanSpec) -> Result<Plan, String> {
-        params.validate()?;
+    pub fn new(params: &Robot, spec: &PlanSpec) -> Result<Plan, String> {
+        params.validate(&JointNames(params))?;
         check_spec(params, spec)?;
         let total = spec.base_theta_final - spec.base_theta_start;
         let reachable_final = |r: Interval| {
@@ -631,7 +631,7 @@ impl MovingPath {
     }
 }
 
-fn check_spec(params: &RobotParams, spec: &PlanSpec) -> Result<(), String> {
+fn check_spec(params: &Robot, spec: &PlanSpec) -> Result<(), String> {
     fn finite(name: &str, v: f64) -> Result<(), String> {
         if v.is_finite() {
             Ok(())

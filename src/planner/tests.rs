@@ -4,14 +4,14 @@ use nalgebra::{Matrix4, Vector2, Vector4};
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
 use super::*;
-use crate::robot::RobotParams;
+use crate::robot::Robot;
 
 fn deg(x: f64) -> f64 {
     x.to_radians()
 }
 
-fn params() -> RobotParams {
-    RobotParams::default()
+fn params() -> Robot {
+    crate::robot::tests::paper()
 }
 
 /// The paper's joint motion with the given b4 and share per arm and a matching base target.
@@ -198,13 +198,14 @@ fn deltas_match_the_barycentric_momentum_of_base_and_one_arm() {
     // (18) is exactly the angular momentum of base + arm about their CM.
     let mut p = params();
     for j in &mut p.arms[1].joints {
-        j.link.m = 1e-300;
+        j.link.mass = 1e-300;
     }
-    p.arms[0].joints[0].link.l = 0.13; // l ≠ a/2 to tell l from a − l
-    p.arms[0].joints[1].link.l = 0.21;
+    p.arms[0].joints[0].link.cm[0] = 0.13; // l ≠ a/2 to tell l from a − l
+    p.arms[0].joints[1].link.cm[0] = 0.21;
     let d = Deltas::of_arm(&p, 0).unwrap();
-    let (m0, i0) = (p.base.m, p.base.inertia.z);
+    let (m0, i0) = (p.base.mass, p.base.inertia.zz);
     let (l1, l2) = (&p.arms[0].joints[0].link, &p.arms[0].joints[1].link);
+    let a1 = p.arms[0].joints[1].origin.xyz[0];
     let mut rng = StdRng::seed_from_u64(7);
     for _ in 0..20 {
         let th: [f64; 3] = std::array::from_fn(|_| rng.random_range(-PI..PI));
@@ -213,11 +214,11 @@ fn deltas_match_the_barycentric_momentum_of_base_and_one_arm() {
         let ep = |a: f64, w: f64| Vector2::new(-a.sin(), a.cos()) * w;
         let bodies = [
             (m0, Vector2::zeros(), Vector2::zeros()),
-            (l1.m, e(th[1]) * l1.l, ep(th[1], om[1]) * l1.l),
+            (l1.mass, e(th[1]) * l1.cm[0], ep(th[1], om[1]) * l1.cm[0]),
             (
-                l2.m,
-                e(th[1]) * l1.a + e(th[2]) * l2.l,
-                ep(th[1], om[1]) * l1.a + ep(th[2], om[2]) * l2.l,
+                l2.mass,
+                e(th[1]) * a1 + e(th[2]) * l2.cm[0],
+                ep(th[1], om[1]) * a1 + ep(th[2], om[2]) * l2.cm[0],
             ),
         ];
         let m: f64 = bodies.iter().map(|b| b.0).sum();
@@ -227,7 +228,7 @@ fn deltas_match_the_barycentric_momentum_of_base_and_one_arm() {
             .iter()
             .map(|(mi, r, v)| mi * (r - rc).perp(&(v - vc)))
             .sum();
-        let spin = i0 * om[0] + l1.inertia * om[1] + l2.inertia * om[2];
+        let spin = i0 * om[0] + l1.inertia.zz * om[1] + l2.inertia.zz * om[2];
         let (d1, d2) = d.d1_d2((th[1] - th[2]).cos());
         let model = d.d0 * om[0] + d1 * om[1] + d2 * om[2];
         assert!(
@@ -634,7 +635,7 @@ fn paper_configuration_plans_with_automatic_b4_and_refuses_the_printed_example()
 fn refusals_name_the_arm_the_condition_and_what_is_feasible() {
     let p = params();
     let ok = spec_with([None, None], [None, None], deg(5.0));
-    let refuse = |spec: &PlanSpec, params: &RobotParams, needles: &[&str]| {
+    let refuse = |spec: &PlanSpec, params: &Robot, needles: &[&str]| {
         let err = plan(params, spec).expect_err("must be refused");
         for n in needles {
             assert!(err.contains(n), "{err:?} lacks {n:?}");
@@ -724,17 +725,17 @@ fn refusals_name_the_arm_the_condition_and_what_is_feasible() {
     );
     // robot parameters
     let mut bad = p.clone();
-    bad.arms[0].joints[1].link.m = f64::NAN;
-    refuse(&ok, &bad, &["mission.m[2]"]);
+    bad.arms[0].joints[1].link.mass = f64::NAN;
+    refuse(&ok, &bad, &["mass of the link of joint mission_elbow"]);
     let mut bad = p.clone();
-    bad.arms[1].joints[0].axis = nalgebra::Vector3::x();
-    refuse(&ok, &bad, &["balance.axis[1]", "+z"]);
+    bad.arms[1].joints[0].axis = [1.0, 0.0, 0.0];
+    refuse(&ok, &bad, &["balance: joint 1", "+z"]);
     let mut bad = p.clone();
     let extra = bad.arms[0].joints[1].clone();
     bad.arms[0].joints.push(extra);
     refuse(&ok, &bad, &["mission", "exactly 2 joints"]);
     let mut bad = p.clone();
-    bad.arms[0].joints[1].link.l = 0.0;
+    bad.arms[0].joints[1].link.cm[0] = 0.0;
     refuse(&ok, &bad, &["mission", "Δ3 = 0"]);
     let mut s = ok.clone();
     s.arms.pop();

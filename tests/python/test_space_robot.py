@@ -192,11 +192,11 @@ def _refused(call, *args):
     "parameters",
     [
         {"base.m": 0.0},
-        {"mission.a[2]": -0.3},
+        {"mission.I[1]": -0.01},
         {"balance.motor.R[1]": 0.0},
         {"mission.motor.b[1]": -1e-3},
         {"mission.lock[2]": True, "mission.dq[2]": 0.1},
-        {"mission.l[1]": 0.5},
+        {"mission.I[2]": 0.05},  # above ixx + iyy = 0.04 of the link: not a rigid body
     ],
 )
 def test_impossible_parameters_are_refused_at_initialization(robot, parameters):

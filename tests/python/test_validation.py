@@ -32,11 +32,15 @@ def test_archive_layout(fmu):
     assert md.modelExchange is None
     with zipfile.ZipFile(fmu) as zf:
         names = set(zf.namelist())
-        assert names == {
+        expected = {
             "modelDescription.xml",
             f"binaries/linux64/{identifier}.so",
             "documentation/index.html",
         }
+        # the robot FMUs carry their robot; the Oscillator needs no resources
+        if identifier != "Oscillator":
+            expected.add("resources/robot.toml")
+        assert names == expected
         assert all(info.compress_type == zipfile.ZIP_DEFLATED for info in zf.infolist())
         # The FMU carries exactly the committed golden modelDescription.xml.
         golden = ROOT / "modelDescription" / f"{identifier}.xml"

@@ -89,6 +89,7 @@ fn sample() -> ModelDescription {
     use Causality as C;
     use Variability as V;
     ModelDescription {
+        identity: String::new(),
         model_name: "Sample model".into(),
         model_identifier: "Sample".into(),
         description: TRICKY.into(),

@@ -1,0 +1,121 @@
+//! `spacerobot-fmu`: exports robot descriptions (URDF + TOML) as FMUs.
+//!
+//! ```text
+//! spacerobot-fmu export ROBOT.toml --out DIR [--lib PATH]
+//! spacerobot-fmu oscillator --out DIR [--lib PATH]
+//! spacerobot-fmu model-descriptions --out DIR ROBOT.toml...
+//! ```
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use spacerobot_fmu::export::{export, export_oscillator, model_descriptions};
+use spacerobot_fmu::fmi2::package::cdylib_file_name;
+use spacerobot_fmu::fmi2::xml::try_model_description_xml;
+use spacerobot_fmu::models::oscillator;
+use spacerobot_fmu::robot::description::load;
+
+#[derive(Parser)]
+#[command(
+    version,
+    about = "Exports free-flying space robots described by URDF + TOML as FMUs"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Writes DIR/<model>.fmu for the robot and, if the robot suits the paper's planner,
+    /// DIR/<planner model>.fmu.
+    Export {
+        /// The robot description (its `urdf` key names the URDF file, relative to it).
+        robot: PathBuf,
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// The spacerobot_fmu shared library to pack (default: the one next to this program).
+        #[arg(long, value_name = "PATH")]
+        lib: Option<PathBuf>,
+    },
+    /// Writes DIR/Oscillator.fmu, the FMI layer's test model.
+    Oscillator {
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        #[arg(long, value_name = "PATH")]
+        lib: Option<PathBuf>,
+    },
+    /// Writes DIR/<model>.xml, the modelDescription.xml of each robot's FMUs and of the
+    /// Oscillator (the committed golden files).
+    ModelDescriptions {
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        robots: Vec<PathBuf>,
+    },
+}
+
+/// The shared library next to this executable (cargo puts both in `target/<profile>/`).
+fn default_library() -> Result<PathBuf, String> {
+    let exe = std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
+    let lib = exe
+        .parent()
+        .map(|dir| dir.join(cdylib_file_name()))
+        .ok_or("cannot locate this program's folder")?;
+    if lib.is_file() {
+        Ok(lib)
+    } else {
+        Err(format!(
+            "no library at {} (build it with `cargo build --release`, or pass --lib PATH)",
+            lib.display()
+        ))
+    }
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Export { robot, out, lib } => {
+            let lib = lib.map_or_else(default_library, Ok)?;
+            let exported = export(&robot, &out, &lib)?;
+            for path in &exported.written {
+                println!("wrote {}", path.display());
+            }
+            if let Some(why) = exported.no_planner {
+                println!("no planner FMU: {why}");
+            }
+            Ok(())
+        }
+        Command::Oscillator { out, lib } => {
+            let lib = lib.map_or_else(default_library, Ok)?;
+            println!("wrote {}", export_oscillator(&out, &lib)?.display());
+            Ok(())
+        }
+        Command::ModelDescriptions { out, robots } => {
+            let mut files = Vec::new();
+            for robot in &robots {
+                files.extend(model_descriptions(&load(robot)?)?);
+            }
+            let osc = oscillator::description();
+            let xml = try_model_description_xml(&osc).map_err(|p| format!("Oscillator: {p}"))?;
+            files.push((osc.model_identifier.clone(), xml));
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            for (id, xml) in files {
+                let path = out.join(format!("{id}.xml"));
+                std::fs::write(&path, xml)
+                    .map_err(|e| format!("writing {}: {e}", path.display()))?;
+                println!("wrote {}", path.display());
+            }
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("spacerobot-fmu: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}

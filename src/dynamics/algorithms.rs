@@ -1,0 +1,417 @@
+//! The multibody algorithms over a [`MultibodyModel`] and its [`MultibodyData`] (Featherstone,
+//! RBDA): forward kinematics, the composite-rigid-body algorithm (`crba`) for the generalized
+//! inertia matrix `H`, the recursive Newton–Euler algorithm (`rnea_bias`) for the bias force
+//! `C`, the forward solve by arms (`forward_dynamics`), free-floating inverse dynamics and the
+//! momentum quantities. Everything is expressed in the base frame about the base CM, which at
+//! each instant is treated as the inertial frame it momentarily coincides with; the base
+//! velocity is the base twist in base coordinates, so the base acceleration of the solve is
+//! the time derivative of those coordinates.
+//!
+//! Generalized velocity `ν = [ω_base (3), v_base (3), dq (n)]` (base body frame).
+
+// Index loops over parallel per-joint arrays read closer to the equations than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::data::MultibodyData;
+use super::model::{CmInertia, MultibodyModel};
+use super::solve::{InertiaSolver, cholesky_in_place, inertia_lower, inertia_matrix, ldl6, solve6};
+use super::spatial::{Force, Inertia, Motion, axis_rotation};
+
+impl CmInertia {
+    /// `I ω` for an inertia already in base coordinates.
+    #[inline]
+    fn apply(&self, w: &Vector3<f64>) -> Vector3<f64> {
+        match self {
+            CmInertia::Isotropic(i) => w * *i,
+            CmInertia::Full(m) => m * w,
+        }
+    }
+}
+
+/// Poses of all bodies, joint twists and body inertias, all in base coordinates.
+pub(crate) fn kinematics(model: &MultibodyModel, data: &mut MultibodyData, q: &[f64]) {
+    let q = &q[..model.n];
+    for (k, (joint, &qk)) in model.joints.iter().zip(q).enumerate() {
+        let parent = &data.bodies[joint.parent];
+        let pos = parent.pos + parent.rot * joint.offset;
+        let frame = match &joint.origin_rotation {
+            Some(r) => parent.rot * r,
+            None => parent.rot,
+        };
+        let (rot, axis) = match joint.coordinate_axis {
+            Some(i) => {
+                // frame R_i(q): the two columns other than i rotate into each other
+                let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+                let (sn, cs) = qk.sin_cos();
+                let (cj, ck) = (frame.column(j).into_owned(), frame.column(k).into_owned());
+                let mut rot = frame;
+                rot.set_column(j, &(cj * cs + ck * sn));
+                rot.set_column(k, &(ck * cs - cj * sn));
+                (rot, frame.column(i).into_owned())
+            }
+            None => (
+                frame * axis_rotation(&joint.axis_outer, &joint.axis_skew, qk),
+                frame * joint.axis,
+            ),
+        };
+        let cm = pos + rot * joint.cm;
+        data.cols[k].s = Motion::revolute(axis, pos);
+        let body = &mut data.bodies[k + 1];
+        body.rot = rot;
+        body.pos = pos;
+        body.cm = cm;
+        match joint.inertia {
+            CmInertia::Isotropic(i) => {
+                body.inertia = Inertia::isotropic(joint.mass, cm, i);
+                body.cm_inertia = CmInertia::Isotropic(i);
+            }
+            CmInertia::Full(ic) => {
+                let world = rot * ic * rot.transpose();
+                body.inertia = Inertia::from_cm(joint.mass, cm, world);
+                body.cm_inertia = CmInertia::Full(world);
+            }
+        }
+    }
+}
+
+/// CRBA: the compact `H` (base block in the base body's composite inertia, the base columns
+/// and diagonal in `cols`, the arm blocks in `block_h`); needs [`kinematics`].
+/// [`dense_mass_matrix`] expands it into the dense `h`.
+pub(crate) fn crba(model: &MultibodyModel, data: &mut MultibodyData) {
+    for body in data.bodies.iter_mut() {
+        body.comp = body.inertia;
+    }
+    // Children have higher indices than their parents: one backward sweep accumulates.
+    for k in (0..model.n).rev() {
+        let joint = &model.joints[k];
+        let mut subtree = data.bodies[k + 1].comp;
+        if joint.rotor_j != 0.0 {
+            // rotor k sits on the parent: axial J, transverse J/2, i.e. (J/2) (E + a aᵀ)
+            let a = data.cols[k].s.ang;
+            subtree.ibar += (Matrix3::identity() + a * a.transpose()) * (0.5 * joint.rotor_j);
+        }
+        data.bodies[joint.parent].comp += subtree;
+    }
+    for k in 0..model.n {
+        let joint = &model.joints[k];
+        let s = data.cols[k].s;
+        let mut f = data.bodies[k + 1].comp.apply(&s);
+        let hkk = s.dot(&f) + joint.gear2_j;
+        // rotor k (on the parent) couples q_k to every DOF supporting the parent
+        f.ang += s.ang * joint.gear_j;
+        data.cols[k].f = f;
+        data.cols[k].hkk = hkk;
+        if let Some((r, row)) = joint.free {
+            data.block_h[row + r] = hkk;
+            let mut j = joint.parent;
+            while j != 0 {
+                let ancestor = &model.joints[j - 1];
+                if let Some((c, _)) = ancestor.free {
+                    data.block_h[row + c] = data.cols[j - 1].s.dot(&f);
+                }
+                j = ancestor.parent;
+            }
+        }
+    }
+}
+
+/// The dense `H` from the compact one of [`crba`] (every entry that can be non-zero is
+/// written; entries between different arms stay zero).
+pub(crate) fn dense_mass_matrix(model: &MultibodyModel, data: &mut MultibodyData) {
+    let dim = model.dim;
+    let hbb = inertia_matrix(&data.bodies[0].comp);
+    for r in 0..6 {
+        for c in 0..6 {
+            data.h[r * dim + c] = hbb[(r, c)];
+        }
+    }
+    for k in 0..model.n {
+        let f = data.cols[k].f;
+        let col = [f.ang.x, f.ang.y, f.ang.z, f.lin.x, f.lin.y, f.lin.z];
+        for (r, v) in col.iter().enumerate() {
+            data.h[r * dim + 6 + k] = *v;
+            data.h[(6 + k) * dim + r] = *v;
+        }
+        data.h[(6 + k) * dim + 6 + k] = data.cols[k].hkk;
+        let mut j = model.joints[k].parent;
+        while j != 0 {
+            let hkj = data.cols[j - 1].s.dot(&f);
+            data.h[(6 + k) * dim + 5 + j] = hkj;
+            data.h[(5 + j) * dim + 6 + k] = hkj;
+            j = model.joints[j - 1].parent;
+        }
+    }
+}
+
+/// RNEA with `dν/dt = 0`: fills `c` and the body twists `vel` (needs [`kinematics`]).
+pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &Motion, dq: &[f64]) {
+    let dq = &dq[..model.n];
+    let base = &mut data.bodies[0];
+    base.vel = *v0;
+    base.acc = Motion::default();
+    base.force = v0.cross_force(&base.inertia.apply(v0));
+    for (k, (joint, &rate)) in model.joints.iter().zip(dq).enumerate() {
+        let s = data.cols[k].s;
+        let parent = &data.bodies[joint.parent];
+        let (vp, ap) = (parent.vel, parent.acc);
+        let vj = s * rate;
+        let v = vp + vj;
+        let a = ap + v.cross(&vj);
+        let body = &mut data.bodies[k + 1];
+        body.vel = v;
+        body.acc = a;
+        // I a + v ×* (I v) with I = (m, c, I_cm): fewer flops than the 6×6 form
+        let (m, c) = (joint.mass, body.cm);
+        let p = (v.lin + v.ang.cross(&c)) * m;
+        let l = c.cross(&p) + body.cm_inertia.apply(&v.ang);
+        let f_lin = (a.lin + a.ang.cross(&c)) * m;
+        let f_ang = c.cross(&f_lin) + body.cm_inertia.apply(&a.ang);
+        body.force = Force {
+            ang: f_ang + v.ang.cross(&l) + v.lin.cross(&p),
+            lin: f_lin + v.ang.cross(&p),
+        };
+        // the rotor (massless, so only its angular part matters) spins on the parent
+        data.c[6 + k] = if joint.rotor_j != 0.0 {
+            // w = ω_p + a σ, α = α_p + (ω_p × a) σ; with I_r = (J/2) (E + a aᵀ) and |a| = 1,
+            // I_r α + w × (I_r w) = (J/2) (α + a (a·α) + (a·w) (ω_p × a)), and its axial
+            // part, the generalized force on q_k, is N J a·α_p.
+            let axis = s.ang;
+            let spin = joint.gear * rate;
+            let turn = vp.ang.cross(&axis);
+            let alpha = ap.ang + turn * spin;
+            let moment = (alpha + axis * axis.dot(&alpha) + turn * (axis.dot(&vp.ang) + spin))
+                * (0.5 * joint.rotor_j);
+            // its bearing load on the parent
+            data.bodies[joint.parent].force.ang += moment;
+            joint.gear_j * axis.dot(&ap.ang)
+        } else {
+            0.0
+        };
+    }
+    for k in (0..model.n).rev() {
+        let f = data.bodies[k + 1].force;
+        data.c[6 + k] += data.cols[k].s.dot(&f);
+        data.bodies[model.joints[k].parent].force += f;
+    }
+    let f0 = data.bodies[0].force;
+    data.c[..3].copy_from_slice(f0.ang.as_slice());
+    data.c[3..6].copy_from_slice(f0.lin.as_slice());
+}
+
+/// Forward dynamics `H ν̇ + C = [0; tau]` over the free DOF (locked joints: `q̈ = 0`).
+/// Needs [`crba`] and [`rnea_bias`]; fills `nu_dot`. `H` has no entries between arms, so with
+/// each arm's free block `A`, coupling `H_ab` and `r_a = tau_a - C_a`, the base solves
+/// `(H_bb - Σ H_ba A⁻¹ H_ab) a_b = -C_b - Σ H_ba A⁻¹ r_a` (a 6×6 Schur complement) and then
+/// `q̈_a = A⁻¹ (r_a - H_ab a_b)`: linear in the number of arms.
+pub(crate) fn forward_dynamics(
+    model: &MultibodyModel,
+    data: &mut MultibodyData,
+    tau: &[f64],
+) -> Result<(), String> {
+    let tau = &tau[..model.n];
+    let mut schur = inertia_lower(&data.bodies[0].comp);
+    let mut rb = [0.0; 6];
+    for (r, v) in rb.iter_mut().enumerate() {
+        *v = -data.c[r];
+    }
+    // With A = L Lᵀ and [W | w] = L⁻¹ [H_ab | r_a]: H_ba A⁻¹ H_ab = Wᵀ W (lower triangle
+    // only) and H_ba A⁻¹ r_a = Wᵀ w.
+    for &(start, m, offset) in &model.arm_free {
+        let joints = &model.free_joints[start..start + m];
+        let l = &mut data.block_l[offset..offset + m * m];
+        l.copy_from_slice(&data.block_h[offset..offset + m * m]);
+        let inv_diag = &mut data.block_inv_diag[start..start + m];
+        cholesky_in_place(l, m, inv_diag)?;
+        let rows = &mut data.arm_rows[start..start + m];
+        for (r, &k) in joints.iter().enumerate() {
+            let f = data.cols[k].f;
+            let mut row = [
+                f.ang.x,
+                f.ang.y,
+                f.ang.z,
+                f.lin.x,
+                f.lin.y,
+                f.lin.z,
+                tau[k] - data.c[6 + k],
+            ];
+            let (done, rest) = rows.split_at_mut(r);
+            let l_row = &l[r * m..r * m + r + 1];
+            for (&factor, prev) in l_row.iter().zip(done.iter()) {
+                for (v, p) in row.iter_mut().zip(prev) {
+                    *v -= factor * p;
+                }
+            }
+            let inv = inv_diag[r];
+            row.iter_mut().for_each(|v| *v *= inv);
+            rest[0] = row;
+            // the whole square (fixed trip counts vectorize; only the lower half is read)
+            for a in 0..6 {
+                for b in 0..6 {
+                    schur[a][b] -= row[a] * row[b];
+                }
+                rb[a] -= row[a] * row[6];
+            }
+        }
+    }
+    let inv_d = ldl6(&mut schur)?;
+    solve6(&schur, &inv_d, &mut rb);
+    data.nu_dot.fill(0.0);
+    data.nu_dot[..6].copy_from_slice(&rb);
+    // q̈_a = L⁻ᵀ (w - W a_b)
+    for &(start, m, offset) in &model.arm_free {
+        let joints = &model.free_joints[start..start + m];
+        let l = &data.block_l[offset..offset + m * m];
+        let rows = &data.arm_rows[start..start + m];
+        let inv_diag = &data.block_inv_diag[start..start + m];
+        for r in (0..m).rev() {
+            let row = &rows[r];
+            let mut t = row[6] - (0..6).map(|c| row[c] * rb[c]).sum::<f64>();
+            for p in r + 1..m {
+                t -= l[p * m + r] * data.nu_dot[6 + joints[p]];
+            }
+            data.nu_dot[6 + joints[r]] = t * inv_diag[r];
+        }
+    }
+    Ok(())
+}
+
+/// Free-floating inverse dynamics: `H [a_b; qdd] + C = [0; tau]` with the base floating
+/// (`a_b` unknown), for the free joints (locked ones: `qdd = 0`, `tau` = 0 here). The map is
+/// affine in `qdd`, so it is split into a feedforward part (with `C`) and a linear feedback
+/// part (without): `tau_ff` for `qdd_ff`, `tau_fb` for `qdd_fb`, and
+/// `tau(qdd_ff + qdd_fb) = tau_ff + tau_fb`. Needs [`crba`] and [`rnea_bias`] (and reads the
+/// unfactored blocks, so it may run before or after [`forward_dynamics`]).
+pub(crate) fn inverse_free_floating(
+    model: &MultibodyModel,
+    data: &MultibodyData,
+    qdd_ff: &[f64],
+    qdd_fb: &[f64],
+    tau_ff: &mut [f64],
+    tau_fb: &mut [f64],
+) -> Result<(), String> {
+    let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
+    free_floating_part(model, data, &hbb, qdd_ff, true, tau_ff);
+    free_floating_part(model, data, &hbb, qdd_fb, false, tau_fb);
+    Ok(())
+}
+
+/// One part of [`inverse_free_floating`], given the factored `H_bb`.
+fn free_floating_part(
+    model: &MultibodyModel,
+    data: &MultibodyData,
+    hbb: &InertiaSolver,
+    qdd: &[f64],
+    with_bias: bool,
+    tau: &mut [f64],
+) {
+    let mut a_base = [0.0; 6];
+    if with_bias {
+        for (a, c) in a_base.iter_mut().zip(&data.c) {
+            *a = -c;
+        }
+    }
+    for &k in &model.free_joints {
+        let f = &data.cols[k].f;
+        let col = [f.ang.x, f.ang.y, f.ang.z, f.lin.x, f.lin.y, f.lin.z];
+        for (a, v) in a_base.iter_mut().zip(col) {
+            *a -= v * qdd[k];
+        }
+    }
+    hbb.solve(&mut a_base);
+    tau[..model.n].fill(0.0);
+    for &(start, m, offset) in &model.arm_free {
+        let joints = &model.free_joints[start..start + m];
+        let block = &data.block_h[offset..offset + m * m];
+        for (r, &k) in joints.iter().enumerate() {
+            let f = &data.cols[k].f;
+            let a_ang = Vector3::new(a_base[0], a_base[1], a_base[2]);
+            let a_lin = Vector3::new(a_base[3], a_base[4], a_base[5]);
+            let mut sum = f.ang.dot(&a_ang) + f.lin.dot(&a_lin);
+            if with_bias {
+                sum += data.c[6 + k];
+            }
+            // the symmetric block from its lower triangle
+            for (c, &j) in joints.iter().enumerate() {
+                let hkj = if c <= r {
+                    block[r * m + c]
+                } else {
+                    block[c * m + r]
+                };
+                sum += hkj * qdd[j];
+            }
+            tau[k] = sum;
+        }
+    }
+}
+
+/// Base twist giving zero total momentum for joint rates `dq`: `H_bb v0 = -H_bq dq` (needs
+/// [`crba`] and [`dense_mass_matrix`]).
+pub(crate) fn zero_momentum_base_twist(
+    model: &MultibodyModel,
+    data: &MultibodyData,
+    dq: &[f64],
+) -> Result<[f64; 6], String> {
+    let dim = model.dim;
+    let mut hbb = [[0.0; 6]; 6];
+    let mut v0 = [0.0; 6];
+    for r in 0..6 {
+        hbb[r].copy_from_slice(&data.h[r * dim..r * dim + 6]);
+        v0[r] = -(0..model.n)
+            .map(|k| data.h[r * dim + 6 + k] * dq[k])
+            .sum::<f64>();
+    }
+    let inv_d = ldl6(&mut hbb)?;
+    solve6(&hbb, &inv_d, &mut v0);
+    Ok(v0)
+}
+
+/// `(H ν)_r` for `ν = [nu_base; dq]` (needs the dense `H`).
+fn h_row_times(
+    model: &MultibodyModel,
+    data: &MultibodyData,
+    r: usize,
+    nu_base: &[f64],
+    dq: &[f64],
+) -> f64 {
+    let row = &data.h[r * model.dim..(r + 1) * model.dim];
+    let base: f64 = row[..6].iter().zip(nu_base).map(|(a, b)| a * b).sum();
+    base + row[6..].iter().zip(dq).map(|(a, b)| a * b).sum::<f64>()
+}
+
+/// Total spatial momentum `H_b ν` about the base CM in base coordinates, rotors included
+/// (needs the dense `H`).
+pub(crate) fn momentum(
+    model: &MultibodyModel,
+    data: &MultibodyData,
+    nu_base: &[f64],
+    dq: &[f64],
+) -> Force {
+    let m = |r| h_row_times(model, data, r, nu_base, dq);
+    Force {
+        ang: Vector3::new(m(0), m(1), m(2)),
+        lin: Vector3::new(m(3), m(4), m(5)),
+    }
+}
+
+/// `νᵀ H ν`, twice the kinetic energy (needs the dense `H`).
+pub(crate) fn quadratic_form(
+    model: &MultibodyModel,
+    data: &MultibodyData,
+    nu_base: &[f64],
+    dq: &[f64],
+) -> f64 {
+    let base: f64 = (0..6)
+        .map(|r| nu_base[r] * h_row_times(model, data, r, nu_base, dq))
+        .sum();
+    base + (0..model.n)
+        .map(|k| dq[k] * h_row_times(model, data, 6 + k, nu_base, dq))
+        .sum::<f64>()
+}
+
+/// First moment `Σ m c` of all bodies about the base CM (base coordinates; needs
+/// [`kinematics`]).
+pub(crate) fn first_moment(data: &MultibodyData) -> Vector3<f64> {
+    data.bodies.iter().map(|b| b.inertia.h).sum()
+}

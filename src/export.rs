@@ -1,0 +1,174 @@
+//! The exporter behind `spacerobot-fmu export`: a robot description becomes its FMUs (the
+//! robot and, when the robot suits the paper's planner, the planner), each carrying the
+//! normalized description in `resources/robot.toml` and a copy of this library.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use crate::fmi2::package::{FmuDocs, write_partial_fmu};
+use crate::fmi2::xml::try_model_description_xml;
+use crate::fmi2::{ModelDescription, ModelFactory};
+use crate::models::{oscillator, polynomial_planner, space_robot};
+use crate::robot::description::{RESOURCE_FILE, RobotDescription, load};
+
+const ROBOT_HTML: &str = include_str!("../fmu/robot.html");
+const PLANNER_HTML: &str = include_str!("../fmu/planner.html");
+const OSCILLATOR_HTML: &str = include_str!("../fmu/oscillator.html");
+const ABOUT_HTML: &str = include_str!("../fmu/about.html");
+
+/// What an export wrote, and why no planner FMU was written (if none was).
+pub struct Exported {
+    pub written: Vec<PathBuf>,
+    pub no_planner: Option<String>,
+}
+
+/// One FMU to write: its description, introduction and resources.
+struct Package {
+    description: ModelDescription,
+    intro: String,
+    resources: Vec<(String, Vec<u8>)>,
+}
+
+/// The FMUs of a robot description.
+fn packages(desc: &RobotDescription) -> Result<(Vec<Package>, Option<String>), String> {
+    let resource = vec![(RESOURCE_FILE.to_string(), desc.to_resource().into_bytes())];
+    let summary = robot_summary(desc);
+    let mut out = vec![Package {
+        description: space_robot::factory(desc).description().clone(),
+        intro: format!("{ROBOT_HTML}\n{summary}"),
+        resources: resource.clone(),
+    }];
+    let no_planner = match polynomial_planner::factory(desc) {
+        Ok(planner) => {
+            out.push(Package {
+                description: planner.description().clone(),
+                intro: format!("{PLANNER_HTML}\n{summary}"),
+                resources: resource,
+            });
+            None
+        }
+        Err(why) => Some(why),
+    };
+    Ok((out, no_planner))
+}
+
+/// The model descriptions of a robot's FMUs (the robot's, then the planner's if any).
+pub fn fmu_descriptions(desc: &RobotDescription) -> Vec<ModelDescription> {
+    let mut out = vec![space_robot::factory(desc).description().clone()];
+    out.extend(polynomial_planner::factory(desc).map(|p| p.description().clone()));
+    out
+}
+
+/// The modelDescription.xml of a robot's FMUs, `(modelIdentifier, XML)`.
+pub fn model_descriptions(desc: &RobotDescription) -> Result<Vec<(String, String)>, String> {
+    fmu_descriptions(desc)
+        .iter()
+        .map(|d| {
+            let id = d.model_identifier.clone();
+            try_model_description_xml(d)
+                .map(|xml| (id.clone(), xml))
+                .map_err(|problems| format!("{id}: the FMU's variables are invalid:\n{problems}"))
+        })
+        .collect()
+}
+
+/// Exports the robot of `toml` into `out_dir` with the library `cdylib`; nothing is written
+/// unless every FMU is.
+pub fn export(toml: &Path, out_dir: &Path, cdylib: &Path) -> Result<Exported, String> {
+    let desc = load(toml)?;
+    let (packages, no_planner) = packages(&desc)?;
+    for p in &packages {
+        try_model_description_xml(&p.description).map_err(|problems| {
+            format!(
+                "{}: the FMU {} would have invalid variables (check the arm and joint names): {}",
+                toml.display(),
+                p.description.model_identifier,
+                problems.replace('\n', "; ")
+            )
+        })?;
+    }
+    let written = write_all(&packages, out_dir, cdylib)?;
+    Ok(Exported {
+        written,
+        no_planner,
+    })
+}
+
+/// The layer's test model, `Oscillator.fmu`.
+pub fn export_oscillator(out_dir: &Path, cdylib: &Path) -> Result<PathBuf, String> {
+    let package = Package {
+        description: oscillator::description(),
+        intro: OSCILLATOR_HTML.to_string(),
+        resources: Vec::new(),
+    };
+    Ok(write_all(&[package], out_dir, cdylib)?.remove(0))
+}
+
+/// Writes every package as `<id>.fmu.partial`, then renames them all; on any failure the
+/// partial files are removed and no final file is touched.
+fn write_all(packages: &[Package], out_dir: &Path, cdylib: &Path) -> Result<Vec<PathBuf>, String> {
+    let mut partials: Vec<(PathBuf, PathBuf)> = Vec::new();
+    let cleanup = |partials: &[(PathBuf, PathBuf)]| {
+        for (partial, _) in partials {
+            let _ = fs::remove_file(partial);
+        }
+    };
+    for p in packages {
+        let path = out_dir.join(format!("{}.fmu", p.description.model_identifier));
+        let docs = FmuDocs {
+            intro_html: &p.intro,
+            about_html: ABOUT_HTML,
+            resources: &p.resources,
+        };
+        match write_partial_fmu(&p.description, cdylib, &docs, &path) {
+            Ok(partial) => partials.push((partial, path)),
+            Err(e) => {
+                cleanup(&partials);
+                return Err(format!("writing {}: {e}", path.display()));
+            }
+        }
+    }
+    let mut written = Vec::new();
+    for (partial, path) in &partials {
+        if let Err(e) = fs::rename(partial, path) {
+            cleanup(&partials);
+            return Err(format!("writing {}: {e}", path.display()));
+        }
+        written.push(path.clone());
+    }
+    Ok(written)
+}
+
+/// A table of the robot's arms and joints for the documentation page.
+fn robot_summary(desc: &RobotDescription) -> String {
+    let r = &desc.robot;
+    let mut h = String::new();
+    let _ = writeln!(
+        h,
+        "<h2>This robot</h2>\n<p>Base: {} kg; {} arm(s), {} joints; {}.</p>\n<table>\n\
+         <thead><tr><th>Arm</th><th>[i]</th><th>URDF joint</th><th>Axis (joint frame)</th>\
+         <th>Link mass (kg)</th><th>Start angle (rad)</th><th>Locked</th></tr></thead>\n<tbody>",
+        r.base.mass,
+        r.arms.len(),
+        r.n_joints(),
+        if r.is_planar() { "planar" } else { "3D" }
+    );
+    for arm in &r.arms {
+        for (j, joint) in arm.joints.iter().enumerate() {
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                arm.name,
+                j + 1,
+                quick_xml::escape::escape(joint.name.as_str()),
+                joint.axis,
+                joint.link.mass,
+                joint.q0,
+                joint.lock
+            );
+        }
+    }
+    h.push_str("</tbody>\n</table>");
+    h
+}

@@ -1,0 +1,401 @@
+//! PolynomialPlanner.fmu: the paper's polynomial path planner (section 3) for a planar robot
+//! with two-link arms, whose outputs are the robot FMU's servo inputs of the same names.
+
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use super::robot_parameters::{self, FmiNames};
+use crate::fmi2::{
+    Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
+    ModelFactory, Severity,
+};
+use crate::planner::{self, ArmSpec, Plan, PlanSpec, Sample};
+use crate::robot::Robot;
+use crate::robot::description::RobotDescription;
+
+pub const ENTRY: ModelEntry = ModelEntry {
+    name: "the planner of resources/robot.toml",
+    load: |resources| {
+        let desc = super::robot_description(resources)?;
+        Ok(Arc::new(factory(&desc)?) as Arc<dyn ModelFactory>)
+    },
+};
+
+/// The plan's own parameters.
+#[derive(Clone, Debug, PartialEq)]
+struct PlanParameters {
+    t_start: f64,
+    duration: f64,
+    base_theta_start: f64,
+    base_theta_final: f64,
+    split_auto: bool,
+    arms: Vec<ArmParameters>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct ArmParameters {
+    theta_start: [f64; 2],
+    theta_final: [f64; 2],
+    b4_auto: bool,
+    b4: f64,
+    share: f64,
+}
+
+impl PlanParameters {
+    /// The description's motion from the robot's start angles; `b4` and the split chosen by
+    /// the planner (the given `b4` defaults to the paper's printed 20, which is infeasible).
+    fn of(desc: &RobotDescription, planner: &crate::robot::description::Planner) -> Self {
+        PlanParameters {
+            t_start: planner.t_start,
+            duration: planner.T,
+            base_theta_start: 0.0,
+            base_theta_final: planner.base_theta_final,
+            split_auto: true,
+            arms: desc
+                .robot
+                .arms
+                .iter()
+                .zip(&planner.theta_final)
+                .map(|(arm, theta_final)| {
+                    let theta1 = arm.joints[0].origin.rpy[2] + arm.joints[0].q0;
+                    let theta2 = theta1 + arm.joints[1].origin.rpy[2] + arm.joints[1].q0;
+                    ArmParameters {
+                        theta_start: [theta1, theta2],
+                        theta_final: *theta_final,
+                        b4_auto: true,
+                        b4: 20.0,
+                        share: 0.0,
+                    }
+                })
+                .collect(),
+        }
+    }
+
+    /// The planner's specification: a given `b4` or share only where not automatic.
+    fn spec(&self) -> PlanSpec {
+        PlanSpec {
+            t_start: self.t_start,
+            duration: self.duration,
+            base_theta_start: self.base_theta_start,
+            base_theta_final: self.base_theta_final,
+            arms: self
+                .arms
+                .iter()
+                .map(|arm| ArmSpec {
+                    theta_start: arm.theta_start,
+                    theta_final: arm.theta_final,
+                    b4: (!arm.b4_auto).then_some(arm.b4),
+                    share: (!self.split_auto).then_some(arm.share),
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The plan a description's planner FMU makes with its default parameters.
+pub fn default_spec(desc: &RobotDescription) -> Option<PlanSpec> {
+    desc.planner
+        .as_ref()
+        .map(|p| PlanParameters::of(desc, p).spec())
+}
+
+pub struct PolynomialPlanner {
+    robot: Robot,
+    parameters: PlanParameters,
+    time: f64,
+    /// Built at exitInitializationMode, or lazily in initialization mode for the outputs and
+    /// calculated parameters; dropped when a parameter changes before that.
+    plan: Option<Plan>,
+    sample: Sample,
+    /// `sample` belongs to `time`.
+    fresh: bool,
+}
+
+impl PolynomialPlanner {
+    fn plan(&mut self) -> Result<&Plan, String> {
+        if self.plan.is_none() {
+            self.robot.validate(&FmiNames(&self.robot))?;
+            let plan = planner::plan(&self.robot, &self.parameters.spec())?;
+            self.sample = plan.new_sample();
+            self.plan = Some(plan);
+            self.fresh = false;
+        }
+        Ok(self.plan.as_ref().expect("built above"))
+    }
+
+    fn sample(&mut self) -> Result<&Sample, String> {
+        self.plan()?;
+        if !self.fresh {
+            let plan = self.plan.as_ref().expect("built by plan()");
+            plan.sample_into(self.time, &mut self.sample);
+            self.fresh = true;
+        }
+        Ok(&self.sample)
+    }
+}
+
+/// What the FMU state needs besides the declared parameters: the plan is rebuilt from them
+/// (deterministically).
+#[derive(Serialize, Deserialize)]
+struct Dynamics {
+    time: f64,
+}
+
+impl DeclaredModel for PolynomialPlanner {
+    fn changed(&mut self, _causality: Causality) {
+        self.plan = None;
+    }
+
+    fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
+        self.time = start_time;
+        self.fresh = false;
+    }
+
+    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
+        let summary = self.plan()?.summary();
+        log.log(Severity::Info, "logModel", &summary);
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        if self.plan.is_none() {
+            return Err("doStep before initialization".into());
+        }
+        self.time = t + h;
+        self.fresh = false;
+        Ok(())
+    }
+
+    fn save_dynamics(&self) -> Vec<u8> {
+        postcard::to_stdvec(&Dynamics { time: self.time }).expect("always serializes")
+    }
+
+    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
+        let d: Dynamics =
+            postcard::from_bytes(bytes).map_err(|e| format!("PolynomialPlanner state: {e}"))?;
+        self.time = d.time;
+        self.fresh = false;
+        if initialized {
+            self.plan()?;
+        }
+        Ok(())
+    }
+}
+
+/// The planner FMU's model type for a robot description; `Err` if the description has no
+/// planner (the robot does not suit the paper's planner).
+pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlanner>, String> {
+    let planner = desc.planner.as_ref().ok_or_else(|| {
+        format!(
+            "no planner for this robot: {}",
+            desc.robot
+                .planner_unsuitability()
+                .unwrap_or_else(|| "the description has no [planner]".into())
+        )
+    })?;
+    let meta = ModelDescription {
+        model_name: planner.model.clone(),
+        model_identifier: planner.model.clone(),
+        description: "Polynomial path planner for the planar dual-arm free-floating robot \
+                      (Rathee & Pathak 2015 section 3, after Papadopoulos et al. 2005)"
+            .into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        default_experiment: super::experiment(desc),
+        log_categories: vec![(
+            "logModel".into(),
+            "Model messages: feasibility analysis, chosen b4 and split".into(),
+        )],
+        variables: Vec::new(),
+        identity: desc.to_resource(),
+    };
+    let parameters = PlanParameters::of(desc, planner);
+    let robot = desc.robot.clone();
+    let make = move || PolynomialPlanner {
+        robot: robot.clone(),
+        parameters: parameters.clone(),
+        time: 0.0,
+        plan: None,
+        sample: Sample::default(),
+        fresh: false,
+    };
+    Ok(DeclaredFactory::new(meta, declarations(&desc.robot), make))
+}
+
+fn robot(m: &mut PolynomialPlanner) -> &mut Robot {
+    &mut m.robot
+}
+
+/// Every variable of the planner FMU, in the order of their value references.
+fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
+    type D = Declaration<PolynomialPlanner>;
+    type P = PolynomialPlanner;
+    let mut v: Vec<D> = robot_parameters::inertial(robot_desc, robot);
+    v.push(
+        D::parameter("t_start", |m: &mut P| &mut m.parameters.t_start)
+            .unit("s")
+            .describe("start of the motion"),
+    );
+    v.push(
+        D::parameter("T", |m: &mut P| &mut m.parameters.duration)
+            .unit("s")
+            .describe("duration of the motion")
+            .min(0.0),
+    );
+    v.push(
+        D::parameter("base.theta_start", |m: &mut P| {
+            &mut m.parameters.base_theta_start
+        })
+        .unit("rad")
+        .describe("base attitude at the start"),
+    );
+    v.push(
+        D::parameter("base.theta_final", |m: &mut P| {
+            &mut m.parameters.base_theta_final
+        })
+        .unit("rad")
+        .describe("desired base attitude at the end"),
+    );
+    v.push(
+        D::parameter("split_auto", |m: &mut P| &mut m.parameters.split_auto).describe(
+            "split the base rotation between the arms automatically (largest feasibility margin); \
+             false: use <arm>.share",
+        ),
+    );
+    for (a, arm) in robot_desc.arms.iter().enumerate() {
+        let n = &arm.name;
+        for j in 0..2 {
+            v.push(
+                D::parameter(format!("{n}.theta_start[{}]", j + 1), move |m: &mut P| {
+                    &mut m.parameters.arms[a].theta_start[j]
+                })
+                .unit("rad")
+                .describe("absolute link angle at the start"),
+            );
+        }
+        for j in 0..2 {
+            v.push(
+                D::parameter(format!("{n}.theta_final[{}]", j + 1), move |m: &mut P| {
+                    &mut m.parameters.arms[a].theta_final[j]
+                })
+                .unit("rad")
+                .describe("absolute link angle at the end"),
+            );
+        }
+        v.push(
+            D::parameter(format!("{n}.b4_auto"), move |m: &mut P| &mut m.parameters.arms[a].b4_auto)
+                .describe(
+                    "choose b4 by the paper's rule (largest range of final base attitudes); false: use b4",
+                ),
+        );
+        v.push(
+            D::parameter(format!("{n}.b4"), move |m: &mut P| {
+                &mut m.parameters.arms[a].b4
+            })
+            .unit("kg.m2")
+            .describe("leading coefficient of the quartic u = g(w)"),
+        );
+        v.push(
+            D::parameter(format!("{n}.share"), move |m: &mut P| {
+                &mut m.parameters.arms[a].share
+            })
+            .unit("rad")
+            .describe("this arm's share of the base rotation when split_auto = false"),
+        );
+    }
+
+    // Calculated parameters: what initialization decided.
+    for (a, arm) in robot_desc.arms.iter().enumerate() {
+        v.push(
+            D::calculated(format!("{}.b4_used", arm.name), move |m: &mut P| {
+                Ok(m.plan()?.arms()[a].b4)
+            })
+            .unit("kg.m2")
+            .describe("b4 used by the plan"),
+        );
+        v.push(
+            D::calculated(format!("{}.share_used", arm.name), move |m: &mut P| {
+                Ok(m.plan()?.arms()[a].share)
+            })
+            .unit("rad")
+            .describe("this arm's share of the base rotation used by the plan"),
+        );
+    }
+    v.push(
+        D::calculated("base.theta_final_min", |m: &mut P| {
+            let start = m.parameters.base_theta_start;
+            Ok(start + m.plan()?.reachable_total().0)
+        })
+        .unit("rad")
+        .describe("smallest reachable final base attitude"),
+    );
+    v.push(
+        D::calculated("base.theta_final_max", |m: &mut P| {
+            let start = m.parameters.base_theta_start;
+            Ok(start + m.plan()?.reachable_total().1)
+        })
+        .unit("rad")
+        .describe("largest reachable final base attitude"),
+    );
+
+    // Outputs.
+    type Read = fn(&crate::planner::ArmSample, usize) -> f64;
+    let refs: [(&str, &'static str, &str, Read); 4] = [
+        ("q_ref", "rad", "reference relative joint angle", |s, j| {
+            s.q_ref[j]
+        }),
+        (
+            "dq_ref",
+            "rad/s",
+            "reference relative joint rate",
+            |s, j| s.dq_ref[j],
+        ),
+        (
+            "ddq_ref",
+            "rad/s2",
+            "reference relative joint acceleration",
+            |s, j| s.ddq_ref[j],
+        ),
+        ("theta_ref", "rad", "planned absolute link angle", |s, j| {
+            s.theta_ref[j]
+        }),
+    ];
+    for (key, unit, text, read) in refs {
+        for (a, arm) in robot_desc.arms.iter().enumerate() {
+            for j in 0..2 {
+                v.push(
+                    D::output(
+                        format!("{}.{key}[{}]", arm.name, j + 1),
+                        move |m: &mut P| Ok(read(&m.sample()?.arms[a], j)),
+                    )
+                    .unit(unit)
+                    .describe(text),
+                );
+            }
+        }
+    }
+    v.push(
+        D::output("base.theta_plan", |m: &mut P| {
+            Ok(m.sample()?.base_theta_plan)
+        })
+        .unit("rad")
+        .describe("planned base attitude (both arms' contributions)"),
+    );
+    for (a, arm) in robot_desc.arms.iter().enumerate() {
+        v.push(
+            D::output(format!("{}.theta0_share", arm.name), move |m: &mut P| {
+                Ok(m.sample()?.arms[a].share)
+            })
+            .unit("rad")
+            .describe("this arm's contribution to the base rotation so far"),
+        );
+        v.push(
+            D::output(format!("{}.c", arm.name), move |m: &mut P| {
+                Ok(m.sample()?.arms[a].c)
+            })
+            .unit("1")
+            .describe("argument of acos in eq. (23); must stay in [-1, 1]"),
+        );
+    }
+    v
+}

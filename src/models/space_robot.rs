@@ -1,0 +1,623 @@
+//! SpaceRobot.fmu: a free-floating robot of a robot description with its DC motors; the
+//! paper's dual-arm robot by default. Every variable is declared once in [`declarations`].
+
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use super::robot_parameters::{self, FmiNames};
+use crate::dynamics::{BasePose, Drive, Inputs, Outputs, ServoGains, Simulator, State, Tolerance};
+use crate::fmi2::{
+    Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
+    ModelFactory, Severity,
+};
+use crate::robot::Robot;
+use crate::robot::description::{DriveKind, RobotDescription};
+
+pub const ENTRY: ModelEntry = ModelEntry {
+    name: "the robot of resources/robot.toml",
+    load: |resources| {
+        Ok(Arc::new(factory(&super::robot_description(resources)?)) as Arc<dyn ModelFactory>)
+    },
+};
+
+/// Integrator tolerance when neither `solver.rtol` nor the importer gives one.
+const DEFAULT_RTOL: f64 = 1e-10;
+
+pub const DRIVE_VOLTAGE: i32 = 1;
+pub const DRIVE_SERVO: i32 = 2;
+
+/// Start pose of the robot (settable before initialization).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct Start {
+    base: BasePose,
+    q: Vec<f64>,
+    dq: Vec<f64>,
+}
+
+/// The simulated robot once the configuration has been checked.
+struct Running {
+    sim: Simulator,
+    state: State,
+    /// The simulator's outputs belong to the current state and inputs.
+    fresh: bool,
+}
+
+pub struct SpaceRobot {
+    robot: Robot,
+    drive: i32,
+    gains: ServoGains,
+    /// `rtol = 0`: the fmi2SetupExperiment tolerance if defined, else [`DEFAULT_RTOL`].
+    tol: Tolerance,
+    start: Start,
+    inputs: Inputs,
+    experiment_tolerance: Option<f64>,
+    /// Built at exitInitializationMode, or earlier (lazily) to give outputs in
+    /// initialization mode; dropped whenever the configuration changes before that.
+    running: Option<Running>,
+}
+
+/// What the FMU state needs besides the declared variables.
+#[derive(Serialize, Deserialize)]
+struct Dynamics {
+    /// Time since the inputs were set (the servo extrapolates its references over it).
+    input_age: f64,
+    experiment_tolerance: Option<f64>,
+    state: Option<State>,
+}
+
+impl SpaceRobot {
+    fn new(desc: &RobotDescription) -> Self {
+        let robot = desc.robot.clone();
+        let q: Vec<f64> = robot.joints().map(|j| j.q0).collect();
+        let n = q.len();
+        let mut inputs = Inputs::zeros(n);
+        inputs.q_ref.copy_from_slice(&q);
+        let s = &desc.servo;
+        SpaceRobot {
+            drive: match s.drive {
+                DriveKind::Voltage => DRIVE_VOLTAGE,
+                DriveKind::Servo => DRIVE_SERVO,
+            },
+            gains: ServoGains {
+                kp: s.kp,
+                kd: s.kd,
+                current_gain: s.kc,
+                v_max: s.V_max,
+            },
+            tol: Tolerance {
+                rtol: desc.solver.rtol,
+                atol: desc.solver.atol,
+            },
+            start: Start {
+                base: BasePose::default(),
+                q,
+                dq: vec![0.0; n],
+            },
+            inputs,
+            experiment_tolerance: None,
+            running: None,
+            robot,
+        }
+    }
+
+    fn tolerance(&self) -> Tolerance {
+        let rtol = match self.tol.rtol {
+            r if r > 0.0 => r,
+            _ => self.experiment_tolerance.unwrap_or(DEFAULT_RTOL),
+        };
+        Tolerance { rtol, ..self.tol }
+    }
+
+    /// Checks the configuration and builds the simulator at the start state.
+    fn build(&self) -> Result<Running, String> {
+        self.robot.validate(&FmiNames(&self.robot))?;
+        let drive = if self.drive == DRIVE_SERVO {
+            Drive::Servo
+        } else {
+            Drive::Voltage
+        };
+        let mut sim = Simulator::new(&self.robot, drive, self.gains, self.tolerance())?;
+        let state = sim.initial_state(&self.start.base, &self.start.q, &self.start.dq)?;
+        Ok(Running {
+            sim,
+            state,
+            fresh: false,
+        })
+    }
+
+    /// The outputs at the current state and inputs, computed when something changed.
+    fn outputs(&mut self) -> Result<&Outputs, String> {
+        if self.running.is_none() {
+            self.running = Some(self.build()?);
+        }
+        let run = self.running.as_mut().expect("built above");
+        if !run.fresh {
+            run.sim.outputs(&run.state, &self.inputs)?;
+            run.fresh = true;
+        }
+        Ok(run.sim.last_outputs())
+    }
+}
+
+impl DeclaredModel for SpaceRobot {
+    fn changed(&mut self, causality: Causality) {
+        if causality == Causality::Input {
+            // the references hold from now on (the servo extrapolates them from here)
+            self.inputs.age = 0.0;
+            if let Some(run) = &mut self.running {
+                run.fresh = false;
+            }
+        } else {
+            // a parameter or start value: the simulator is rebuilt from the configuration
+            self.running = None;
+        }
+    }
+
+    fn setup_experiment(&mut self, tolerance: Option<f64>, _start_time: f64) {
+        self.experiment_tolerance = tolerance.filter(|t| t.is_finite() && *t > 0.0);
+        self.running = None;
+    }
+
+    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
+        let running = self.build()?;
+        let tol = self.tolerance();
+        log.log(
+            Severity::Info,
+            "logModel",
+            &format!(
+                "{} joints, drive {}, integrator rtol {:e}, atol {:e}",
+                running.sim.n_joints(),
+                if self.drive == DRIVE_SERVO {
+                    "servo"
+                } else {
+                    "voltage"
+                },
+                tol.rtol,
+                tol.atol
+            ),
+        );
+        self.running = Some(running);
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        let run = self
+            .running
+            .as_mut()
+            .ok_or("doStep before initialization")?;
+        // On failure the state stays at the last accepted integrator step.
+        let result = run.sim.advance(&mut run.state, t, h, &self.inputs);
+        run.fresh = false;
+        self.inputs.age += h;
+        result
+    }
+
+    fn save_dynamics(&self) -> Vec<u8> {
+        let dynamics = Dynamics {
+            input_age: self.inputs.age,
+            experiment_tolerance: self.experiment_tolerance,
+            state: self.running.as_ref().map(|r| r.state.clone()),
+        };
+        postcard::to_stdvec(&dynamics).expect("always serializes")
+    }
+
+    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
+        let d: Dynamics =
+            postcard::from_bytes(bytes).map_err(|e| format!("SpaceRobot state: {e}"))?;
+        self.inputs.age = d.input_age;
+        self.experiment_tolerance = d.experiment_tolerance;
+        match (d.state, initialized) {
+            (Some(state), true) => {
+                let mut run = self.build()?;
+                if state.x.len() != run.state.x.len() || state.x.iter().any(|v| !v.is_finite()) {
+                    return Err("SpaceRobot state: invalid simulation state".into());
+                }
+                run.state = state;
+                self.running = Some(run);
+            }
+            (None, true) => {
+                return Err("SpaceRobot state: initialized but no simulation state".into());
+            }
+            (_, false) => self.running = None,
+        }
+        Ok(())
+    }
+}
+
+/// The FMU's model type for a robot description.
+pub fn factory(desc: &RobotDescription) -> DeclaredFactory<SpaceRobot> {
+    let meta = ModelDescription {
+        model_name: desc.model.clone(),
+        model_identifier: desc.model.clone(),
+        description: desc.description.clone(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        default_experiment: super::experiment(desc),
+        log_categories: vec![(
+            "logModel".into(),
+            "Model messages: parameter checks, integrator statistics".into(),
+        )],
+        variables: Vec::new(),
+        identity: desc.to_resource(),
+    };
+    let owned = desc.clone();
+    DeclaredFactory::new(meta, declarations(&desc.robot), move || {
+        SpaceRobot::new(&owned)
+    })
+}
+
+/// Position (0..3) or ZYX angle (3..6) of a base pose.
+fn base_pose_part(b: &mut BasePose, k: usize) -> &mut f64 {
+    if k < 3 {
+        &mut b.position[k]
+    } else {
+        &mut b.rpy[k - 3]
+    }
+}
+
+fn robot(m: &mut SpaceRobot) -> &mut Robot {
+    &mut m.robot
+}
+
+/// Every variable of the robot FMU, in the order of their value references.
+fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
+    type D = Declaration<SpaceRobot>;
+    let planar = robot_desc.is_planar();
+    let mut v: Vec<D> = Vec::new();
+
+    // Parameters.
+    v.extend(robot_parameters::inertial(robot_desc, robot));
+    v.extend(robot_parameters::mounts(robot_desc, robot));
+    v.extend(robot_parameters::motors(robot_desc, robot));
+    v.extend(robot_parameters::locks(robot_desc, robot));
+    v.push(
+        D::parameter("drive", |m: &mut SpaceRobot| &mut m.drive)
+            .describe(
+                "1 = voltage drive (inputs V), 2 = servo drive (inputs q_ref, dq_ref, ddq_ref)",
+            )
+            .min(DRIVE_VOLTAGE as f64)
+            .max(DRIVE_SERVO as f64),
+    );
+    type Setting = fn(&mut SpaceRobot) -> &mut f64;
+    let settings: [(&str, &'static str, &str, Setting); 6] = [
+        ("servo.kp", "1/s2", "servo position gain", |m| {
+            &mut m.gains.kp
+        }),
+        ("servo.kd", "1/s", "servo rate gain", |m| &mut m.gains.kd),
+        (
+            "servo.kc",
+            "1/s",
+            "servo current-loop bandwidth: V = R i_d + K N dq + L kc (i_d - i)",
+            |m| &mut m.gains.current_gain,
+        ),
+        ("V_max", "V", "motor voltage limit (servo drive)", |m| {
+            &mut m.gains.v_max
+        }),
+        (
+            "solver.rtol",
+            "1",
+            "relative tolerance of the integrator; 0 = the fmi2SetupExperiment tolerance if defined, else 1e-10",
+            |m| &mut m.tol.rtol,
+        ),
+        (
+            "solver.atol",
+            "1",
+            "absolute tolerance of the integrator (state units)",
+            |m| &mut m.tol.atol,
+        ),
+    ];
+    for (name, unit, text, field) in settings {
+        v.push(D::parameter(name, field).unit(unit).describe(text).min(0.0));
+    }
+
+    // Start state (outputs with initial="exact").
+    let base_start: &[(&str, &'static str, &str, usize)] = if planar {
+        &[
+            ("base.x", "m", "base CM x (inertial)", 0),
+            ("base.y", "m", "base CM y (inertial)", 1),
+            ("base.theta", "rad", "base attitude about z", 5),
+        ]
+    } else {
+        &[
+            ("base.x", "m", "base CM x (inertial)", 0),
+            ("base.y", "m", "base CM y (inertial)", 1),
+            ("base.z", "m", "base CM z (inertial)", 2),
+            (
+                "base.roll",
+                "rad",
+                "base attitude: roll of the ZYX angles",
+                3,
+            ),
+            (
+                "base.pitch",
+                "rad",
+                "base attitude: pitch of the ZYX angles",
+                4,
+            ),
+            (
+                "base.theta",
+                "rad",
+                "base attitude: yaw of the ZYX angles (about z)",
+                5,
+            ),
+        ]
+    };
+    for &(name, unit, text, k) in base_start {
+        let output = move |m: &mut SpaceRobot| -> Result<f64, String> {
+            let o = m.outputs()?;
+            Ok(match k {
+                0..=2 => o.base_position[k],
+                3 => o.base_roll,
+                4 => o.base_pitch,
+                _ => o.base_theta,
+            })
+        };
+        v.push(
+            D::start_output(
+                name,
+                move |m: &mut SpaceRobot| base_pose_part(&mut m.start.base, k),
+                output,
+            )
+            .unit(unit)
+            .describe(text),
+        );
+    }
+    let joints: Vec<(usize, String)> = robot_desc
+        .joint_indices()
+        .enumerate()
+        .map(|(k, (a, j))| (k, format!("{}.{{}}[{}]", robot_desc.arms[a].name, j + 1)))
+        .collect();
+    let name = |pattern: &str, key: &str| pattern.replacen("{}", key, 1);
+    for (k, pattern) in &joints {
+        let k = *k;
+        v.push(
+            D::start_output(
+                name(pattern, "q"),
+                move |m: &mut SpaceRobot| &mut m.start.q[k],
+                move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].q),
+            )
+            .unit("rad")
+            .describe("joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)"),
+        );
+    }
+    for (k, pattern) in &joints {
+        let k = *k;
+        v.push(
+            D::start_output(
+                name(pattern, "dq"),
+                move |m: &mut SpaceRobot| &mut m.start.dq[k],
+                move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].dq),
+            )
+            .unit("rad/s")
+            .describe("joint rate"),
+        );
+    }
+
+    // Inputs.
+    type Field = fn(&mut Inputs) -> &mut Vec<f64>;
+    let inputs: [(&str, &'static str, &str, Field); 4] = [
+        ("V", "V", "motor voltage (voltage drive)", |i| {
+            &mut i.voltage
+        }),
+        ("q_ref", "rad", "reference joint angle (servo drive)", |i| {
+            &mut i.q_ref
+        }),
+        (
+            "dq_ref",
+            "rad/s",
+            "reference joint rate (servo drive)",
+            |i| &mut i.dq_ref,
+        ),
+        (
+            "ddq_ref",
+            "rad/s2",
+            "reference joint acceleration (servo drive)",
+            |i| &mut i.ddq_ref,
+        ),
+    ];
+    for (key, unit, text, field) in inputs {
+        for (k, pattern) in &joints {
+            let k = *k;
+            v.push(
+                D::input(name(pattern, key), move |m: &mut SpaceRobot| {
+                    &mut field(&mut m.inputs)[k]
+                })
+                .unit(unit)
+                .describe(text),
+            );
+        }
+    }
+
+    // Outputs.
+    type Out = fn(&Outputs) -> f64;
+    let system: Vec<(&str, &'static str, &str, Out)> = if planar {
+        vec![
+            ("base.z", "m", "base CM z (inertial)", |o| o.base_position.z),
+            ("base.omega", "rad/s", "base angular rate about z", |o| {
+                o.base_omega.z
+            }),
+            ("system.cm.x", "m", "system CM x", |o| o.cm.x),
+            ("system.cm.y", "m", "system CM y", |o| o.cm.y),
+            ("system.p.x", "kg.m/s", "linear momentum x", |o| {
+                o.momentum.x
+            }),
+            ("system.p.y", "kg.m/s", "linear momentum y", |o| {
+                o.momentum.y
+            }),
+            (
+                "system.L.z",
+                "kg.m2/s",
+                "angular momentum about the system CM, rotors included, z",
+                |o| o.angular_momentum.z,
+            ),
+            (
+                "system.energy",
+                "J",
+                "kinetic energy, rotors included",
+                |o| o.energy,
+            ),
+        ]
+    } else {
+        vec![
+            (
+                "base.quaternion.w",
+                "1",
+                "base attitude quaternion (base to inertial), w",
+                |o| o.base_quaternion[0],
+            ),
+            (
+                "base.quaternion.x",
+                "1",
+                "base attitude quaternion, x",
+                |o| o.base_quaternion[1],
+            ),
+            (
+                "base.quaternion.y",
+                "1",
+                "base attitude quaternion, y",
+                |o| o.base_quaternion[2],
+            ),
+            (
+                "base.quaternion.z",
+                "1",
+                "base attitude quaternion, z",
+                |o| o.base_quaternion[3],
+            ),
+            (
+                "base.omega.x",
+                "rad/s",
+                "base angular velocity (inertial) x",
+                |o| o.base_omega.x,
+            ),
+            (
+                "base.omega.y",
+                "rad/s",
+                "base angular velocity (inertial) y",
+                |o| o.base_omega.y,
+            ),
+            (
+                "base.omega.z",
+                "rad/s",
+                "base angular velocity (inertial) z",
+                |o| o.base_omega.z,
+            ),
+            ("system.cm.x", "m", "system CM x", |o| o.cm.x),
+            ("system.cm.y", "m", "system CM y", |o| o.cm.y),
+            ("system.cm.z", "m", "system CM z", |o| o.cm.z),
+            ("system.p.x", "kg.m/s", "linear momentum x", |o| {
+                o.momentum.x
+            }),
+            ("system.p.y", "kg.m/s", "linear momentum y", |o| {
+                o.momentum.y
+            }),
+            ("system.p.z", "kg.m/s", "linear momentum z", |o| {
+                o.momentum.z
+            }),
+            (
+                "system.L.x",
+                "kg.m2/s",
+                "angular momentum about the system CM, rotors included, x",
+                |o| o.angular_momentum.x,
+            ),
+            (
+                "system.L.y",
+                "kg.m2/s",
+                "angular momentum about the system CM, y",
+                |o| o.angular_momentum.y,
+            ),
+            (
+                "system.L.z",
+                "kg.m2/s",
+                "angular momentum about the system CM, z",
+                |o| o.angular_momentum.z,
+            ),
+            (
+                "system.energy",
+                "J",
+                "kinetic energy, rotors included",
+                |o| o.energy,
+            ),
+        ]
+    };
+    for (key, unit, text, read) in system {
+        v.push(
+            D::output(key, move |m: &mut SpaceRobot| Ok(read(m.outputs()?)))
+                .unit(unit)
+                .describe(text),
+        );
+    }
+    type JointOut = fn(&crate::dynamics::JointOutputs) -> f64;
+    let mut joint_outputs: Vec<(&str, &'static str, &str, JointOut)> = vec![
+        ("current", "A", "armature current", |j| j.current),
+        (
+            "torque",
+            "N.m",
+            "joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)",
+            |j| j.torque,
+        ),
+        ("voltage", "V", "voltage applied to the motor", |j| {
+            j.voltage
+        }),
+    ];
+    if planar {
+        joint_outputs.insert(
+            0,
+            (
+                "theta",
+                "rad",
+                "absolute link angle from the inertial x axis",
+                |j| j.theta,
+            ),
+        );
+    }
+    for (key, unit, text, read) in joint_outputs {
+        for (k, pattern) in &joints {
+            let k = *k;
+            let mut d = D::output(name(pattern, key), move |m: &mut SpaceRobot| {
+                Ok(read(&m.outputs()?.joints[k]))
+            })
+            .unit(unit)
+            .describe(text);
+            // The applied voltage is computed from the inputs at the communication point
+            // (servo: from every joint's references): direct feedthrough.
+            if key == "voltage" {
+                d = d.feedthrough();
+            }
+            v.push(d);
+        }
+    }
+    type TipOut = fn(&crate::dynamics::TipOutputs) -> f64;
+    let tips: Vec<(&str, &'static str, &str, TipOut)> = if planar {
+        vec![
+            ("tip.x", "m", "tip (distal end of the last link) x", |t| {
+                t.position.x
+            }),
+            ("tip.y", "m", "tip y", |t| t.position.y),
+            ("tip.vx", "m/s", "tip velocity x", |t| t.velocity.x),
+            ("tip.vy", "m/s", "tip velocity y", |t| t.velocity.y),
+        ]
+    } else {
+        vec![
+            ("tip.x", "m", "tip (the arm's end point) x, inertial", |t| {
+                t.position.x
+            }),
+            ("tip.y", "m", "tip y", |t| t.position.y),
+            ("tip.z", "m", "tip z", |t| t.position.z),
+            ("tip.vx", "m/s", "tip velocity x", |t| t.velocity.x),
+            ("tip.vy", "m/s", "tip velocity y", |t| t.velocity.y),
+            ("tip.vz", "m/s", "tip velocity z", |t| t.velocity.z),
+        ]
+    };
+    for (a, arm) in robot_desc.arms.iter().enumerate() {
+        for &(key, unit, text, read) in &tips {
+            v.push(
+                D::output(format!("{}.{key}", arm.name), move |m: &mut SpaceRobot| {
+                    Ok(read(&m.outputs()?.tips[a]))
+                })
+                .unit(unit)
+                .describe(text),
+            );
+        }
+    }
+    v
+}
