@@ -240,12 +240,12 @@ class ReferenceModel:
 
     def acceleration(self, q, v, tau):
         """dv/dt for the reduced velocity v (base 6, free joints) under joint forces tau."""
+        v_full = self.T @ v  # Pinocchio's joint order is not the FMU's
         if not self.rotors:
             tau_full = np.zeros(self.model.nv)
             tau_full[self.iv] = tau
-            a = pin.aba(self.model, self.data, q, v, tau_full)
+            a = pin.aba(self.model, self.data, q, v_full, tau_full)
             return np.concatenate([a[0:6], a[self.iv]])
-        v_full = self.T @ v
         mass = pin.crba(self.model, self.data, q)
         mass = np.triu(mass) + np.triu(mass, 1).T
         bias = pin.rnea(self.model, self.data, q, v_full, np.zeros(self.model.nv))

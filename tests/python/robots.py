@@ -102,7 +102,8 @@ def random_robot(seed, n_arms, links_per_arm, geared=True, rotor_j=0.0):
 
     Root link `base` (2..10 kg, full random inertia, inertial origin offset and rotated);
     `n_arms` arms `arm1`, `arm2`, ... each a chain of `links_per_arm` moving links (an int, or
-    one int per arm) on revolute and continuous joints (both types in every robot) with random
+    one int per arm, for arm1, arm2, ...; the arms are written to the URDF and listed in [arms]
+    in two different shuffled orders) on revolute and continuous joints (both types in every robot) with random
     unit axes off every coordinate axis/plane, random origins (|xyz| components <= 0.4 m, any
     rpy), links of 0.2..2 kg with random CM offset, inertial rpy and full inertia. Some arms
     end in a fixed joint to a tip link, some of those massive, some massless. Motors: random
@@ -144,8 +145,18 @@ def random_robot(seed, n_arms, links_per_arm, geared=True, rotor_j=0.0):
         elif rank % 3 == 1:
             tip_kind[arm] = "massless"
 
+    # The arms appear in the URDF in one order and in [arms] in another, neither sorted by
+    # name, so the FMU's joint order (that of [arms]) differs from the file's and from
+    # Pinocchio's (which visits a link's child joints in its own order).
+    identity = list(range(n_arms))
+    file_order = [int(a) for a in rng.permutation(n_arms)]
+    while True:
+        toml_order = [int(a) for a in rng.permutation(n_arms)]
+        if n_arms < 3 or (toml_order != identity and toml_order != file_order):
+            break
+
     k = 0
-    for a in range(n_arms):
+    for a in file_order:
         arm = f"arm{a + 1}"
         parent = "base"
         for i in range(links[a]):
@@ -212,11 +223,12 @@ def random_robot(seed, n_arms, links_per_arm, geared=True, rotor_j=0.0):
         f'geared {bool(geared)}, rotor J {_f(rotor_j)}"\n',
         "\n[arms]\n",
     ]
-    for a in range(n_arms):
+    for a in toml_order:
         toml.append(f'arm{a + 1} = "arm{a + 1}_joint1"\n')
     toml.append("\n[motor]\n")
     for key in MOTOR_KEYS:
         toml.append(f"{key} = {_f(motor[key])}\n")
+    joint_names.sort(key=lambda aj: toml_order.index(int(aj[0][3:]) - 1))  # FMU order
     for _, jname in joint_names:
         toml.append(f"\n[joint.{jname}]\n")
         toml.append(f"q0 = {_f(rng.uniform(-1.0, 1.0))}\n")

@@ -151,8 +151,11 @@ def test_generated_robots_follow_the_format(robot_dir, seed, arms, links, geared
     assert set(doc["motor"]) == set(MOTOR_KEYS) and doc["motor"]["J"] == 2e-5
     robot = load_robot(path)
     counts = [links] * arms if isinstance(links, int) else list(links)
-    assert list(robot.arms) == [f"arm{a + 1}" for a in range(arms)]
-    assert [len(c) for c in robot.arms.values()] == counts
+    assert sorted(robot.arms) == [f"arm{a + 1}" for a in range(arms)]
+    assert list(robot.arms) != sorted(robot.arms)  # [arms] order is not the name order
+    assert [len(robot.arms[f"arm{a + 1}"]) for a in range(arms)] == counts
+    file_arms = [j.get("name")[:4] for j in ET.fromstring(urdf_text).findall("joint") if j.get("name").endswith("_joint1")]
+    assert file_arms != list(robot.arms)  # nor the file's order
     urdf = NumpyUrdf(robot.urdf_path)
     assert urdf.root == "base"
     assert 2.0 <= urdf.links["base"][0] <= 10.0
@@ -262,7 +265,11 @@ def test_joint_axes_and_order(robot_dir):
     ref = ReferenceModel(robot.urdf_path, robot.motors, q0=robot.q0)
     urdf = NumpyUrdf(robot.urdf_path)
     assert ref.names == robot.joints
-    assert robot.joints == [f"arm{a}_joint{i}" for a, n in zip(range(1, 5), (3, 2, 2, 4)) for i in range(1, n + 1)]
+    counts = dict(zip(("arm1", "arm2", "arm3", "arm4"), (3, 2, 2, 4)))
+    assert robot.joints == [f"{arm}_joint{i}" for arm in robot.arms for i in range(1, counts[arm] + 1)]
+    assert robot.fmu_names("q")[0] == f"{next(iter(robot.arms))}.q[1]"
+    # the FMU order is not Pinocchio's: the state's velocity is mapped by joint name
+    assert list(ref.iv) != sorted(ref.iv)
     for j, axis in zip(ref.names, ref.axes):
         assert np.abs(axis - urdf.joints[j]["axis"]).max() < 1e-15
     y = random_state(ref, np.random.default_rng(2))
@@ -311,6 +318,48 @@ def test_aba_agrees_with_crba_and_rnea(robot_dir):
         # the reduced (rotor) path of ReferenceModel.acceleration is the same solve
         assert np.abs(mass @ a + pin.nle(model, data, q, v) - tau).max() < 1e-11 * np.abs(tau).max()
     assert worst < 1e-12
+
+
+@pytest.mark.parametrize("rotor_j", [0.0, 1e-4])
+def test_reference_acceleration_in_fmu_order(robot_dir, rotor_j):
+    """ReferenceModel.acceleration (ABA, or the gear-reduced CRBA with rotors), whose
+    velocities are in FMU order, against the mass matrix and bias of the joint-space
+    equations built here in Pinocchio's order and permuted by joint name."""
+    robot = _robot(robot_dir, 30, 4, (2, 3, 2, 3), rotor_j=rotor_j)
+    ref = ReferenceModel(robot.urdf_path, robot.motors, q0=robot.q0)
+    model, data = ref.model, ref.data
+    rng = np.random.default_rng(30)
+    for _ in range(5):
+        y = random_state(ref, rng)
+        q = ref.configuration(y)
+        v, _ = ref.split(y)
+        tau = rng.normal(size=ref.nf)
+        # velocity of every Pinocchio DOF, rotors at N times their joint's rate
+        v_pin = np.zeros(model.nv)
+        v_pin[0:6] = v[0:6]
+        for f, j in enumerate(ref.names):
+            v_pin[model.idx_vs[model.getJointId(j)]] = v[6 + f]
+            if rotor_j:
+                v_pin[model.idx_vs[model.getJointId(f"rotor_{j}")]] = robot.motors[j]["N"] * v[6 + f]
+        assert np.array_equal(v_pin, ref.T @ v)
+        a = ref.acceleration(q, v, tau)
+        # check: the reduced equations T^T (M T a + C) = (0, tau), T from the names
+        mass = pin.crba(model, data, q)
+        mass = np.triu(mass) + np.triu(mass, 1).T
+        bias = pin.nle(model, data, q, v_pin)
+        a_pin = np.zeros(model.nv)
+        a_pin[0:6] = a[0:6]
+        for f, j in enumerate(ref.names):
+            a_pin[model.idx_vs[model.getJointId(j)]] = a[6 + f]
+            if rotor_j:
+                a_pin[model.idx_vs[model.getJointId(f"rotor_{j}")]] = robot.motors[j]["N"] * a[6 + f]
+        residual = mass @ a_pin + bias
+        assert np.abs(residual[0:6]).max() < 1e-11 * np.abs(tau).max()
+        for f, j in enumerate(ref.names):
+            r = residual[model.idx_vs[model.getJointId(j)]]
+            if rotor_j:
+                r += robot.motors[j]["N"] * residual[model.idx_vs[model.getJointId(f"rotor_{j}")]]
+            assert abs(r - tau[f]) < 1e-11 * np.abs(tau).max()
 
 
 def test_configuration_rates_match_pin_integrate(robot_dir):
