@@ -7,7 +7,9 @@ No gravity, no external force. With J > 0 each rotor is a massless axisymmetric 
 joint's parent (axial J, transverse J/2, inertia (J/2)(E + a a^T)) spinning at N dq relative
 to it: an extra Pinocchio joint with the joint's placement and axis whose rate is tied to the
 joint by the gear (v_full = T v, T constant), so the dynamics are T^T M T a = tau - T^T C.
-Without rotors the acceleration is pin.aba itself.
+A locked joint (and its rotor) stays in the model, held at q0 (N q0) with rate and
+acceleration zero: it has no column in T, so it is a constraint whose torque T^T drops.
+Without rotors and locks the acceleration is pin.aba itself.
 
 State: root frame origin p (inertial frame), root quaternion (x, y, z, w, as Pinocchio; its
 derivative 1/2 q (x) (omega, 0) keeps the norm exactly, it is normalized wherever it is used),
@@ -141,12 +143,6 @@ class ReferenceModel:
             model = rebuilt
             jids = [new_id[j] for j in jids]
 
-        # locks: a locked joint (and its rotor) is removed at q0
-        if self.locked.any():
-            q_lock = self._configuration_of(model, np.zeros(3), np.array([0, 0, 0, 1.0]), self.q0)
-            lock_ids = [jids[k] for k in np.flatnonzero(self.locked)]
-            lock_ids += [model.getJointId(self.rotor_of[k]) for k in np.flatnonzero(self.locked) if k in self.rotor_of]
-            model = pin.buildReducedModel(model, sorted(lock_ids), q_lock)
         model.gravity = pin.Motion.Zero()
         self.model = model
         self.data = model.createData()
@@ -156,9 +152,13 @@ class ReferenceModel:
                 raise ValueError(f"no frame {name}")
             self.tip_ids.append(model.getFrameId(name))
 
+        # locks: the model keeps every joint; a locked joint and its rotor stay at q0 (N q0)
+        # with rate and acceleration zero, a constraint in the reduced coordinates: their
+        # columns are absent from T, so T^T removes the constraint torque from the equations
         self.free = np.flatnonzero(~self.locked)  # motor indices of the moving joints
         nf = len(self.free)
         self.nf = nf
+        self.q_template = self._configuration_of(model, np.zeros(3), np.array([0, 0, 0, 1.0]), self.q0)
         self.iq, self.nq_j, self.iv = [], [], []
         for k in self.free:
             jid = model.getJointId(self.names[k])
@@ -178,6 +178,7 @@ class ReferenceModel:
             self.T[self.iv[f], 6 + f] = 1.0
         for f, _, iv, gear in self.rotors:
             self.T[iv, 6 + f] = gear
+        self.use_aba = model.nv == 6 + nf  # no rotors, no locks: v_full is v reordered
         self.K = np.array([m["K"] for m in self.motors])
         self.R = np.array([m["R"] for m in self.motors])
         self.L = np.array([m["L"] for m in self.motors])
@@ -196,7 +197,7 @@ class ReferenceModel:
         return dict(zip(self.names, values))
 
     def _configuration_of(self, model, p, quat, theta_all):
-        """Pinocchio q of `model` (the unreduced one) from joint angles of every motor."""
+        """Pinocchio q of `model` from joint angles of every motor (rotors at N times them)."""
         q = pin.neutral(model)
         q[0:3], q[3:7] = p, quat
         for k, name in enumerate(self.names):
@@ -211,7 +212,7 @@ class ReferenceModel:
     # state layout: p 3 | quat 4 | theta nf | v 6+nf | i n | (energy integrals 3)
     def configuration(self, y):
         nf = self.nf
-        q = np.empty(self.model.nq)
+        q = self.q_template.copy()  # the locked joints and rotors at q0, N q0
         q[0:3] = y[0:3]
         quat = y[3:7]
         q[3:7] = quat / np.linalg.norm(quat)
@@ -239,9 +240,11 @@ class ReferenceModel:
         return dq
 
     def acceleration(self, q, v, tau):
-        """dv/dt for the reduced velocity v (base 6, free joints) under joint forces tau."""
+        """dv/dt for the reduced velocity v (base 6, free joints) under joint forces tau:
+        T^T M T a = tau - T^T b, M = crba and b = rnea(q, T v, 0) of the full model, the
+        locked joints (rows of T zero) at rate 0. Without rotors and locks, pin.aba."""
         v_full = self.T @ v  # Pinocchio's joint order is not the FMU's
-        if not self.rotors:
+        if self.use_aba:
             tau_full = np.zeros(self.model.nv)
             tau_full[self.iv] = tau
             a = pin.aba(self.model, self.data, q, v_full, tau_full)

@@ -414,32 +414,58 @@ def test_energy_balance_closes(robot_dir, rotor_j):
     print(f"energy balance {np.abs(balance).max():.1e} of {scale:.2f} J")
 
 
-def test_locked_joint_is_a_fixed_joint(robot_dir, tmp_path):
-    """A locked joint behaves exactly as the URDF with that joint fixed at q0."""
-    robot = _robot(robot_dir, 28, 3, (3, 2, 3))
-    locked = ["arm1_joint2", "arm3_joint1"]
-    for j in locked:
-        robot.lock[j] = True
+def _fixed_urdf(robot, locked, path, rotors=True):
+    """The robot's URDF with the `locked` joints fixed at q0; with `rotors` each one's rotor
+    (massless, inertia (J/2)(E + a a^T) in the joint frame) as a fixed massless link on the
+    joint's parent, where a locked rotor sits (Pinocchio merges fixed links into their parent)."""
     tree = ET.parse(robot.urdf_path)
+    root = tree.getroot()
     for j in locked:
-        node = tree.getroot().find(f"joint[@name='{j}']")
+        node = root.find(f"joint[@name='{j}']")
         origin = node.find("origin")
         axis = _floats(node.find("axis").get("xyz"))
+        axis /= np.linalg.norm(axis)
+        jm = robot.motors[j]["J"]
+        if rotors and jm != 0.0:
+            parent = node.find("parent").get("link")
+            inertia = 0.5 * jm * (np.eye(3) + np.outer(axis, axis))
+            root.append(ET.fromstring(
+                f'<link name="rotor_of_{j}"><inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0"/>'
+                f"{_inertia_xml(inertia)}</inertial></link>"
+            ))
+            root.append(ET.fromstring(
+                f'<joint name="rotor_of_{j}_joint" type="fixed"><parent link="{parent}"/><child link="rotor_of_{j}"/>'
+                f'<origin xyz="{origin.get("xyz")}" rpy="{origin.get("rpy", "0 0 0")}"/></joint>'
+            ))
         rot = rpy_matrix(_floats(origin.get("rpy"))) @ axis_angle(axis, robot.q0[j])
         origin.set("rpy", " ".join(repr(float(x)) for x in pin.rpy.matrixToRpy(rot)))
         node.set("type", "fixed")
         for tag in ("axis", "limit"):
             if node.find(tag) is not None:
                 node.remove(node.find(tag))
-    fixed_urdf = tmp_path / "fixed.urdf"
-    tree.write(fixed_urdf)
+    tree.write(path)
+    return path
+
+
+def _without(robot, locked):
+    """Motors and q0 of the joints not in `locked`, FMU order, and their indices."""
+    keep = [k for k, j in enumerate(robot.joints) if j not in locked]
+    motors = {robot.joints[k]: robot.motors[robot.joints[k]] for k in keep}
+    return motors, [robot.q0[robot.joints[k]] for k in keep], keep
+
+
+def test_locked_joint_is_a_fixed_joint(robot_dir, tmp_path):
+    """A locked joint behaves exactly as the URDF with that joint fixed at q0."""
+    robot = _robot(robot_dir, 28, 3, (3, 2, 3))
+    locked = ["arm1_joint2", "arm3_joint1"]
+    for j in locked:
+        robot.lock[j] = True
+    fixed_urdf = _fixed_urdf(robot, locked, tmp_path / "fixed.urdf")
     rng = np.random.default_rng(28)
     schedule = random_schedule(rng, len(robot.joints), 2.0)
     t = np.arange(21) * 0.1
     res = simulate_robot(robot, schedule, 2.0, t)
-    keep = [k for k, j in enumerate(robot.joints) if j not in locked]
-    motors = {robot.joints[k]: robot.motors[robot.joints[k]] for k in keep}
-    q0 = [robot.q0[robot.joints[k]] for k in keep]
+    motors, q0, keep = _without(robot, locked)
     schedule2 = [(ts, np.asarray(v)[keep]) for ts, v in schedule]
     res2 = simulate_reference(fixed_urdf, motors, q0, schedule2, 2.0, sample_times=t)
     for k, j in enumerate(robot.joints):
@@ -452,6 +478,70 @@ def test_locked_joint_is_a_fixed_joint(robot_dir, tmp_path):
     assert np.abs(res.base_quat - res2.base_quat).max() < 1e-11
     assert np.abs(res.com - res2.com).max() < 1e-11
     assert np.ptp(res.q[:, keep], axis=0).max() > 0.3
+
+
+def test_locked_joints_with_rotors_are_fixed_joints(robot_dir, tmp_path):
+    """With rotors and gears, locked joints (a revolute one inside an arm, a continuous one
+    at an arm's end) are constraints of the full model (rate and acceleration zero, the
+    rotor at rest on the joint's parent): the right-hand side at random states equals, to
+    1e-12, that of the URDF with the joints fixed at q0 and their rotors as fixed massless
+    links on the parents, and so do momentum, energy, CMs and tips. Over a trajectory the
+    locked angles stay at q0, the trajectories agree to 1e-12 and momentum stays zero."""
+    robot = _robot(robot_dir, 33, 3, (3, 2, 4), rotor_j=3e-4)
+    locked = ["arm3_joint2", "arm2_joint2"]
+    kinds = {ET.parse(robot.urdf_path).getroot().find(f"joint[@name='{j}']").get("type") for j in locked}
+    assert kinds == {"revolute", "continuous"}
+    for j in locked:
+        robot.lock[j] = True
+    ref = ReferenceModel(robot.urdf_path, robot.motors, locks=robot.lock, q0=robot.q0, tip_frames=robot.tip_frames())
+    assert ref.nf == len(robot.joints) - 2 and ref.model.nv == 6 + 2 * len(robot.joints)  # every joint and rotor kept
+    motors, q0, keep = _without(robot, locked)
+    fixed = ReferenceModel(_fixed_urdf(robot, locked, tmp_path / "fixed.urdf"), motors, q0=q0, tip_frames=robot.tip_frames())
+    bare = ReferenceModel(_fixed_urdf(robot, locked, tmp_path / "bare.urdf", rotors=False), motors, q0=q0)
+    assert fixed.names == [ref.names[k] for k in ref.free]
+    n, nf = len(robot.joints), ref.nf
+    rng = np.random.default_rng(33)
+    for _ in range(5):
+        y = random_state(ref, rng)
+        y_fixed = np.concatenate([y[: 13 + 2 * nf], y[13 + 2 * nf :][keep]])
+        volts = rng.normal(size=n)
+        dy = ref.rhs(0.0, y, volts, False)
+        dy_fixed = fixed.rhs(0.0, y_fixed, volts[keep], False)
+        dy_bare = bare.rhs(0.0, y_fixed, volts[keep], False)
+        dv, dv_fixed = dy[7 + nf : 13 + 2 * nf], dy_fixed[7 + nf : 13 + 2 * nf]
+        assert np.abs(dv - dv_fixed).max() < 1e-12 * np.abs(dv_fixed).max()
+        assert np.abs(dy[: 13 + 2 * nf] - dy_fixed[: 13 + 2 * nf]).max() < 1e-12 * np.abs(dy_fixed).max()
+        assert np.abs(dy[13 + 2 * nf :][keep] - dy_fixed[13 + 2 * nf :]).max() < 1e-12 * np.abs(dy_fixed).max()
+        # the locked rotors' inertia matters at this precision
+        assert np.abs(dy_bare[7 + nf : 13 + 2 * nf] - dv_fixed).max() > 1e-6 * np.abs(dv_fixed).max()
+        obs, obs_fixed = ref.observe(y), fixed.observe(y_fixed)
+        assert np.array_equal(obs["q"][[robot.joints.index(j) for j in locked]], [robot.q0[j] for j in locked])
+        assert np.all(obs["dq"][[robot.joints.index(j) for j in locked]] == 0.0)
+        for key in ("p", "L", "energy", "com", "base_cm", "base_origin", "tips", "tip_velocity"):
+            scale = max(1.0, np.abs(obs_fixed[key]).max())
+            assert np.abs(obs[key] - obs_fixed[key]).max() < 1e-12 * scale, key
+
+    schedule = random_schedule(rng, n, 2.0)
+    t = np.arange(21) * 0.1
+    pose = dict(base_cm=[0.1, -0.3, 0.2], base_rpy=[-0.6, 0.4, 1.3])
+    res = simulate_robot(robot, schedule, 2.0, t, **pose)
+    res_fixed = simulate_reference(
+        tmp_path / "fixed.urdf", motors, q0, [(ts, np.asarray(v)[keep]) for ts, v in schedule], 2.0, sample_times=t,
+        tip_frames=robot.tip_frames(), **pose,
+    )
+    for j in locked:
+        k = robot.joints.index(j)
+        assert np.all(res.q[:, k] == robot.q0[j]) and np.all(res.dq[:, k] == 0.0)
+    assert np.ptp(res.q[:, keep], axis=0).max() > 0.3
+    assert np.abs(res.q[:, keep] - res_fixed.q).max() < 1e-12
+    assert np.abs(res.dq[:, keep] - res_fixed.dq).max() < 1e-12
+    for key in ("base_cm", "base_quat", "com", "tips"):
+        assert np.abs(getattr(res, key) - getattr(res_fixed, key)).max() < 1e-12, key
+    assert np.abs(res.p).max() < 1e-12 * res.p_scale.max()
+    assert np.abs(res.L).max() < 1e-12 * res.L_scale.max()
+    assert np.abs(res.com - res.com[0]).max() < 1e-13
+    print(f"locked vs fixed: q {np.abs(res.q[:, keep] - res_fixed.q).max():.1e} rad, "
+          f"|p| {np.abs(res.p).max():.1e} of {res.p_scale.max():.2f}, |L| {np.abs(res.L).max():.1e} of {res.L_scale.max():.2f}")
 
 
 def test_integration_has_converged(robot_dir):
