@@ -38,12 +38,14 @@ EXPORTER := $(TARGET_DIR)/release/spacerobot-fmu
 # The robots shipped in robots/ whose model descriptions are committed as golden files.
 GOLDEN_ROBOTS := robots/paper.toml robots/example3d.toml
 
-# dist/ gets the paper robot's FMUs (SpaceRobot, PolynomialPlanner) and the layer's test model;
-# it is emptied first so that it holds exactly those.
+# dist/ gets the FMUs of the shipped robots (the paper's SpaceRobot and PolynomialPlanner, the
+# 3D example's Servicer) and the layer's test model; it is emptied first so that it holds
+# exactly those.
 fmus:
 	cargo build --release --lib --bin spacerobot-fmu
 	rm -f dist/*.fmu
 	$(EXPORTER) export robots/paper.toml --out dist
+	$(EXPORTER) export robots/example3d.toml --out dist
 	$(EXPORTER) oscillator --out dist
 
 # Rewrites the committed golden files modelDescription/<modelIdentifier>.xml.

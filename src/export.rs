@@ -18,6 +18,7 @@ const OSCILLATOR_HTML: &str = include_str!("../fmu/oscillator.html");
 const ABOUT_HTML: &str = include_str!("../fmu/about.html");
 
 /// What an export wrote, and why no planner FMU was written (if none was).
+#[derive(Debug)]
 pub struct Exported {
     pub written: Vec<PathBuf>,
     pub no_planner: Option<String>,

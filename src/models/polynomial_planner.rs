@@ -187,12 +187,9 @@ impl DeclaredModel for PolynomialPlanner {
 /// planner (the robot does not suit the paper's planner).
 pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlanner>, String> {
     let planner = desc.planner.as_ref().ok_or_else(|| {
-        format!(
-            "no planner for this robot: {}",
-            desc.robot
-                .planner_unsuitability()
-                .unwrap_or_else(|| "the description has no [planner]".into())
-        )
+        desc.robot
+            .planner_unsuitability()
+            .unwrap_or_else(|| "the description has no [planner]".into())
     })?;
     let meta = ModelDescription {
         model_name: planner.model.clone(),

@@ -222,13 +222,7 @@ impl RobotDescription {
         }
         for arm in &self.robot.arms {
             check_identifier(&format!("arms.{}", arm.name), &arm.name)?;
-            if RESERVED_ARM_NAMES.contains(&arm.name.as_str()) {
-                return Err(format!(
-                    "arms.{0}: the arm name {0:?} is taken by the FMUs' own variables ({1}); choose another",
-                    arm.name,
-                    RESERVED_ARM_NAMES.join(", ")
-                ));
-            }
+            check_arm_name(&arm.name)?;
         }
         if let Some(p) = &self.planner {
             check_identifier("planner.model", &p.model)?;
@@ -274,6 +268,17 @@ const RESERVED_ARM_NAMES: &[&str] = &[
     "split_auto",
     "planning_model",
 ];
+
+fn check_arm_name(name: &str) -> Result<(), String> {
+    if RESERVED_ARM_NAMES.contains(&name) {
+        Err(format!(
+            "arms.{name}: the arm name {name:?} is taken by the FMUs' own variables ({}); choose another",
+            RESERVED_ARM_NAMES.join(", ")
+        ))
+    } else {
+        Ok(())
+    }
+}
 
 fn check_identifier(key: &str, name: &str) -> Result<(), String> {
     let mut chars = name.chars();
@@ -385,6 +390,19 @@ impl Place<'_> {
         }
     }
 
+    /// `file:line` of the line that sets `key = ...`, or `file`.
+    fn key(&self, key: &str) -> String {
+        let sets = |line: &str| {
+            line.trim_start()
+                .strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        };
+        match self.text.lines().position(sets) {
+            Some(i) => format!("{}:{}", self.file, i + 1),
+            None => self.file.to_string(),
+        }
+    }
+
     /// A URDF element `<kind name="name"`.
     fn element(&self, kind: &str, name: &str) -> String {
         let quoted = [format!("name=\"{name}\""), format!("name='{name}'")];
@@ -401,7 +419,7 @@ impl Place<'_> {
 fn toml_error(file: &str, text: &str, e: &toml::de::Error) -> String {
     let line = e
         .span()
-        .map(|s| text[..s.start.min(text.len())].lines().count().max(1));
+        .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
     let message = e.message().replace('\n', " ");
     match line {
         Some(l) => format!("{file}:{l}: {message}"),
@@ -427,7 +445,7 @@ pub fn load(toml_path: &Path) -> Result<RobotDescription, String> {
     let urdf_text = std::fs::read_to_string(&urdf_path).map_err(|e| {
         format!(
             "{}: urdf = {:?}: cannot read {urdf_name}: {e}",
-            settings.at(&["urdf"]),
+            settings.key("urdf"),
             user.urdf
         )
     })?;
@@ -484,7 +502,7 @@ fn xml_error_line(text: &str) -> Option<usize> {
             Ok(_) => {}
             Err(_) => {
                 let at = (reader.error_position() as usize).min(text.len());
-                return Some(text[..at].lines().count().max(1));
+                return Some(text[..at].matches('\n').count() + 1);
             }
         }
     }
@@ -582,6 +600,9 @@ fn combine(masses: &[Mass]) -> (f64, [f64; 3], Inertia) {
         && let Some((cm, inertia)) = only.exact
     {
         return (only.m, cm, inertia);
+    }
+    if present.is_empty() {
+        return (0.0, [0.0; 3], Inertia::diagonal(0.0, 0.0, 0.0));
     }
     let m: f64 = present.iter().map(|p| p.m).sum();
     let cm = if m > 0.0 {
@@ -769,7 +790,10 @@ fn build_robot(
     let mut used = vec![false; tree.joints.len()];
     let mut arms = Vec::new();
     for (arm_name, value) in &user.arms {
-        let here = settings.at(&[arm_name.as_str(), "="]);
+        let here = settings.key(arm_name);
+        check_identifier(&format!("arms.{arm_name}"), arm_name)
+            .and_then(|()| check_arm_name(arm_name))
+            .map_err(|e| format!("{here}: {e}"))?;
         let Some(start) = value.as_str() else {
             return Err(format!(
                 "{here}: arms.{arm_name} = {value}: must be the name of the URDF joint that starts the arm"
@@ -852,7 +876,21 @@ fn build_robot(
             tip,
         });
     }
-    if let Some(k) = used.iter().position(|u| !u) {
+    // the unused joint nearest the base: the one to add to [arms]
+    let depth = |mut k: usize| {
+        let mut d = 0;
+        while let Some(parent) = (0..tree.joints.len())
+            .find(|&p| tree.joints[p].child_body == tree.joints[k].parent_body)
+        {
+            k = parent;
+            d += 1;
+        }
+        d
+    };
+    if let Some(k) = (0..tree.joints.len())
+        .filter(|&k| !used[k])
+        .min_by_key(|&k| depth(k))
+    {
         let name = &tree.joints[k].name;
         return Err(format!(
             "{}: joint {name} belongs to no arm: every revolute or continuous joint must be in \
@@ -982,7 +1020,7 @@ fn build_planner(
                 pair.ok_or_else(|| {
                     format!(
                         "{}: planner.theta_final.{} = {v}: must be [theta1, theta2] in rad",
-                        settings.at(&[&arm.name, "="]),
+                        settings.key(&arm.name),
                         arm.name
                     )
                 })?
@@ -995,7 +1033,7 @@ fn build_planner(
             if !robot.arms.iter().any(|a| &a.name == name) {
                 return Err(format!(
                     "{}: planner.theta_final.{name}: the robot has no arm {name}",
-                    settings.at(&[name.as_str(), "="])
+                    settings.key(name)
                 ));
             }
         }

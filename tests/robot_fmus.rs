@@ -1,0 +1,166 @@
+//! Robot FMUs of different descriptions through the C functions of one binary: side by side
+//! in one process, and the refusals of impossible parameters with the fix in the message.
+
+mod common;
+
+use common::{Fmu, Kind, shipped_robot};
+use spacerobot_fmu::fmi2::abi::Status;
+
+/// Voltages on every joint of the paper robot (4 joints) and the servicer (10), 2 s at 10 ms.
+fn run(fmu: &Fmu, joints: &[&str]) -> Vec<f64> {
+    for (k, name) in joints.iter().enumerate() {
+        assert_eq!(
+            fmu.set(&name.replacen("{}", "V", 1), 0.2 + 0.05 * k as f64),
+            Status::OK
+        );
+    }
+    for step in 0..200 {
+        assert_eq!(fmu.step(step as f64 * 0.01, 0.01), Status::OK);
+    }
+    joints
+        .iter()
+        .map(|n| fmu.get(&n.replacen("{}", "q", 1)))
+        .collect()
+}
+
+fn joint_patterns(desc: &spacerobot_fmu::robot::description::RobotDescription) -> Vec<String> {
+    desc.robot
+        .joint_indices()
+        .map(|(a, j)| format!("{}.{{}}[{}]", desc.robot.arms[a].name, j + 1))
+        .collect()
+}
+
+#[test]
+fn two_robots_run_side_by_side_in_one_process() {
+    let paper = shipped_robot("paper.toml");
+    let servicer = shipped_robot("example3d.toml");
+    let (pj, sj) = (joint_patterns(&paper), joint_patterns(&servicer));
+    let pj: Vec<&str> = pj.iter().map(String::as_str).collect();
+    let sj: Vec<&str> = sj.iter().map(String::as_str).collect();
+    // alone
+    let alone_paper = {
+        let f = Fmu::new(&paper, Kind::Robot, "alone-paper");
+        assert_eq!(f.init(), Status::OK);
+        run(&f, &pj)
+    };
+    let alone_servicer = {
+        let f = Fmu::new(&servicer, Kind::Robot, "alone-servicer");
+        assert_eq!(f.init(), Status::OK);
+        run(&f, &sj)
+    };
+    // together, interleaved on two threads
+    let a = Fmu::new(&paper, Kind::Robot, "both-paper");
+    let b = Fmu::new(&servicer, Kind::Robot, "both-servicer");
+    assert_eq!(a.init(), Status::OK);
+    assert_eq!(b.init(), Status::OK);
+    let (ra, rb) = std::thread::scope(|s| {
+        struct Send<'a>(&'a Fmu);
+        // SAFETY: each instance is used by one thread at a time (FMI 2.0).
+        unsafe impl std::marker::Send for Send<'_> {}
+        let (sa, sb) = (Send(&a), Send(&b));
+        let ha = s.spawn(move || {
+            let sa = sa;
+            run(sa.0, &pj)
+        });
+        let hb = s.spawn(move || {
+            let sb = sb;
+            run(sb.0, &sj)
+        });
+        (ha.join().unwrap(), hb.join().unwrap())
+    });
+    assert_eq!(ra, alone_paper);
+    assert_eq!(rb, alone_servicer);
+    assert!(rb.iter().any(|q| q.abs() > 0.01), "the servicer moved");
+}
+
+#[test]
+fn a_robot_fmu_refuses_a_description_it_was_not_built_with() {
+    let paper = shipped_robot("paper.toml");
+    // xy is not a variable of the planar FMU: only the resource (and so the GUID) differs
+    let mut other = paper.clone();
+    other.robot.base.inertia.xy = 0.01;
+    // the paper robot's GUID with the other robot's resource
+    let resources = common::TempDir::new("mismatch");
+    std::fs::write(
+        resources
+            .0
+            .join(spacerobot_fmu::robot::description::RESOURCE_FILE),
+        other.to_resource(),
+    )
+    .unwrap();
+    let description = spacerobot_fmu::models::space_robot::factory(&paper);
+    use spacerobot_fmu::fmi2::ModelFactory;
+    let messages = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
+    let sink = messages.clone();
+    let made = spacerobot_fmu::fmi2::abi::instantiate_with_sink(
+        spacerobot_fmu::models::ALL,
+        Some("mismatch"),
+        spacerobot_fmu::fmi2::abi::fmi2CoSimulation,
+        Some(&spacerobot_fmu::fmi2::guid(description.description())),
+        Some(&format!("file://{}", resources.0.display())),
+        false,
+        false,
+        Box::new(move |_, _, m| sink.lock().unwrap().push(m.to_string())),
+    );
+    assert!(made.is_none());
+    let log = messages.lock().unwrap().join("\n");
+    assert!(log.contains("GUID mismatch"), "{log}");
+    // and without resources at all
+    let made = spacerobot_fmu::fmi2::abi::instantiate_with_sink(
+        spacerobot_fmu::models::ALL,
+        Some("none"),
+        spacerobot_fmu::fmi2::abi::fmi2CoSimulation,
+        Some(&spacerobot_fmu::fmi2::guid(description.description())),
+        None,
+        false,
+        false,
+        Box::new(|_, _, _| {}),
+    );
+    assert!(made.is_none());
+}
+
+#[test]
+fn base_inertia_raised_alone_is_refused_with_the_fix() {
+    let paper = shipped_robot("paper.toml");
+    let f = Fmu::new(&paper, Kind::Robot, "triangle");
+    assert_eq!(f.set("base.I.zz", 300.0), Status::OK);
+    assert_eq!(f.init(), Status::Error);
+    let log = f.log();
+    for needle in [
+        "base.I",
+        "triangle inequality",
+        "base.I.xx",
+        "base.I.yy",
+        "raise base.I.xx and base.I.yy with base.I.zz",
+    ] {
+        assert!(log.contains(needle), "{needle:?} missing in {log}");
+    }
+    // raised together it is a rigid body
+    let g = Fmu::new(&paper, Kind::Robot, "triangle-ok");
+    for axis in ["xx", "yy", "zz"] {
+        assert_eq!(g.set(&format!("base.I.{axis}"), 300.0), Status::OK);
+    }
+    assert_eq!(g.init(), Status::OK);
+}
+
+#[test]
+fn the_servicer_fmu_conserves_momentum_through_the_c_functions() {
+    let servicer = shipped_robot("example3d.toml");
+    let f = Fmu::new(&servicer, Kind::Robot, "servicer-momentum");
+    assert_eq!(f.set("solver.rtol", 1e-12), Status::OK);
+    assert_eq!(f.init(), Status::OK);
+    let joints = joint_patterns(&servicer);
+    let joints: Vec<&str> = joints.iter().map(String::as_str).collect();
+    run(&f, &joints);
+    for name in [
+        "system.p.x",
+        "system.p.y",
+        "system.p.z",
+        "system.L.x",
+        "system.L.y",
+        "system.L.z",
+    ] {
+        assert!(f.get(name).abs() < 1e-11, "{name} = {:e}", f.get(name));
+    }
+    assert!(f.get("system.energy") > 1e-3);
+}
