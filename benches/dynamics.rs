@@ -1,8 +1,9 @@
 //! Benchmarks of the dynamics core and of the SpaceRobot FMU through its C entry points:
-//! - `rhs/default/{voltage,servo}`: one right-hand-side evaluation of the default robot;
+//! - `rhs/default/{voltage,servo}`: one right-hand-side evaluation of the paper robot, and
+//!   `rhs/example3d/...` of the shipped 3D servicer (3 arms, 10 joints);
 //! - `advance_1ms/default/...`: one 1 ms `Simulator::advance` continuing a running
 //!   simulation, with the inputs held (`held`: the first stage is reused) or new every step;
-//! - `fmi2DoStep_1ms/...`: one 1 ms `fmi2DoStep` of the default SpaceRobot called through the
+//! - `fmi2DoStep_1ms/{paper,example3d}/...`: one 1 ms `fmi2DoStep` of a robot FMU called through the
 //!   exported `extern "C"` functions (with fmi-sys's variadic C logger installed), voltage
 //!   drive with held or changing voltages, and the servo tracking a moving reference (the
 //!   `fmi2SetReal` of the new inputs is timed with the step);
@@ -91,7 +92,19 @@ fn voltage(k: usize, step: u64) -> f64 {
     0.2 + 0.01 * ((step % 7) as f64 - 3.0) + 0.01 * k as f64
 }
 
-fn default_robot(c: &mut Criterion) {
+fn shipped_robots(c: &mut Criterion) {
+    let example = load(&shipped("example3d.toml")).unwrap().robot;
+    for (drive_name, drive) in [("voltage", Drive::Voltage), ("servo", Drive::Servo)] {
+        let mut sim = simulator(&example, drive);
+        let (state, inputs) = moving_state(&mut sim);
+        let mut dx = vec![0.0; sim.state_len()];
+        c.bench_function(&format!("rhs/example3d/{drive_name}"), |b| {
+            b.iter(|| {
+                sim.rhs(0.0, black_box(&state.x), &inputs, &mut dx).unwrap();
+                black_box(dx[20])
+            })
+        });
+    }
     let params = paper().robot;
     for (name, drive) in [("voltage", Drive::Voltage), ("servo", Drive::Servo)] {
         let mut sim = simulator(&params, drive);
@@ -410,6 +423,6 @@ criterion_group! {
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = default_robot, fmu_do_step, scaling
+    targets = shipped_robots, fmu_do_step, scaling
 }
 criterion_main!(benches);
