@@ -38,17 +38,19 @@ EXPORTER := $(TARGET_DIR)/release/spacerobot-fmu
 # The robots shipped in robots/ whose model descriptions are committed as golden files.
 GOLDEN_ROBOTS := robots/paper.toml robots/example3d.toml
 
-# dist/ gets the FMUs of the shipped robots (the paper's SpaceRobot and PolynomialPlanner, the
-# 3D example's Servicer) and the layer's test model; it is emptied first so that it holds
+# dist/ (FMI 2.0) and dist/fmi3/ (FMI 3.0) get the FMUs of the shipped robots (the paper's
+# SpaceRobot and PolynomialPlanner, the 3D example's Servicer) and the layer's test model,
+# each for Co-Simulation and Model Exchange; they are emptied first so that they hold
 # exactly those.
 fmus:
 	cargo build --release --lib --bin spacerobot-fmu
-	rm -f dist/*.fmu
+	rm -f dist/*.fmu dist/fmi3/*.fmu
 	$(EXPORTER) export robots/paper.toml --out dist
 	$(EXPORTER) export robots/example3d.toml --out dist
 	$(EXPORTER) oscillator --out dist
 
-# Rewrites the committed golden files modelDescription/<modelIdentifier>.xml.
+# Rewrites the committed golden files modelDescription/<modelIdentifier>.xml (FMI 2.0) and
+# modelDescription/fmi3/<modelIdentifier>.xml (FMI 3.0).
 model-descriptions:
 	cargo build --release --bin spacerobot-fmu
 	$(EXPORTER) model-descriptions --out modelDescription $(GOLDEN_ROBOTS)

@@ -15,8 +15,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use spacerobot_fmu::dynamics::{BasePose, Drive, Inputs, ServoGains, Simulator, State, Tolerance};
-use spacerobot_fmu::fmi2::ModelFactory;
-use spacerobot_fmu::fmi2::abi::{
+use spacerobot_fmu::fmi::ModelFactory;
+use spacerobot_fmu::fmi::fmi2::types::{
     Status, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2String,
 };
 use spacerobot_fmu::models::{self as dll, space_robot};
@@ -229,7 +229,7 @@ impl CFmu {
             .iter()
             .map(|v| (v.name.clone(), v.vr))
             .collect();
-        let guid = CString::new(spacerobot_fmu::fmi2::guid(&description)).unwrap();
+        let guid = CString::new(spacerobot_fmu::fmi::guid(&description)).unwrap();
         let functions = Box::new(fmi2CallbackFunctions {
             logger: Some(callback_logger_handler),
             allocateMemory: None,

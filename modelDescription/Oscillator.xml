@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{80422d65-ab7b-5a6b-b0e2-2d4fcd12c8ea}" description="Damped spring-mass oscillator m x&apos;&apos; + c x&apos; + k x = F, solved exactly over each communication step" version="1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{bb43e0db-3507-55ad-b72d-d37fec5d48bd}" description="Damped spring-mass oscillator m x&apos;&apos; + c x&apos; + k x = F, solved exactly over each communication step" version="1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Oscillator" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Oscillator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -7,6 +8,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -65,17 +69,31 @@
     <ScalarVariable name="steps" valueReference="0" description="Number of communication steps taken" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="der(x)" valueReference="8" description="time derivative of x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="7" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="der(v)" valueReference="9" description="time derivative of v" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="8" unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
+      <Unknown index="7" dependencies="7 8"/>
+      <Unknown index="8" dependencies="7 8"/>
+      <Unknown index="9" dependencies="7 8"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

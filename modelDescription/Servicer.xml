@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{5e8af745-08ca-5d33-af3f-43e4c59e1ad0}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{43991107-f9b9-5e47-9add-aa67578fad51}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -29,6 +30,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
@@ -52,6 +56,9 @@
     </Unit>
     <Unit name="A">
       <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
     </Unit>
     <Unit name="V">
       <BaseUnit kg="1" m="2" s="-3" A="-1"/>
@@ -1407,72 +1414,284 @@
     <ScalarVariable name="boom.tip.vz" valueReference="321" description="tip velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <!-- index 334 -->
+    <ScalarVariable name="base.attitude.w" valueReference="322" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 335 -->
+    <ScalarVariable name="base.attitude.x" valueReference="323" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 336 -->
+    <ScalarVariable name="base.attitude.y" valueReference="324" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 337 -->
+    <ScalarVariable name="base.attitude.z" valueReference="325" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 338 -->
+    <ScalarVariable name="base.body.omega.x" valueReference="326" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 339 -->
+    <ScalarVariable name="base.body.omega.y" valueReference="327" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 340 -->
+    <ScalarVariable name="base.body.omega.z" valueReference="328" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 341 -->
+    <ScalarVariable name="base.body.v.x" valueReference="329" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 342 -->
+    <ScalarVariable name="base.body.v.y" valueReference="330" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 343 -->
+    <ScalarVariable name="base.body.v.z" valueReference="331" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 344 -->
+    <ScalarVariable name="der(base.x)" valueReference="332" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="203" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 345 -->
+    <ScalarVariable name="der(base.y)" valueReference="333" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="204" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 346 -->
+    <ScalarVariable name="der(base.z)" valueReference="334" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="205" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 347 -->
+    <ScalarVariable name="der(base.attitude.w)" valueReference="335" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="334" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 348 -->
+    <ScalarVariable name="der(base.attitude.x)" valueReference="336" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="335" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 349 -->
+    <ScalarVariable name="der(base.attitude.y)" valueReference="337" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="336" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 350 -->
+    <ScalarVariable name="der(base.attitude.z)" valueReference="338" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="337" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 351 -->
+    <ScalarVariable name="der(base.body.omega.x)" valueReference="339" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="338" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 352 -->
+    <ScalarVariable name="der(base.body.omega.y)" valueReference="340" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="339" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 353 -->
+    <ScalarVariable name="der(base.body.omega.z)" valueReference="341" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="340" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 354 -->
+    <ScalarVariable name="der(base.body.v.x)" valueReference="342" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="341" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 355 -->
+    <ScalarVariable name="der(base.body.v.y)" valueReference="343" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="342" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 356 -->
+    <ScalarVariable name="der(base.body.v.z)" valueReference="344" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="343" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 357 -->
+    <ScalarVariable name="der(grapple.q[1])" valueReference="345" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="209" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 358 -->
+    <ScalarVariable name="der(grapple.q[2])" valueReference="346" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="210" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 359 -->
+    <ScalarVariable name="der(grapple.q[3])" valueReference="347" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="211" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 360 -->
+    <ScalarVariable name="der(grapple.q[4])" valueReference="348" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="212" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 361 -->
+    <ScalarVariable name="der(tool.q[1])" valueReference="349" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="213" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 362 -->
+    <ScalarVariable name="der(tool.q[2])" valueReference="350" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="214" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 363 -->
+    <ScalarVariable name="der(tool.q[3])" valueReference="351" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="215" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 364 -->
+    <ScalarVariable name="der(boom.q[1])" valueReference="352" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="216" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 365 -->
+    <ScalarVariable name="der(boom.q[2])" valueReference="353" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="217" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 366 -->
+    <ScalarVariable name="der(boom.q[3])" valueReference="354" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="218" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 367 -->
+    <ScalarVariable name="der(grapple.dq[1])" valueReference="355" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="219" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 368 -->
+    <ScalarVariable name="der(grapple.dq[2])" valueReference="356" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="220" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 369 -->
+    <ScalarVariable name="der(grapple.dq[3])" valueReference="357" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="221" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 370 -->
+    <ScalarVariable name="der(grapple.dq[4])" valueReference="358" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="222" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 371 -->
+    <ScalarVariable name="der(tool.dq[1])" valueReference="359" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="223" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 372 -->
+    <ScalarVariable name="der(tool.dq[2])" valueReference="360" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="224" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 373 -->
+    <ScalarVariable name="der(tool.dq[3])" valueReference="361" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="225" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 374 -->
+    <ScalarVariable name="der(boom.dq[1])" valueReference="362" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="226" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 375 -->
+    <ScalarVariable name="der(boom.dq[2])" valueReference="363" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="227" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 376 -->
+    <ScalarVariable name="der(boom.dq[3])" valueReference="364" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="228" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 377 -->
+    <ScalarVariable name="der(grapple.current[1])" valueReference="365" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="286" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 378 -->
+    <ScalarVariable name="der(grapple.current[2])" valueReference="366" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="287" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 379 -->
+    <ScalarVariable name="der(grapple.current[3])" valueReference="367" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="288" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 380 -->
+    <ScalarVariable name="der(grapple.current[4])" valueReference="368" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="289" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 381 -->
+    <ScalarVariable name="der(tool.current[1])" valueReference="369" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="290" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 382 -->
+    <ScalarVariable name="der(tool.current[2])" valueReference="370" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="291" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 383 -->
+    <ScalarVariable name="der(tool.current[3])" valueReference="371" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="292" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 384 -->
+    <ScalarVariable name="der(boom.current[1])" valueReference="372" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="293" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 385 -->
+    <ScalarVariable name="der(boom.current[2])" valueReference="373" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="294" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 386 -->
+    <ScalarVariable name="der(boom.current[3])" valueReference="374" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="295" unit="A/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
-      <Unknown index="207" dependencies=""/>
-      <Unknown index="208" dependencies=""/>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies=""/>
-      <Unknown index="213" dependencies=""/>
-      <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
-      <Unknown index="217" dependencies=""/>
-      <Unknown index="218" dependencies=""/>
-      <Unknown index="219" dependencies=""/>
-      <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies=""/>
-      <Unknown index="222" dependencies=""/>
-      <Unknown index="223" dependencies=""/>
-      <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies=""/>
-      <Unknown index="226" dependencies=""/>
-      <Unknown index="227" dependencies=""/>
-      <Unknown index="228" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies=""/>
-      <Unknown index="271" dependencies=""/>
-      <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies=""/>
-      <Unknown index="275" dependencies=""/>
-      <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies=""/>
-      <Unknown index="279" dependencies=""/>
-      <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies=""/>
-      <Unknown index="283" dependencies=""/>
-      <Unknown index="284" dependencies=""/>
-      <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies=""/>
-      <Unknown index="287" dependencies=""/>
-      <Unknown index="288" dependencies=""/>
-      <Unknown index="289" dependencies=""/>
-      <Unknown index="290" dependencies=""/>
-      <Unknown index="291" dependencies=""/>
-      <Unknown index="292" dependencies=""/>
-      <Unknown index="293" dependencies=""/>
-      <Unknown index="294" dependencies=""/>
-      <Unknown index="295" dependencies=""/>
-      <Unknown index="296" dependencies=""/>
-      <Unknown index="297" dependencies=""/>
-      <Unknown index="298" dependencies=""/>
-      <Unknown index="299" dependencies=""/>
-      <Unknown index="300" dependencies=""/>
-      <Unknown index="301" dependencies=""/>
-      <Unknown index="302" dependencies=""/>
-      <Unknown index="303" dependencies=""/>
-      <Unknown index="304" dependencies=""/>
-      <Unknown index="305" dependencies=""/>
+      <Unknown index="203" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="204" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="205" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="206" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="207" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="208" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="209" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="210" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="211" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="212" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="213" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="214" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="215" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="216" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="217" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="218" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="219" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="220" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="221" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="222" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="223" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="224" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="225" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="226" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="227" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="228" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="269" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="270" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="271" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="272" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="273" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="274" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="275" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="276" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="277" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="278" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="279" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="280" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="281" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="282" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="283" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="284" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="285" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="286" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="287" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="288" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="289" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="290" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="291" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="292" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="293" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="294" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="295" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="296" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="297" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="298" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="299" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="300" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="301" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="302" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="303" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="304" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="305" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
       <Unknown index="306"/>
       <Unknown index="307"/>
       <Unknown index="308"/>
@@ -1483,25 +1702,70 @@
       <Unknown index="313"/>
       <Unknown index="314"/>
       <Unknown index="315"/>
-      <Unknown index="316" dependencies=""/>
-      <Unknown index="317" dependencies=""/>
-      <Unknown index="318" dependencies=""/>
-      <Unknown index="319" dependencies=""/>
-      <Unknown index="320" dependencies=""/>
-      <Unknown index="321" dependencies=""/>
-      <Unknown index="322" dependencies=""/>
-      <Unknown index="323" dependencies=""/>
-      <Unknown index="324" dependencies=""/>
-      <Unknown index="325" dependencies=""/>
-      <Unknown index="326" dependencies=""/>
-      <Unknown index="327" dependencies=""/>
-      <Unknown index="328" dependencies=""/>
-      <Unknown index="329" dependencies=""/>
-      <Unknown index="330" dependencies=""/>
-      <Unknown index="331" dependencies=""/>
-      <Unknown index="332" dependencies=""/>
-      <Unknown index="333" dependencies=""/>
+      <Unknown index="316" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="317" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="318" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="319" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="320" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="321" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="322" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="323" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="324" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="325" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="326" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="327" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="328" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="329" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="330" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="331" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="332" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
+      <Unknown index="333" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 286 287 288 289 290 291 292 293 294 295 334 335 336 337 338 339 340 341 342 343"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="269"/>
       <Unknown index="270"/>
@@ -1568,6 +1832,59 @@
       <Unknown index="331"/>
       <Unknown index="332"/>
       <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

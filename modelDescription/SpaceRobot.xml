@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{5f8073a9-3807-5bd4-812a-a517da6d1d37}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{d8d2dfbb-026f-589c-b3b2-8e321dd8412d}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -29,6 +30,9 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
@@ -52,6 +56,9 @@
     </Unit>
     <Unit name="A">
       <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
     </Unit>
     <Unit name="V">
       <BaseUnit kg="1" m="2" s="-3" A="-1"/>
@@ -547,53 +554,220 @@
     <ScalarVariable name="balance.tip.vy" valueReference="112" description="tip velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="base.attitude.w" valueReference="113" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="base.attitude.x" valueReference="114" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="base.attitude.y" valueReference="115" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="base.attitude.z" valueReference="116" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="base.body.omega.x" valueReference="117" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="base.body.omega.y" valueReference="118" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="base.body.omega.z" valueReference="119" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="base.body.v.x" valueReference="120" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="base.body.v.y" valueReference="121" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="base.body.v.z" valueReference="122" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="der(base.x)" valueReference="123" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="60" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="der(base.y)" valueReference="124" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="61" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="der(base.z)" valueReference="125" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="87" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="der(base.attitude.w)" valueReference="126" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="119" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="der(base.attitude.x)" valueReference="127" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="120" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="der(base.attitude.y)" valueReference="128" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="121" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="der(base.attitude.z)" valueReference="129" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="122" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="der(base.body.omega.x)" valueReference="130" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="123" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="der(base.body.omega.y)" valueReference="131" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="124" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="der(base.body.omega.z)" valueReference="132" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="125" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="der(base.body.v.x)" valueReference="133" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="126" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="der(base.body.v.y)" valueReference="134" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="127" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="der(base.body.v.z)" valueReference="135" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="128" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="der(mission.q[1])" valueReference="136" description="time derivative of mission.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="63" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="der(mission.q[2])" valueReference="137" description="time derivative of mission.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="64" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="der(balance.q[1])" valueReference="138" description="time derivative of balance.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="65" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="der(balance.q[2])" valueReference="139" description="time derivative of balance.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="66" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="der(mission.dq[1])" valueReference="140" description="time derivative of mission.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="67" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="der(mission.dq[2])" valueReference="141" description="time derivative of mission.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="68" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="der(balance.dq[1])" valueReference="142" description="time derivative of balance.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="69" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="der(balance.dq[2])" valueReference="143" description="time derivative of balance.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="70" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="der(mission.current[1])" valueReference="144" description="time derivative of mission.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="99" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="der(mission.current[2])" valueReference="145" description="time derivative of mission.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="100" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="der(balance.current[1])" valueReference="146" description="time derivative of balance.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="101" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="der(balance.current[2])" valueReference="147" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="102" unit="A/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
+      <Unknown index="60" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="61" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="62" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="63" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="64" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="65" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="66" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="67" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="68" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="69" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="70" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="87" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="88" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="89" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="90" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="91" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="92" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="93" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="94" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="95" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="96" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="97" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="98" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="99" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="100" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="101" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="102" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="103" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="104" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="105" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="106" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
+      <Unknown index="111" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="112" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="113" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="114" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="115" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="116" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="117" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="118" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="87"/>
       <Unknown index="88"/>
@@ -627,6 +801,41 @@
       <Unknown index="116"/>
       <Unknown index="117"/>
       <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,14 +1,15 @@
 //! The exporter behind `spacerobot-fmu export`: a robot description becomes its FMUs (the
 //! robot and, when the robot suits the paper's planner, the planner), each carrying the
-//! normalized description in `resources/robot.toml` and a copy of this library.
+//! normalized description in `resources/robot.toml` and a copy of this library, in both FMI
+//! versions: `DIR/<model>.fmu` (FMI 2.0) and `DIR/fmi3/<model>.fmu` (FMI 3.0), each for
+//! Co-Simulation and Model Exchange.
 
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use crate::fmi2::package::{FmuDocs, write_partial_fmu};
-use crate::fmi2::xml::try_model_description_xml;
-use crate::fmi2::{ModelDescription, ModelFactory};
+use crate::fmi::package::{FmuDocs, write_partial_fmu};
+use crate::fmi::{FmiVersion, ModelDescription, ModelFactory};
 use crate::models::{oscillator, polynomial_planner, space_robot};
 use crate::robot::description::{RESOURCE_FILE, RobotDescription, load};
 
@@ -17,10 +18,16 @@ const PLANNER_HTML: &str = include_str!("../fmu/planner.html");
 const OSCILLATOR_HTML: &str = include_str!("../fmu/oscillator.html");
 const ABOUT_HTML: &str = include_str!("../fmu/about.html");
 
+/// The folder of the FMI 3.0 FMUs inside an export's output folder.
+pub const FMI3_FOLDER: &str = "fmi3";
+
 /// What an export wrote, and why no planner FMU was written (if none was).
 #[derive(Debug)]
 pub struct Exported {
+    /// The FMI 2.0 FMUs, `DIR/<model>.fmu`.
     pub written: Vec<PathBuf>,
+    /// The FMI 3.0 FMUs, `DIR/fmi3/<model>.fmu`.
+    pub written_fmi3: Vec<PathBuf>,
     pub no_planner: Option<String>,
 }
 
@@ -61,13 +68,17 @@ pub fn fmu_descriptions(desc: &RobotDescription) -> Vec<ModelDescription> {
     out
 }
 
-/// The modelDescription.xml of a robot's FMUs, `(modelIdentifier, XML)`.
-pub fn model_descriptions(desc: &RobotDescription) -> Result<Vec<(String, String)>, String> {
+/// The modelDescription.xml of a robot's FMUs in one FMI version, `(modelIdentifier, XML)`.
+pub fn model_descriptions(
+    desc: &RobotDescription,
+    version: FmiVersion,
+) -> Result<Vec<(String, String)>, String> {
     fmu_descriptions(desc)
         .iter()
         .map(|d| {
             let id = d.model_identifier.clone();
-            try_model_description_xml(d)
+            version
+                .try_model_description_xml(d)
                 .map(|xml| (id.clone(), xml))
                 .map_err(|problems| format!("{id}: the FMU's variables are invalid:\n{problems}"))
         })
@@ -80,65 +91,85 @@ pub fn export(toml: &Path, out_dir: &Path, cdylib: &Path) -> Result<Exported, St
     let desc = load(toml)?;
     let (packages, no_planner) = packages(&desc)?;
     for p in &packages {
-        try_model_description_xml(&p.description).map_err(|problems| {
-            format!(
-                "{}: the FMU {} would have invalid variables (check the arm and joint names): {}",
-                toml.display(),
-                p.description.model_identifier,
-                problems.replace('\n', "; ")
-            )
-        })?;
+        for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+            version
+                .try_model_description_xml(&p.description)
+                .map_err(|problems| {
+                    format!(
+                        "{}: the FMU {} would have invalid variables (check the arm and joint names): {}",
+                        toml.display(),
+                        p.description.model_identifier,
+                        problems.replace('\n', "; ")
+                    )
+                })?;
+        }
     }
-    let written = write_all(&packages, out_dir, cdylib)?;
+    let (written, written_fmi3) = write_all(&packages, out_dir, cdylib)?;
     Ok(Exported {
         written,
+        written_fmi3,
         no_planner,
     })
 }
 
-/// The layer's test model, `Oscillator.fmu`.
-pub fn export_oscillator(out_dir: &Path, cdylib: &Path) -> Result<PathBuf, String> {
+/// The layer's test model: `Oscillator.fmu` and `fmi3/Oscillator.fmu`.
+pub fn export_oscillator(out_dir: &Path, cdylib: &Path) -> Result<(PathBuf, PathBuf), String> {
     let package = Package {
         description: oscillator::description(),
         intro: OSCILLATOR_HTML.to_string(),
         resources: Vec::new(),
     };
-    Ok(write_all(&[package], out_dir, cdylib)?.remove(0))
+    let (mut fmi2, mut fmi3) = write_all(&[package], out_dir, cdylib)?;
+    Ok((fmi2.remove(0), fmi3.remove(0)))
 }
 
-/// Writes every package as `<id>.fmu.partial`, then renames them all; on any failure the
-/// partial files are removed and no final file is touched.
-fn write_all(packages: &[Package], out_dir: &Path, cdylib: &Path) -> Result<Vec<PathBuf>, String> {
-    let mut partials: Vec<(PathBuf, PathBuf)> = Vec::new();
-    let cleanup = |partials: &[(PathBuf, PathBuf)]| {
-        for (partial, _) in partials {
+/// Writes every package in both versions as `<id>.fmu.partial`, then renames them all; on any
+/// failure the partial files are removed and no final file is touched. The FMI 2.0 paths,
+/// then the FMI 3.0 paths.
+fn write_all(
+    packages: &[Package],
+    out_dir: &Path,
+    cdylib: &Path,
+) -> Result<(Vec<PathBuf>, Vec<PathBuf>), String> {
+    let mut partials: Vec<(PathBuf, PathBuf, FmiVersion)> = Vec::new();
+    let cleanup = |partials: &[(PathBuf, PathBuf, FmiVersion)]| {
+        for (partial, _, _) in partials {
             let _ = fs::remove_file(partial);
         }
     };
-    for p in packages {
-        let path = out_dir.join(format!("{}.fmu", p.description.model_identifier));
-        let docs = FmuDocs {
-            intro_html: &p.intro,
-            about_html: ABOUT_HTML,
-            resources: &p.resources,
+    for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+        let dir = match version {
+            FmiVersion::Fmi2 => out_dir.to_path_buf(),
+            FmiVersion::Fmi3 => out_dir.join(FMI3_FOLDER),
         };
-        match write_partial_fmu(&p.description, cdylib, &docs, &path) {
-            Ok(partial) => partials.push((partial, path)),
-            Err(e) => {
-                cleanup(&partials);
-                return Err(format!("writing {}: {e}", path.display()));
+        for p in packages {
+            let path = dir.join(format!("{}.fmu", p.description.model_identifier));
+            let docs = FmuDocs {
+                intro_html: &p.intro,
+                about_html: ABOUT_HTML,
+                resources: &p.resources,
+            };
+            match write_partial_fmu(&p.description, version, cdylib, &docs, &path) {
+                Ok(partial) => partials.push((partial, path, version)),
+                Err(e) => {
+                    cleanup(&partials);
+                    return Err(format!("writing {}: {e}", path.display()));
+                }
             }
         }
     }
-    let mut written = Vec::new();
-    for (partial, path) in &partials {
+    let (mut fmi2, mut fmi3) = (Vec::new(), Vec::new());
+    for (partial, path, version) in &partials {
         if let Err(e) = fs::rename(partial, path) {
             cleanup(&partials);
             return Err(format!("writing {}: {e}", path.display()));
         }
-        written.push(path.clone());
+        match version {
+            FmiVersion::Fmi2 => fmi2.push(path.clone()),
+            FmiVersion::Fmi3 => fmi3.push(path.clone()),
+        }
     }
-    Ok(written)
+    Ok((fmi2, fmi3))
 }
 
 /// A table of the robot's arms and joints for the documentation page.

@@ -1,9 +1,10 @@
 //! spacerobot-fmu: free-flying space robots described by URDF (the paper's dual-arm robot of
-//! Rathee & Pathak 2015 by default) and the paper's polynomial path planner, as FMI 2.0
-//! Co-Simulation FMUs.
+//! Rathee & Pathak 2015 by default) and the paper's polynomial path planner, as FMUs for
+//! FMI 2.0 and FMI 3.0, Co-Simulation and Model Exchange.
 //!
 //! Layers, dependencies pointing one way:
-//! - [`fmi2`]: the generic FMI 2.0 CS layer (knows nothing of robots);
+//! - [`fmi`]: the generic FMI layer, [`fmi::fmi2`] and [`fmi::fmi3`] per version (knows
+//!   nothing of robots);
 //! - [`robot`], [`dynamics`], [`planner`]: the robot description, the physics and the planning
 //!   cores (know nothing of FMI);
 //! - [`models`]: each FMU's variables declared once and mapped onto a core;
@@ -11,7 +12,10 @@
 
 pub mod dynamics;
 pub mod export;
-pub mod fmi2;
+pub mod fmi;
 pub mod models;
 pub mod planner;
 pub mod robot;
+
+/// The FMI 2.0 paths of before the split by version (`crate::fmi2::Declaration`, ...).
+pub use fmi::fmi2;

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use spacerobot_fmu::export::export;
-use spacerobot_fmu::fmi2::package::cdylib_file_name;
+use spacerobot_fmu::fmi::package::cdylib_file_name;
 use spacerobot_fmu::robot::description::shipped;
 
 /// The cdylib cargo built with the rlib this test links (see tests/fmi_import.rs).

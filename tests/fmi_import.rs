@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
-use spacerobot_fmu::fmi2::package::{FmuDocs, cdylib_file_name, write_fmu};
+use spacerobot_fmu::fmi::FmiVersion;
+use spacerobot_fmu::fmi::package::{FmuDocs, cdylib_file_name, write_fmu};
 use spacerobot_fmu::models::oscillator;
 
 /// The cdylib of this crate built together with the rlib this test links: cargo leaves it in
@@ -49,7 +50,14 @@ fn import_oscillator(dir: &TempDir) -> Fmi2Import {
         about_html: "",
         resources: &[],
     };
-    write_fmu(&oscillator::description(), &cdylib(), &docs, &fmu).unwrap();
+    write_fmu(
+        &oscillator::description(),
+        FmiVersion::Fmi2,
+        &cdylib(),
+        &docs,
+        &fmu,
+    )
+    .unwrap();
     fmi::import::from_path(&fmu).expect("rust-fmi imports the FMU")
 }
 

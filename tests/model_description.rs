@@ -1,14 +1,17 @@
-//! The committed golden files modelDescription/<modelIdentifier>.xml are what the generator
-//! writes today for every model the library serves, and the rust-fmi schema reads each back
-//! with the same variables, value references, types, start values and structure.
+//! The committed golden files modelDescription/<modelIdentifier>.xml (FMI 2.0) and
+//! modelDescription/fmi3/<modelIdentifier>.xml (FMI 3.0) are what the generator writes today
+//! for every model the library serves, and the rust-fmi schema reads each back with the same
+//! variables, value references, types, start values and structure.
 
 use std::collections::HashMap;
 use std::path::PathBuf;
 
 use fmi_schema::fmi2::{Fmi2ModelDescription, ScalarVariableElement};
+use fmi_schema::fmi3::Fmi3ModelDescription;
+use fmi_schema::traits::FmiModelDescription;
 use spacerobot_fmu::export::fmu_descriptions;
-use spacerobot_fmu::fmi2::xml::{effective_initial, model_description_xml};
-use spacerobot_fmu::fmi2::{Causality, Initial, ModelDescription, Value, VarType, guid};
+use spacerobot_fmu::fmi::fmi2::xml::{effective_initial, model_description_xml};
+use spacerobot_fmu::fmi::{Causality, FmiVersion, Initial, ModelDescription, Value, VarType, guid};
 use spacerobot_fmu::models::oscillator;
 use spacerobot_fmu::robot::description::{load, shipped};
 
@@ -26,15 +29,20 @@ fn descriptions() -> Vec<ModelDescription> {
 
 #[test]
 fn golden_files_are_up_to_date() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
     let mut stale = Vec::new();
-    for desc in descriptions() {
-        let path = dir.join(format!("{}.xml", desc.model_identifier));
-        let generated = model_description_xml(&desc);
-        match std::fs::read_to_string(&path) {
-            Ok(committed) if committed == generated => {}
-            Ok(_) => stale.push(format!("{} differs", path.display())),
-            Err(e) => stale.push(format!("{}: {e}", path.display())),
+    for (version, dir) in [
+        (FmiVersion::Fmi2, root.clone()),
+        (FmiVersion::Fmi3, root.join("fmi3")),
+    ] {
+        for desc in descriptions() {
+            let path = dir.join(format!("{}.xml", desc.model_identifier));
+            let generated = version.try_model_description_xml(&desc).unwrap();
+            match std::fs::read_to_string(&path) {
+                Ok(committed) if committed == generated => {}
+                Ok(_) => stale.push(format!("{} differs", path.display())),
+                Err(e) => stale.push(format!("{}: {e}", path.display())),
+            }
         }
     }
     assert!(
@@ -68,7 +76,12 @@ fn rust_fmi_schema_reads_every_description_back() {
         assert_eq!(md.fmi_version, "2.0");
         assert_eq!(md.guid, guid(&desc), "{id}");
         assert_eq!(md.model_name, desc.model_name, "{id}");
-        assert!(md.model_exchange.is_none(), "{id}: Co-Simulation only");
+        assert_eq!(
+            md.model_exchange
+                .as_ref()
+                .map(|me| me.model_identifier.as_str()),
+            Some(id.as_str())
+        );
         assert_eq!(
             md.co_simulation
                 .as_ref()
@@ -127,7 +140,9 @@ fn rust_fmi_schema_reads_every_description_back() {
             }
         }
 
-        // Structure: outputs in order with their dependencies as 1-based indices.
+        // Structure: outputs in order with their dependencies as 1-based indices (the
+        // declared inputs and every continuous state).
+        let states = desc.continuous_states();
         let index: HashMap<&str, u32> = desc
             .variables
             .iter()
@@ -145,17 +160,31 @@ fn rust_fmi_schema_reads_every_description_back() {
             assert_eq!(u.index, index[v.name.as_str()], "{id}: {}", v.name);
             if let Some(deps) = &v.dependencies {
                 let mut expected: Vec<u32> = deps.iter().map(|d| index[d.as_str()]).collect();
+                expected.extend(states.iter().map(|&(s, _)| s as u32 + 1));
                 expected.sort_unstable();
                 assert_eq!(u.dependencies, expected, "{id}: {}", v.name);
             }
         }
+        // Derivatives: the state vector's order, each naming its state.
+        let derivatives: Vec<u32> = md
+            .model_structure
+            .derivatives
+            .unknowns
+            .iter()
+            .map(|u| u.index)
+            .collect();
+        let expected: Vec<u32> = states.iter().map(|&(_, d)| d as u32 + 1).collect();
+        assert_eq!(derivatives, expected, "{id}");
         let expected_initial: Vec<u32> = desc
             .variables
             .iter()
             .filter(|v| {
                 let initial = effective_initial(v.causality, v.variability, v.initial).unwrap();
+                let state = states
+                    .iter()
+                    .any(|&(s, _)| desc.variables[s].name == v.name);
                 v.causality == Causality::CalculatedParameter
-                    || (v.causality == Causality::Output
+                    || ((v.causality == Causality::Output || state || v.derivative_of.is_some())
                         && matches!(initial, Some(Initial::Approx | Initial::Calculated)))
             })
             .map(|v| index[v.name.as_str()])
@@ -168,5 +197,69 @@ fn rust_fmi_schema_reads_every_description_back() {
             .map(|u| u.index)
             .collect();
         assert_eq!(initial, expected_initial, "{id}");
+    }
+}
+
+#[test]
+fn rust_fmi_schema_reads_every_fmi3_description_back() {
+    for desc in descriptions() {
+        let id = &desc.model_identifier;
+        let xml = FmiVersion::Fmi3.try_model_description_xml(&desc).unwrap();
+        // fmi-schema 0.8 spells the BaseUnit exponents of ampere and kelvin "a" and "k"; the
+        // standard's XSD (fmi3Unit.xsd), which FMPy validates against, has "A" and "K".
+        let xml = xml.replace(" A=\"", " a=\"");
+        let md = Fmi3ModelDescription::deserialize(&xml)
+            .unwrap_or_else(|e| panic!("{id}: fmi-schema cannot parse it: {e}"));
+        assert_eq!(md.fmi_version, "3.0");
+        assert_eq!(md.instantiation_token, guid(&desc), "{id}");
+        assert_eq!(md.model_name, desc.model_name, "{id}");
+        assert!(
+            md.model_exchange.is_some() && md.co_simulation.is_some(),
+            "{id}"
+        );
+
+        // time (0), then the description's variables from 1, every value reference once.
+        let vars: Vec<(&str, u32)> = md
+            .model_variables
+            .iter_abstract()
+            .map(|v| (v.name(), v.value_reference()))
+            .collect();
+        let mut expected: Vec<(&str, u32)> = vec![("time", 0)];
+        expected.extend(
+            desc.variables
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (v.name.as_str(), i as u32 + 1)),
+        );
+        let mut sorted = vars.clone();
+        sorted.sort_by_key(|v| v.1);
+        assert_eq!(sorted, expected, "{id}");
+
+        let states = desc.continuous_states();
+        let derivatives: Vec<u32> = md
+            .model_structure
+            .continuous_state_derivatives()
+            .map(|u| u.value_reference)
+            .collect();
+        let expected: Vec<u32> = states.iter().map(|&(_, d)| d as u32 + 1).collect();
+        assert_eq!(derivatives, expected, "{id}");
+        let outputs = md.model_structure.outputs().count();
+        let declared = desc
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .count();
+        assert_eq!(outputs, declared, "{id}");
+        assert!(md.model_structure.event_indicators().next().is_none());
+        let initial: Vec<u32> = md
+            .model_structure
+            .initial_unknowns()
+            .map(|u| u.value_reference)
+            .collect();
+        assert!(initial.windows(2).all(|w| w[0] < w[1]), "{id}: ascending");
+        assert!(
+            expected.iter().all(|d| initial.contains(d)),
+            "{id}: every derivative is an initial unknown"
+        );
     }
 }

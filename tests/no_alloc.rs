@@ -5,7 +5,7 @@
 mod common;
 
 use common::{Fmu, Kind, shipped_robot};
-use spacerobot_fmu::fmi2::abi::Status;
+use spacerobot_fmu::fmi::Status;
 use spacerobot_fmu::models as dll;
 
 use spacerobot_fmu::dynamics::{BasePose, Drive, Inputs, ServoGains, Simulator, Tolerance};

@@ -4,7 +4,7 @@
 mod common;
 
 use common::{Fmu, Kind, shipped_robot};
-use spacerobot_fmu::fmi2::abi::Status;
+use spacerobot_fmu::fmi::Status;
 
 /// Voltages on every joint of the paper robot (4 joints) and the servicer (10), 2 s at 10 ms.
 fn run(fmu: &Fmu, joints: &[&str]) -> Vec<f64> {
@@ -89,14 +89,14 @@ fn a_robot_fmu_refuses_a_description_it_was_not_built_with() {
     )
     .unwrap();
     let description = spacerobot_fmu::models::space_robot::factory(&paper);
-    use spacerobot_fmu::fmi2::ModelFactory;
+    use spacerobot_fmu::fmi::ModelFactory;
     let messages = std::sync::Arc::new(std::sync::Mutex::new(Vec::<String>::new()));
     let sink = messages.clone();
-    let made = spacerobot_fmu::fmi2::abi::instantiate_with_sink(
+    let made = spacerobot_fmu::fmi::fmi2::abi::instantiate_with_sink(
         spacerobot_fmu::models::ALL,
         Some("mismatch"),
-        spacerobot_fmu::fmi2::abi::fmi2CoSimulation,
-        Some(&spacerobot_fmu::fmi2::guid(description.description())),
+        spacerobot_fmu::fmi::fmi2::types::fmi2CoSimulation,
+        Some(&spacerobot_fmu::fmi::guid(description.description())),
         Some(&format!("file://{}", resources.0.display())),
         false,
         false,
@@ -106,11 +106,11 @@ fn a_robot_fmu_refuses_a_description_it_was_not_built_with() {
     let log = messages.lock().unwrap().join("\n");
     assert!(log.contains("GUID mismatch"), "{log}");
     // and without resources at all
-    let made = spacerobot_fmu::fmi2::abi::instantiate_with_sink(
+    let made = spacerobot_fmu::fmi::fmi2::abi::instantiate_with_sink(
         spacerobot_fmu::models::ALL,
         Some("none"),
-        spacerobot_fmu::fmi2::abi::fmi2CoSimulation,
-        Some(&spacerobot_fmu::fmi2::guid(description.description())),
+        spacerobot_fmu::fmi::fmi2::types::fmi2CoSimulation,
+        Some(&spacerobot_fmu::fmi::guid(description.description())),
         None,
         false,
         false,

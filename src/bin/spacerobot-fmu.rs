@@ -5,14 +5,16 @@
 //! spacerobot-fmu oscillator --out DIR [--lib PATH]
 //! spacerobot-fmu model-descriptions --out DIR ROBOT.toml...
 //! ```
+//! Every FMU is written twice: `DIR/<model>.fmu` (FMI 2.0) and `DIR/fmi3/<model>.fmu`
+//! (FMI 3.0), each for Co-Simulation and Model Exchange.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use spacerobot_fmu::export::{export, export_oscillator, model_descriptions};
-use spacerobot_fmu::fmi2::package::cdylib_file_name;
-use spacerobot_fmu::fmi2::xml::try_model_description_xml;
+use spacerobot_fmu::export::{FMI3_FOLDER, export, export_oscillator, model_descriptions};
+use spacerobot_fmu::fmi::FmiVersion;
+use spacerobot_fmu::fmi::package::cdylib_file_name;
 use spacerobot_fmu::models::oscillator;
 use spacerobot_fmu::robot::description::load;
 
@@ -28,8 +30,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Writes DIR/<model>.fmu for the robot and, if the robot suits the paper's planner,
-    /// DIR/<planner model>.fmu.
+    /// Writes DIR/<model>.fmu (FMI 2.0) and DIR/fmi3/<model>.fmu (FMI 3.0) for the robot and,
+    /// if the robot suits the paper's planner, for the planner.
     Export {
         /// The robot description (its `urdf` key names the URDF file, relative to it).
         robot: PathBuf,
@@ -39,15 +41,15 @@ enum Command {
         #[arg(long, value_name = "PATH")]
         lib: Option<PathBuf>,
     },
-    /// Writes DIR/Oscillator.fmu, the FMI layer's test model.
+    /// Writes DIR/Oscillator.fmu and DIR/fmi3/Oscillator.fmu, the FMI layer's test model.
     Oscillator {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
         #[arg(long, value_name = "PATH")]
         lib: Option<PathBuf>,
     },
-    /// Writes DIR/<model>.xml, the modelDescription.xml of each robot's FMUs and of the
-    /// Oscillator (the committed golden files).
+    /// Writes DIR/<model>.xml and DIR/fmi3/<model>.xml, the modelDescription.xml of each
+    /// robot's FMUs and of the Oscillator in both versions (the committed golden files).
     ModelDescriptions {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
@@ -77,7 +79,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Export { robot, out, lib } => {
             let lib = lib.map_or_else(default_library, Ok)?;
             let exported = export(&robot, &out, &lib)?;
-            for path in &exported.written {
+            for path in exported.written.iter().chain(&exported.written_fmi3) {
                 println!("wrote {}", path.display());
             }
             if let Some(why) = exported.no_planner {
@@ -87,23 +89,32 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Oscillator { out, lib } => {
             let lib = lib.map_or_else(default_library, Ok)?;
-            println!("wrote {}", export_oscillator(&out, &lib)?.display());
+            let (fmi2, fmi3) = export_oscillator(&out, &lib)?;
+            println!("wrote {}\nwrote {}", fmi2.display(), fmi3.display());
             Ok(())
         }
         Command::ModelDescriptions { out, robots } => {
-            let mut files = Vec::new();
-            for robot in &robots {
-                files.extend(model_descriptions(&load(robot)?)?);
-            }
-            let osc = oscillator::description();
-            let xml = try_model_description_xml(&osc).map_err(|p| format!("Oscillator: {p}"))?;
-            files.push((osc.model_identifier.clone(), xml));
-            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-            for (id, xml) in files {
-                let path = out.join(format!("{id}.xml"));
-                std::fs::write(&path, xml)
-                    .map_err(|e| format!("writing {}: {e}", path.display()))?;
-                println!("wrote {}", path.display());
+            for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+                let dir = match version {
+                    FmiVersion::Fmi2 => out.clone(),
+                    FmiVersion::Fmi3 => out.join(FMI3_FOLDER),
+                };
+                let mut files = Vec::new();
+                for robot in &robots {
+                    files.extend(model_descriptions(&load(robot)?, version)?);
+                }
+                let osc = oscillator::description();
+                let xml = version
+                    .try_model_description_xml(&osc)
+                    .map_err(|p| format!("Oscillator: {p}"))?;
+                files.push((osc.model_identifier.clone(), xml));
+                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+                for (id, xml) in files {
+                    let path = dir.join(format!("{id}.xml"));
+                    std::fs::write(&path, xml)
+                        .map_err(|e| format!("writing {}: {e}", path.display()))?;
+                    println!("wrote {}", path.display());
+                }
             }
             Ok(())
         }

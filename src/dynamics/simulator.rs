@@ -412,6 +412,29 @@ impl Simulator {
         rnea_bias(&p.model, &mut p.data, &v0, &nu[6..]);
         DVector::from_column_slice(&p.data.c)
     }
+
+    /// For a wrapper whose importer integrates [`Simulator::rhs`] itself (FMI Model
+    /// Exchange): where the parts of [`State::x`] start, `[position, quaternion, ω_base,
+    /// v_base, q, dq, current]` (see the layout in `plant`).
+    pub fn state_offsets(&self) -> [usize; 7] {
+        let lay = self.plant.layout;
+        [
+            Layout::POS,
+            Layout::QUAT,
+            Layout::OMEGA,
+            Layout::VEL,
+            lay.q(),
+            lay.dq(),
+            lay.current(),
+        ]
+    }
+
+    /// For such a wrapper, at every step its importer accepts: carry the branch of the
+    /// unwrapped base yaw to the state's attitude, as `advance` does after every accepted
+    /// step.
+    pub fn accept_state(&self, state: &mut State) {
+        state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
+    }
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {

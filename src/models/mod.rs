@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::fmi2::{DefaultExperiment, ModelEntry};
+use crate::fmi::{DefaultExperiment, ModelEntry};
 use crate::robot::description::{RESOURCE_FILE, RobotDescription};
 
 pub mod oscillator;
@@ -11,20 +11,20 @@ pub mod polynomial_planner;
 pub mod robot_parameters;
 pub mod space_robot;
 
-/// Every model the cdylib serves; fmi2Instantiate picks one by GUID.
+/// Every model the cdylib serves; fmi2Instantiate and fmi3Instantiate* pick one by GUID.
 pub const ALL: &[ModelEntry] = &[
     space_robot::ENTRY,
     polynomial_planner::ENTRY,
     oscillator::ENTRY,
 ];
 
-crate::export_fmi2!(crate::models::ALL);
+crate::export_fmi!(crate::models::ALL);
 
 /// The robot description in an FMU's unpacked `resources/` folder.
 pub fn robot_description(resources: Option<&Path>) -> Result<RobotDescription, String> {
     let folder = resources.ok_or_else(|| {
         format!(
-            "needs resources/{RESOURCE_FILE}, but the importer gave no usable fmuResourceLocation"
+            "needs resources/{RESOURCE_FILE}, but the importer gave no usable resource location (fmuResourceLocation, resourcePath)"
         )
     })?;
     let path = folder.join(RESOURCE_FILE);

@@ -1,12 +1,14 @@
 //! A damped spring-mass oscillator `m x'' + c x' + k x = F`: the small test model of the FMI
 //! layer. Each step is solved exactly for the input held constant over the step, so results
-//! are analytic and do not depend on the step size (up to rounding).
+//! are analytic and do not depend on the step size (up to rounding). In Model Exchange its
+//! continuous states are `x` and `v` (`der(x) = v`, `der(v) = (F - c v - k x) / m`), and
+//! `steps` stays 0 (there are no communication steps).
 
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::fmi2::*;
+use crate::fmi::*;
 
 pub const VR_M: u32 = 0;
 pub const VR_C: u32 = 1;
@@ -83,18 +85,16 @@ fn declarations() -> Vec<Declaration<Oscillator>> {
             .unit("N")
             .describe("External force, held constant over each step"),
         calculated_output(
-            D::output("x", |o: &mut Oscillator| {
-                Ok(if o.initialized { o.x } else { o.x0 })
-            })
-            .unit("m")
-            .describe("Position"),
+            D::output("x", |o: &mut Oscillator| Ok(o.current().0))
+                .unit("m")
+                .describe("Position")
+                .state(0),
         ),
         calculated_output(
-            D::output("v", |o: &mut Oscillator| {
-                Ok(if o.initialized { o.v } else { o.v0 })
-            })
-            .unit("m/s")
-            .describe("Velocity"),
+            D::output("v", |o: &mut Oscillator| Ok(o.current().1))
+                .unit("m/s")
+                .describe("Velocity")
+                .state(1),
         ),
         calculated_output(
             D::output("steps", |o: &mut Oscillator| Ok(o.steps))
@@ -135,6 +135,17 @@ impl Default for Oscillator {
             v: 0.0,
             steps: 0,
             initialized: false,
+        }
+    }
+}
+
+impl Oscillator {
+    /// Position and velocity (their start values before initialization).
+    fn current(&self) -> (f64, f64) {
+        if self.initialized {
+            (self.x, self.v)
+        } else {
+            (self.x0, self.v0)
         }
     }
 }
@@ -230,6 +241,27 @@ impl DeclaredModel for Oscillator {
         self.v = d.v;
         self.steps = d.steps;
         self.initialized = initialized;
+        Ok(())
+    }
+
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        let (p, v) = self.current();
+        x.copy_from_slice(&[p, v]);
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.x = x[0];
+        self.v = x[1];
+        Ok(())
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        if self.m.is_nan() || self.m <= 0.0 {
+            return Err(format!("mass m = {} must be > 0", self.m));
+        }
+        let (x, v) = self.current();
+        dx.copy_from_slice(&[v, (self.force - self.c * v - self.k * x) / self.m]);
         Ok(())
     }
 }

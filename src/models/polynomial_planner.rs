@@ -181,6 +181,12 @@ impl DeclaredModel for PolynomialPlanner {
         }
         Ok(())
     }
+
+    /// Model Exchange: the outputs are closed-form functions of the importer's time.
+    fn set_time(&mut self, time: f64) {
+        self.time = time;
+        self.fresh = false;
+    }
 }
 
 /// The planner FMU's model type for a robot description; `Err` if the description has no

@@ -9,7 +9,7 @@
 //! `<arm>.mount.x|y|z|roll|pitch|yaw`, `<arm>.cm[i].x|y|z`, `<arm>.I[i].xx..yz`. Motors
 //! `<arm>.motor.J|b|K|R|L|N[i]` and locks `<arm>.lock[i]` for both.
 
-use crate::fmi2::Declaration;
+use crate::fmi::Declaration;
 use crate::robot::{Inertia, Names, Quantity, Robot};
 
 /// A lens from a model to its robot.

@@ -1,5 +1,24 @@
 //! SpaceRobot.fmu: a free-floating robot of a robot description with its DC motors; the
 //! paper's dual-arm robot by default. Every variable is declared once in [`declarations`].
+//!
+//! # Model Exchange
+//! The continuous states are the simulator's state in reduced coordinates: base position
+//! (`base.x|y|z`), base attitude quaternion (`base.attitude.w|x|y|z`), base twist in the base
+//! frame (`base.body.omega.x|y|z`, `base.body.v.x|y|z`), the angle and rate of every joint
+//! the description does not lock (`<arm>.q[i]`, `<arm>.dq[i]`) and every motor current
+//! (`<arm>.current[i]`). Locked joints have no state: they stay exactly at their start angle.
+//! The derivatives are the right-hand side the Co-Simulation integrator uses
+//! ([`Simulator::rhs`], the servo with its references at the current time, no
+//! extrapolation), except for one term: the quaternion's rate is
+//! `q̇ = ½ q ⊗ ω + k (1 − |q|²) q` with `k` = [`QUATERNION_GAIN`]. On `|q| = 1` that is the
+//! exact kinematics; off it the norm error decays as `e^{−2kt}`, so the importer's solver
+//! keeps the attitude a rotation without events or projections. Outputs use `q/|q|`.
+//! `fmi*SetContinuousStates` refuses a quaternion whose norm is more than
+//! [`QUATERNION_TOLERANCE`] from 1 (it is never renormalized silently). No event indicators;
+//! `fmi*CompletedIntegratorStep` carries the branch of the unwrapped `base.theta` to the
+//! accepted state (as the Co-Simulation integrator does after every step). The locks are
+//! part of the state vector's layout: in Model Exchange a lock that differs from the
+//! description is refused at initialization.
 
 use std::sync::Arc;
 
@@ -7,9 +26,9 @@ use serde::{Deserialize, Serialize};
 
 use super::robot_parameters::{self, FmiNames};
 use crate::dynamics::{BasePose, Drive, Inputs, Outputs, ServoGains, Simulator, State, Tolerance};
-use crate::fmi2::{
-    Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
-    ModelFactory, Severity,
+use crate::fmi::{
+    Causality, Declaration, DeclaredFactory, DeclaredModel, Interface, Log, ModelDescription,
+    ModelEntry, ModelFactory, Severity,
 };
 use crate::robot::Robot;
 use crate::robot::description::{DriveKind, RobotDescription};
@@ -23,6 +42,12 @@ pub const ENTRY: ModelEntry = ModelEntry {
 
 /// Integrator tolerance when neither `solver.rtol` nor the importer gives one.
 const DEFAULT_RTOL: f64 = 1e-10;
+
+/// Model Exchange: the gain `k` (1/s) of the norm-restoring term of the quaternion's rate.
+pub const QUATERNION_GAIN: f64 = 1.0;
+
+/// Model Exchange: the largest `| |q| − 1 |` `fmi*SetContinuousStates` accepts.
+pub const QUATERNION_TOLERANCE: f64 = 1e-2;
 
 pub const DRIVE_VOLTAGE: i32 = 1;
 pub const DRIVE_SERVO: i32 = 2;
@@ -41,6 +66,47 @@ struct Running {
     state: State,
     /// The simulator's outputs belong to the current state and inputs.
     fresh: bool,
+    me: Exchange,
+}
+
+/// The Model Exchange view of the simulator's state (see the module documentation); in
+/// Co-Simulation it gives the `der(...)` variables at the communication point.
+struct Exchange {
+    /// Continuous state `k` is `State::x[map[k]]`.
+    map: Vec<usize>,
+    /// Where the quaternion starts in both vectors.
+    quat: usize,
+    /// The right-hand side in full coordinates, and `dx` (reduced) computed from it.
+    dx_full: Vec<f64>,
+    dx: Vec<f64>,
+    /// `dx` belongs to the current state and inputs.
+    dx_fresh: bool,
+    /// The state with a unit quaternion, for the outputs.
+    normalized: State,
+}
+
+impl Exchange {
+    fn new(sim: &Simulator, state: &State, locks: &[bool]) -> Self {
+        let [_, quat, _, _, q, dq, current] = sim.state_offsets();
+        let free: Vec<usize> = (0..locks.len()).filter(|&k| !locks[k]).collect();
+        let map: Vec<usize> = (0..q)
+            .chain(free.iter().map(|k| q + k))
+            .chain(free.iter().map(|k| dq + k))
+            .chain((0..locks.len()).map(|k| current + k))
+            .collect();
+        Exchange {
+            dx: vec![0.0; map.len()],
+            map,
+            quat,
+            dx_full: vec![0.0; state.x.len()],
+            dx_fresh: false,
+            normalized: state.clone(),
+        }
+    }
+}
+
+fn norm4(q: &[f64]) -> f64 {
+    q.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
 pub struct SpaceRobot {
@@ -55,6 +121,9 @@ pub struct SpaceRobot {
     /// Built at exitInitializationMode, or earlier (lazily) to give outputs in
     /// initialization mode; dropped whenever the configuration changes before that.
     running: Option<Running>,
+    interface: Interface,
+    /// The locks of the description: the layout of the Model Exchange state vector.
+    exported_locks: Vec<bool>,
 }
 
 /// What the FMU state needs besides the declared variables.
@@ -97,6 +166,8 @@ impl SpaceRobot {
             inputs,
             experiment_tolerance: None,
             running: None,
+            interface: Interface::CoSimulation,
+            exported_locks: robot.joints().map(|j| j.lock).collect(),
             robot,
         }
     }
@@ -119,24 +190,82 @@ impl SpaceRobot {
         };
         let mut sim = Simulator::new(&self.robot, drive, self.gains, self.tolerance())?;
         let state = sim.initial_state(&self.start.base, &self.start.q, &self.start.dq)?;
+        if self.interface == Interface::ModelExchange {
+            self.check_locks()?;
+        }
+        let me = Exchange::new(&sim, &state, &self.exported_locks);
         Ok(Running {
             sim,
             state,
             fresh: false,
+            me,
         })
     }
 
-    /// The outputs at the current state and inputs, computed when something changed.
+    /// Model Exchange: the locks are the description's (they fix the state vector's layout).
+    fn check_locks(&self) -> Result<(), String> {
+        let joints = self.robot.joint_indices().zip(self.robot.joints());
+        for (k, ((a, j), joint)) in joints.enumerate() {
+            if joint.lock != self.exported_locks[k] {
+                let arm = &self.robot.arms[a].name;
+                return Err(format!(
+                    "{arm}.lock[{}] = {}, but the robot description has {}: in Model Exchange the locks fix the continuous states (a locked joint has none); export the robot with [joint.{}] lock = {}, or use Co-Simulation",
+                    j + 1,
+                    joint.lock,
+                    self.exported_locks[k],
+                    joint.name,
+                    joint.lock
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn running(&mut self) -> Result<&mut Running, String> {
+        if self.running.is_none() {
+            self.running = Some(self.build()?);
+        }
+        Ok(self.running.as_mut().expect("built above"))
+    }
+
+    /// The outputs at the current state and inputs, computed when something changed (Model
+    /// Exchange: with the quaternion normalized).
     fn outputs(&mut self) -> Result<&Outputs, String> {
+        let inputs = &self.inputs;
         if self.running.is_none() {
             self.running = Some(self.build()?);
         }
         let run = self.running.as_mut().expect("built above");
         if !run.fresh {
-            run.sim.outputs(&run.state, &self.inputs)?;
+            match self.interface {
+                // The integrator normalizes the quaternion after every step.
+                Interface::CoSimulation => run.sim.outputs(&run.state, inputs)?,
+                Interface::ModelExchange => {
+                    let me = &mut run.me;
+                    me.normalized.x.copy_from_slice(&run.state.x);
+                    me.normalized.theta_branch = run.state.theta_branch;
+                    let q = &mut me.normalized.x[me.quat..me.quat + 4];
+                    let norm = norm4(q);
+                    q.iter_mut().for_each(|v| *v /= norm);
+                    run.sim.outputs(&me.normalized, inputs)?
+                }
+            };
             run.fresh = true;
         }
         Ok(run.sim.last_outputs())
+    }
+
+    /// Element `i` of the simulator's state vector (as integrated: Model Exchange states).
+    fn state_x(&mut self, i: usize) -> Result<f64, String> {
+        Ok(self.running()?.state.x[i])
+    }
+
+    fn exchange(&mut self) -> Result<(&mut Running, &Inputs), String> {
+        if self.running.is_none() {
+            self.running = Some(self.build()?);
+        }
+        let run = self.running.as_mut().expect("built above");
+        Ok((run, &self.inputs))
     }
 }
 
@@ -147,6 +276,7 @@ impl DeclaredModel for SpaceRobot {
             self.inputs.age = 0.0;
             if let Some(run) = &mut self.running {
                 run.fresh = false;
+                run.me.dx_fresh = false;
             }
         } else {
             // a parameter or start value: the simulator is rebuilt from the configuration
@@ -189,6 +319,7 @@ impl DeclaredModel for SpaceRobot {
         // On failure the state stays at the last accepted integrator step.
         let result = run.sim.advance(&mut run.state, t, h, &self.inputs);
         run.fresh = false;
+        run.me.dx_fresh = false;
         self.inputs.age += h;
         result
     }
@@ -205,7 +336,11 @@ impl DeclaredModel for SpaceRobot {
     fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
         let d: Dynamics =
             postcard::from_bytes(bytes).map_err(|e| format!("SpaceRobot state: {e}"))?;
-        self.inputs.age = d.input_age;
+        self.inputs.age = match self.interface {
+            Interface::CoSimulation => d.input_age,
+            // the references are those of the current time
+            Interface::ModelExchange => 0.0,
+        };
         self.experiment_tolerance = d.experiment_tolerance;
         match (d.state, initialized) {
             (Some(state), true) => {
@@ -220,6 +355,71 @@ impl DeclaredModel for SpaceRobot {
                 return Err("SpaceRobot state: initialized but no simulation state".into());
             }
             (_, false) => self.running = None,
+        }
+        Ok(())
+    }
+
+    fn set_interface(&mut self, interface: Interface) {
+        self.interface = interface;
+        self.running = None;
+    }
+
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        let (run, _) = self.exchange()?;
+        let me = &run.me;
+        for (xi, &j) in x.iter_mut().zip(&me.map) {
+            *xi = run.state.x[j];
+        }
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let (run, _) = self.exchange()?;
+        let me = &mut run.me;
+        let norm = norm4(&x[me.quat..me.quat + 4]);
+        let off_unit = (norm - 1.0).abs();
+        if off_unit.is_nan() || off_unit > QUATERNION_TOLERANCE {
+            return Err(format!(
+                "the base attitude quaternion (states {}..{}: base.attitude.w, x, y, z) has norm {norm}, more than {QUATERNION_TOLERANCE} from 1: refused (a quaternion is not renormalized silently)",
+                me.quat,
+                me.quat + 3
+            ));
+        }
+        for (&xi, &j) in x.iter().zip(&me.map) {
+            run.state.x[j] = xi;
+        }
+        run.fresh = false;
+        me.dx_fresh = false;
+        Ok(())
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        let (run, inputs) = self.exchange()?;
+        let me = &mut run.me;
+        if !me.dx_fresh {
+            // inputs.age is 0 in Model Exchange: the references of the current time (in
+            // Co-Simulation: as extrapolated at the communication point).
+            run.sim.rhs(0.0, &run.state.x, inputs, &mut me.dx_full)?;
+            let q = &run.state.x[me.quat..me.quat + 4];
+            let restore = QUATERNION_GAIN * (1.0 - q.iter().map(|v| v * v).sum::<f64>());
+            for (d, v) in me.dx_full[me.quat..me.quat + 4].iter_mut().zip(q) {
+                *d += restore * v;
+            }
+            for (d, &j) in me.dx.iter_mut().zip(&me.map) {
+                *d = me.dx_full[j];
+            }
+            me.dx_fresh = true;
+        }
+        dx.copy_from_slice(&me.dx);
+        Ok(())
+    }
+
+    fn completed_integrator_step(&mut self) -> Result<(), String> {
+        let (run, _) = self.exchange()?;
+        let branch = run.state.theta_branch;
+        run.sim.accept_state(&mut run.state);
+        if run.state.theta_branch != branch {
+            run.fresh = false;
         }
         Ok(())
     }
@@ -259,10 +459,52 @@ fn robot(m: &mut SpaceRobot) -> &mut Robot {
     &mut m.robot
 }
 
+/// The Model Exchange state indices of a robot description (see the module documentation):
+/// `(q of joint k, dq of joint k)` for the free joints, the current of joint k.
+struct StateIndices {
+    q: Vec<Option<usize>>,
+    dq: Vec<Option<usize>>,
+    current: Vec<usize>,
+}
+
+impl StateIndices {
+    /// Position 0..3, quaternion 3..7, base angular velocity 7..10, base velocity 10..13.
+    const BASE: usize = 13;
+
+    fn of(robot: &Robot) -> Self {
+        let locks: Vec<bool> = robot.joints().map(|j| j.lock).collect();
+        let free = locks.iter().filter(|l| !**l).count();
+        let mut rank = 0;
+        let q: Vec<Option<usize>> = locks
+            .iter()
+            .map(|&lock| {
+                (!lock).then(|| {
+                    rank += 1;
+                    Self::BASE + rank - 1
+                })
+            })
+            .collect();
+        let dq = q.iter().map(|i| i.map(|i| i + free)).collect();
+        let current = (0..locks.len())
+            .map(|k| Self::BASE + 2 * free + k)
+            .collect();
+        StateIndices { q, dq, current }
+    }
+}
+
+/// A declaration that is continuous state `index`, if any.
+fn state_if(d: Declaration<SpaceRobot>, index: Option<usize>) -> Declaration<SpaceRobot> {
+    match index {
+        Some(i) => d.state(i),
+        None => d,
+    }
+}
+
 /// Every variable of the robot FMU, in the order of their value references.
 fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
     type D = Declaration<SpaceRobot>;
     let planar = robot_desc.is_planar();
+    let states = StateIndices::of(robot_desc);
     let mut v: Vec<D> = Vec::new();
 
     // Parameters.
@@ -352,15 +594,14 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
                 _ => o.base_theta,
             })
         };
-        v.push(
-            D::start_output(
-                name,
-                move |m: &mut SpaceRobot| base_pose_part(&mut m.start.base, k),
-                output,
-            )
-            .unit(unit)
-            .describe(text),
-        );
+        let d = D::start_output(
+            name,
+            move |m: &mut SpaceRobot| base_pose_part(&mut m.start.base, k),
+            output,
+        )
+        .unit(unit)
+        .describe(text);
+        v.push(state_if(d, (k < 3).then_some(k)));
     }
     let joints: Vec<(usize, String)> = robot_desc
         .joint_indices()
@@ -370,27 +611,25 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
     let name = |pattern: &str, key: &str| pattern.replacen("{}", key, 1);
     for (k, pattern) in &joints {
         let k = *k;
-        v.push(
-            D::start_output(
-                name(pattern, "q"),
-                move |m: &mut SpaceRobot| &mut m.start.q[k],
-                move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].q),
-            )
-            .unit("rad")
-            .describe("joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)"),
-        );
+        let d = D::start_output(
+            name(pattern, "q"),
+            move |m: &mut SpaceRobot| &mut m.start.q[k],
+            move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].q),
+        )
+        .unit("rad")
+        .describe("joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)");
+        v.push(state_if(d, states.q[k]));
     }
     for (k, pattern) in &joints {
         let k = *k;
-        v.push(
-            D::start_output(
-                name(pattern, "dq"),
-                move |m: &mut SpaceRobot| &mut m.start.dq[k],
-                move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].dq),
-            )
-            .unit("rad/s")
-            .describe("joint rate"),
-        );
+        let d = D::start_output(
+            name(pattern, "dq"),
+            move |m: &mut SpaceRobot| &mut m.start.dq[k],
+            move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].dq),
+        )
+        .unit("rad/s")
+        .describe("joint rate");
+        v.push(state_if(d, states.dq[k]));
     }
 
     // Inputs.
@@ -540,11 +779,11 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
         ]
     };
     for (key, unit, text, read) in system {
-        v.push(
-            D::output(key, move |m: &mut SpaceRobot| Ok(read(m.outputs()?)))
-                .unit(unit)
-                .describe(text),
-        );
+        let d = D::output(key, move |m: &mut SpaceRobot| Ok(read(m.outputs()?)))
+            .unit(unit)
+            .describe(text);
+        // planar: base.z is an output, and the state of Model Exchange
+        v.push(state_if(d, (key == "base.z").then_some(2)));
     }
     type JointOut = fn(&crate::dynamics::JointOutputs) -> f64;
     let mut joint_outputs: Vec<(&str, &'static str, &str, JointOut)> = vec![
@@ -583,6 +822,9 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
             if key == "voltage" {
                 d = d.feedthrough();
             }
+            if key == "current" {
+                d = d.state(states.current[k]);
+            }
             v.push(d);
         }
     }
@@ -618,6 +860,70 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
                 .describe(text),
             );
         }
+    }
+
+    // The Model Exchange states that are no outputs: the attitude quaternion as integrated
+    // and the base twist in the base frame.
+    let locals: [(&str, &'static str, &str); 10] = [
+        (
+            "base.attitude.w",
+            "1",
+            "base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)",
+        ),
+        (
+            "base.attitude.x",
+            "1",
+            "base attitude quaternion as integrated, x",
+        ),
+        (
+            "base.attitude.y",
+            "1",
+            "base attitude quaternion as integrated, y",
+        ),
+        (
+            "base.attitude.z",
+            "1",
+            "base attitude quaternion as integrated, z",
+        ),
+        (
+            "base.body.omega.x",
+            "rad/s",
+            "base angular velocity in the base frame, x",
+        ),
+        (
+            "base.body.omega.y",
+            "rad/s",
+            "base angular velocity in the base frame, y",
+        ),
+        (
+            "base.body.omega.z",
+            "rad/s",
+            "base angular velocity in the base frame, z",
+        ),
+        (
+            "base.body.v.x",
+            "m/s",
+            "velocity of the base CM in the base frame, x",
+        ),
+        (
+            "base.body.v.y",
+            "m/s",
+            "velocity of the base CM in the base frame, y",
+        ),
+        (
+            "base.body.v.z",
+            "m/s",
+            "velocity of the base CM in the base frame, z",
+        ),
+    ];
+    for (i, (key, unit, text)) in locals.into_iter().enumerate() {
+        let index = 3 + i;
+        v.push(
+            D::local(key, move |m: &mut SpaceRobot| m.state_x(index))
+                .unit(unit)
+                .describe(text)
+                .state(index),
+        );
     }
     v
 }

@@ -1,5 +1,7 @@
-"""Every packaged FMU passes FMPy's validation (XSD, ModelStructure, start values, units,
-variable names) and has the layout of the FMI 2.0 standard."""
+"""Every packaged FMI 2.0 FMU passes FMPy's validation (XSD, ModelStructure, start values,
+units, variable names), has the layout of the FMI 2.0 standard, declares Model Exchange and
+Co-Simulation, and its binary exports exactly the functions of the interfaces the library
+serves (the FMI 3.0 FMUs: test_fmi3_validation.py)."""
 
 import subprocess
 import zipfile
@@ -9,7 +11,8 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import DIST, FMI2_CS_FUNCTIONS, ROOT, all_fmus
+from conftest import DIST, ROOT, all_fmus
+from interfaces import EXPORTED, FMI2_FUNCTIONS
 
 FMUS = all_fmus()
 
@@ -29,7 +32,7 @@ def test_archive_layout(fmu):
     md = read_model_description(str(fmu))
     identifier = md.coSimulation.modelIdentifier
     assert identifier == fmu.stem
-    assert md.modelExchange is None
+    assert md.modelExchange.modelIdentifier == identifier
     with zipfile.ZipFile(fmu) as zf:
         names = set(zf.namelist())
         expected = {
@@ -52,7 +55,7 @@ def test_archive_layout(fmu):
 
 
 @pytest.mark.parametrize("fmu", FMUS, ids=[p.stem for p in FMUS])
-def test_exports_exactly_the_34_fmi2_functions(fmu, tmp_path):
+def test_exports_exactly_the_functions_of_the_interfaces(fmu, tmp_path):
     with zipfile.ZipFile(fmu) as zf:
         library = Path(zf.extract(f"binaries/linux64/{fmu.stem}.so", tmp_path))
     out = subprocess.run(
@@ -62,6 +65,7 @@ def test_exports_exactly_the_34_fmi2_functions(fmu, tmp_path):
         text=True,
     ).stdout
     symbols = {line.split()[-1] for line in out.splitlines() if line.strip()}
-    assert symbols == FMI2_CS_FUNCTIONS, (
-        f"missing: {sorted(FMI2_CS_FUNCTIONS - symbols)}, extra: {sorted(symbols - FMI2_CS_FUNCTIONS)}"
+    assert FMI2_FUNCTIONS <= symbols
+    assert symbols == EXPORTED, (
+        f"missing: {sorted(EXPORTED - symbols)}, extra: {sorted(symbols - EXPORTED)}"
     )

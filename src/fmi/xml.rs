@@ -1,41 +1,18 @@
-//! The FMI 2.0 modelDescription.xml of a [`ModelDescription`], written with quick-xml in the
-//! element order of fmi2ModelDescription.xsd (fmi-schema's own writer orders elements in a way
-//! the XSD rejects). The description is checked first against the rules of the standard that
-//! the XSD cannot express (legal causality/variability/initial combinations, required and
-//! forbidden start values, units, ModelStructure dependencies), so a bad variable table fails
-//! at generation time, in the model's own tests.
+//! What the FMI 2.0 and FMI 3.0 modelDescription.xml writers share: the checks of a
+//! [`ModelDescription`] against the rules of the standards that an XSD cannot express (legal
+//! causality/variability/initial combinations, required and forbidden start values, units,
+//! ModelStructure dependencies, structured names), the attribute spellings, the number
+//! format, the unit definitions and a thin quick-xml writer. The rules checked here are the
+//! same in both versions for the variables the layer writes.
 
 use std::collections::{HashMap, HashSet};
 
 use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 
+use super::LAYER_LOG_CATEGORIES;
 use super::model::{Causality, Initial, ModelDescription, Value, VarType, Variability, Variable};
 use super::units::{UNITS, unit_definition};
-use super::{CS_CAPABILITIES, LAYER_LOG_CATEGORIES, guid};
-
-/// The modelDescription.xml of `desc`.
-///
-/// # Panics
-/// If the description breaks a rule of the standard or uses a unit the writer does not know;
-/// the message lists every problem. Use [`try_model_description_xml`] to get them as an error.
-pub fn model_description_xml(desc: &ModelDescription) -> String {
-    try_model_description_xml(desc).unwrap_or_else(|problems| {
-        panic!(
-            "the description of {} is not a valid FMI 2.0 model description:\n{problems}",
-            desc.model_identifier
-        )
-    })
-}
-
-/// The modelDescription.xml of `desc`, or every problem found in it, one per line.
-pub fn try_model_description_xml(desc: &ModelDescription) -> Result<String, String> {
-    let problems = check_description(desc);
-    if !problems.is_empty() {
-        return Err(problems.join("\n"));
-    }
-    Ok(write_description(desc))
-}
 
 /// The `initial` that applies to a variable (the given one, or the standard's default for its
 /// causality and variability), or an error if the combination is not allowed (FMI 2.0,
@@ -152,7 +129,50 @@ pub fn check_description(desc: &ModelDescription) -> Vec<String> {
         problems.push("more than one independent variable".into());
     }
     check_dependencies(desc, &mut problems);
+    check_states(desc, &mut problems);
     problems
+}
+
+/// Model Exchange: every derivative names a continuous Real output or local as its state,
+/// each state has one derivative, and derivatives are continuous Real locals.
+fn check_states(desc: &ModelDescription, problems: &mut Vec<String>) {
+    let mut seen = HashSet::new();
+    for v in &desc.variables {
+        let Some(state) = &v.derivative_of else {
+            continue;
+        };
+        if v.ty != VarType::Real || v.variability != Variability::Continuous {
+            problems.push(format!("derivative {:?} must be a continuous Real", v.name));
+        }
+        match desc.variables.iter().find(|s| &s.name == state) {
+            None => problems.push(format!(
+                "derivative {:?} names the state {state:?}, which is not a variable",
+                v.name
+            )),
+            Some(s) => {
+                let kind_ok = s.ty == VarType::Real
+                    && s.variability == Variability::Continuous
+                    && matches!(s.causality, Causality::Output | Causality::Local);
+                if !kind_ok {
+                    problems.push(format!(
+                        "state {state:?} must be a continuous Real output or local"
+                    ));
+                }
+            }
+        }
+        if !seen.insert(state.as_str()) {
+            problems.push(format!("state {state:?} has two derivatives"));
+        }
+        if let Some(n) = desc
+            .variables
+            .iter()
+            .find(|s| &s.name == state)
+            .and_then(|s| s.nominal)
+            .filter(|n| !(n.is_finite() && *n > 0.0))
+        {
+            problems.push(format!("state {state:?} has nominal {n}, must be > 0"));
+        }
+    }
 }
 
 /// FMI 2.0 structured names (2.2.9): `der(` name [`,` order] `)` or
@@ -261,7 +281,7 @@ fn check_variable(v: &Variable, problems: &mut Vec<String>) {
         Some(_) if v.ty != VarType::Real => problem("only Real variables have units".into()),
         Some(name) => match unit_definition(name) {
             None => problem(format!(
-                "unknown unit {name:?}: add it to fmi2::units::UNITS with its SI exponents"
+                "unknown unit {name:?}: add it to fmi::units::UNITS with its SI exponents"
             )),
             Some(def) => {
                 if let Some(du) = v.display_unit
@@ -358,7 +378,7 @@ pub fn format_real(x: f64) -> String {
     }
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -369,7 +389,7 @@ fn causality_name(c: Causality) -> &'static str {
     }
 }
 
-fn variability_name(v: Variability) -> &'static str {
+pub fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
         Variability::Fixed => "fixed",
@@ -379,7 +399,7 @@ fn variability_name(v: Variability) -> &'static str {
     }
 }
 
-fn initial_name(i: Initial) -> &'static str {
+pub fn initial_name(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",
         Initial::Approx => "approx",
@@ -387,7 +407,7 @@ fn initial_name(i: Initial) -> &'static str {
     }
 }
 
-fn type_name(t: VarType) -> &'static str {
+pub fn type_name(t: VarType) -> &'static str {
     match t {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
@@ -405,21 +425,21 @@ pub(crate) fn attribute_names(v: &Variable) -> (&'static str, &'static str, &'st
     )
 }
 
-type Attrs<'a> = Vec<(&'a str, String)>;
+pub type Attrs<'a> = Vec<(&'a str, String)>;
 
 /// A thin layer over quick-xml's writer; writing to a `Vec` cannot fail.
-struct XmlOut {
-    writer: Writer<Vec<u8>>,
+pub struct XmlOut {
+    pub writer: Writer<Vec<u8>>,
 }
 
 impl XmlOut {
-    fn event(&mut self, event: Event<'_>) {
+    pub fn event(&mut self, event: Event<'_>) {
         self.writer
             .write_event(event)
             .expect("writing XML to memory cannot fail");
     }
 
-    fn element(name: &str, attrs: &Attrs<'_>) -> BytesStart<'static> {
+    pub fn element(name: &str, attrs: &Attrs<'_>) -> BytesStart<'static> {
         let mut e = BytesStart::new(name.to_owned());
         for (key, value) in attrs {
             // The (&str, &str) conversion escapes the value (quotes, <, &, whitespace).
@@ -428,97 +448,21 @@ impl XmlOut {
         e
     }
 
-    fn start(&mut self, name: &str, attrs: &Attrs<'_>) {
+    pub fn start(&mut self, name: &str, attrs: &Attrs<'_>) {
         self.event(Event::Start(Self::element(name, attrs)));
     }
 
-    fn empty(&mut self, name: &str, attrs: &Attrs<'_>) {
+    pub fn empty(&mut self, name: &str, attrs: &Attrs<'_>) {
         self.event(Event::Empty(Self::element(name, attrs)));
     }
 
-    fn end(&mut self, name: &str) {
+    pub fn end(&mut self, name: &str) {
         self.event(Event::End(BytesEnd::new(name)));
     }
 }
 
-fn write_description(desc: &ModelDescription) -> String {
-    let mut out = XmlOut {
-        writer: Writer::new_with_indent(Vec::new(), b' ', 2),
-    };
-    out.event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)));
-
-    let mut root: Attrs = vec![
-        ("fmiVersion", "2.0".into()),
-        ("modelName", desc.model_name.clone()),
-        ("guid", guid(desc)),
-    ];
-    if !desc.description.is_empty() {
-        root.push(("description", desc.description.clone()));
-    }
-    if !desc.version.is_empty() {
-        root.push(("version", desc.version.clone()));
-    }
-    root.extend([
-        ("license", env!("CARGO_PKG_LICENSE").to_owned()),
-        (
-            "generationTool",
-            concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).to_owned(),
-        ),
-        ("variableNamingConvention", "structured".into()),
-        ("numberOfEventIndicators", "0".into()),
-    ]);
-    out.start("fmiModelDescription", &root);
-
-    let mut cs: Attrs = vec![("modelIdentifier", desc.model_identifier.clone())];
-    cs.extend(CS_CAPABILITIES.iter().map(|(k, v)| (*k, (*v).to_owned())));
-    out.empty("CoSimulation", &cs);
-
-    write_units(&mut out, desc);
-
-    out.start("LogCategories", &vec![]);
-    let categories = LAYER_LOG_CATEGORIES.iter().map(|(n, d)| (*n, *d)).chain(
-        desc.log_categories
-            .iter()
-            .map(|(n, d)| (n.as_str(), d.as_str())),
-    );
-    for (name, description) in categories {
-        out.empty(
-            "Category",
-            &vec![
-                ("name", name.to_owned()),
-                ("description", description.to_owned()),
-            ],
-        );
-    }
-    out.end("LogCategories");
-
-    let e = &desc.default_experiment;
-    out.empty(
-        "DefaultExperiment",
-        &vec![
-            ("startTime", format_real(e.start_time)),
-            ("stopTime", format_real(e.stop_time)),
-            ("tolerance", format_real(e.tolerance)),
-            ("stepSize", format_real(e.step_size)),
-        ],
-    );
-
-    out.start("ModelVariables", &vec![]);
-    for (i, v) in desc.variables.iter().enumerate() {
-        write_variable(&mut out, i + 1, v);
-    }
-    out.end("ModelVariables");
-
-    write_structure(&mut out, desc);
-
-    out.end("fmiModelDescription");
-    let mut xml = String::from_utf8(out.writer.into_inner()).expect("quick-xml writes UTF-8");
-    xml.push('\n');
-    xml
-}
-
 /// Only the units the variables use, in the order of [`UNITS`], each with all its display units.
-fn write_units(out: &mut XmlOut, desc: &ModelDescription) {
+pub fn write_units(out: &mut XmlOut, desc: &ModelDescription) {
     let used: HashSet<&str> = desc.variables.iter().filter_map(|v| v.unit).collect();
     if used.is_empty() {
         return;
@@ -558,119 +502,73 @@ fn write_units(out: &mut XmlOut, desc: &ModelDescription) {
     out.end("UnitDefinitions");
 }
 
-fn write_variable(out: &mut XmlOut, index: usize, v: &Variable) {
-    let mut attrs: Attrs = vec![
-        ("name", v.name.clone()),
-        ("valueReference", v.vr.to_string()),
-    ];
-    if !v.description.is_empty() {
-        attrs.push(("description", v.description.clone()));
+/// `<LogCategories>`: the layer's, then the model's.
+pub fn write_log_categories(out: &mut XmlOut, desc: &ModelDescription) {
+    out.start("LogCategories", &vec![]);
+    let categories = LAYER_LOG_CATEGORIES.iter().map(|(n, d)| (*n, *d)).chain(
+        desc.log_categories
+            .iter()
+            .map(|(n, d)| (n.as_str(), d.as_str())),
+    );
+    for (name, description) in categories {
+        out.empty(
+            "Category",
+            &vec![
+                ("name", name.to_owned()),
+                ("description", description.to_owned()),
+            ],
+        );
     }
-    attrs.push(("causality", causality_name(v.causality).into()));
-    attrs.push(("variability", variability_name(v.variability).into()));
-    if let Some(i) = v.initial {
-        attrs.push(("initial", initial_name(i).into()));
-    }
-    out.event(Event::Comment(quick_xml::events::BytesText::from_escaped(
-        format!(" index {index} "),
-    )));
-    out.start("ScalarVariable", &attrs);
-
-    let mut typed: Attrs = Vec::new();
-    if let Some(u) = v.unit {
-        typed.push(("unit", u.into()));
-    }
-    if let Some(du) = v.display_unit {
-        typed.push(("displayUnit", du.into()));
-    }
-    let bound = |x: f64| match v.ty {
-        // Checked integral and within i32 before writing.
-        VarType::Integer => format!("{}", x as i32),
-        _ => format_real(x),
-    };
-    if let Some(min) = v.min {
-        typed.push(("min", bound(min)));
-    }
-    if let Some(max) = v.max {
-        typed.push(("max", bound(max)));
-    }
-    if let Some(start) = &v.start {
-        let text = match start {
-            Value::Real(x) => format_real(*x),
-            Value::Integer(i) => i.to_string(),
-            Value::Boolean(b) => b.to_string(),
-            Value::String(s) => s.clone(),
-        };
-        typed.push(("start", text));
-    }
-    out.empty(type_name(v.ty), &typed);
-    out.end("ScalarVariable");
+    out.end("LogCategories");
 }
 
-/// Outputs with their dependencies; InitialUnknowns: outputs whose `initial` is approx or
-/// calculated and calculated parameters (FMI 2.0, 2.2.8; a CS FMU without `<Derivatives>` has
-/// no states there), without a dependencies attribute, i.e. depending on all knowns: the
-/// model's `dependencies` are those at communication points, and after initialization an
-/// output also depends on start values and parameters, which are not listed.
-fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
+pub fn write_default_experiment(out: &mut XmlOut, desc: &ModelDescription) {
+    let e = &desc.default_experiment;
+    out.empty(
+        "DefaultExperiment",
+        &vec![
+            ("startTime", format_real(e.start_time)),
+            ("stopTime", format_real(e.stop_time)),
+            ("tolerance", format_real(e.tolerance)),
+            ("stepSize", format_real(e.step_size)),
+        ],
+    );
+}
+
+/// The indices of the continuous states in `desc.variables`.
+pub fn state_indices(desc: &ModelDescription) -> HashSet<usize> {
+    desc.continuous_states()
+        .into_iter()
+        .map(|(s, _)| s)
+        .collect()
+}
+
+/// Is variable `i` an initial unknown (both standards): an output or a continuous state or
+/// state derivative whose `initial` is approx or calculated, or a calculated parameter.
+pub fn is_initial_unknown(desc: &ModelDescription, states: &HashSet<usize>, i: usize) -> bool {
+    let v = &desc.variables[i];
+    let initial = effective_initial(v.causality, v.variability, v.initial)
+        .ok()
+        .flatten();
+    let calculated = matches!(initial, Some(Initial::Approx | Initial::Calculated));
+    let state_or_derivative = states.contains(&i) || v.derivative_of.is_some();
+    v.causality == Causality::CalculatedParameter
+        || (calculated && (v.causality == Causality::Output || state_or_derivative))
+}
+
+/// The knowns an output with these declared (input) dependencies depends on, as indices into
+/// `desc.variables`: the declared ones and every continuous state. `None`: all knowns.
+pub fn output_dependencies(desc: &ModelDescription, v: &Variable) -> Option<Vec<usize>> {
+    let deps = v.dependencies.as_ref()?;
     let index_of: HashMap<&str, usize> = desc
         .variables
         .iter()
         .enumerate()
-        .map(|(i, v)| (v.name.as_str(), i + 1))
+        .map(|(i, v)| (v.name.as_str(), i))
         .collect();
-
-    let outputs: Vec<(usize, &Variable)> = desc
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| (i + 1, v))
-        .collect();
-    let initial_unknowns: Vec<usize> = desc
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            let initial = effective_initial(v.causality, v.variability, v.initial)
-                .ok()
-                .flatten();
-            let calculated = matches!(initial, Some(Initial::Approx | Initial::Calculated));
-            (v.causality == Causality::Output && calculated)
-                || v.causality == Causality::CalculatedParameter
-        })
-        .map(|(i, _)| i + 1)
-        .collect();
-
-    if outputs.is_empty() && initial_unknowns.is_empty() {
-        out.empty("ModelStructure", &vec![]);
-        return;
-    }
-    out.start("ModelStructure", &vec![]);
-    if !outputs.is_empty() {
-        out.start("Outputs", &vec![]);
-        for (index, v) in outputs {
-            let mut attrs: Attrs = vec![("index", index.to_string())];
-            if let Some(deps) = &v.dependencies {
-                let mut indices: Vec<usize> = deps.iter().map(|d| index_of[d.as_str()]).collect();
-                indices.sort_unstable();
-                indices.dedup();
-                let list: Vec<String> = indices.iter().map(usize::to_string).collect();
-                attrs.push(("dependencies", list.join(" ")));
-            }
-            out.empty("Unknown", &attrs);
-        }
-        out.end("Outputs");
-    }
-    if !initial_unknowns.is_empty() {
-        out.start("InitialUnknowns", &vec![]);
-        for index in initial_unknowns {
-            out.empty("Unknown", &vec![("index", index.to_string())]);
-        }
-        out.end("InitialUnknowns");
-    }
-    out.end("ModelStructure");
+    let mut indices: Vec<usize> = deps.iter().map(|d| index_of[d.as_str()]).collect();
+    indices.extend(state_indices(desc));
+    indices.sort_unstable();
+    indices.dedup();
+    Some(indices)
 }
-
-#[cfg(test)]
-mod tests;

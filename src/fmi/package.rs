@@ -1,7 +1,8 @@
 //! Packing an FMU: a zip archive with `modelDescription.xml`, `documentation/index.html` and
-//! the shared library under `binaries/<platform>/<modelIdentifier>.<ext>` (FMI 2.0, 2.3).
-//! One cdylib serves every model, so each FMU gets a copy of the same library renamed to its
-//! model identifier; the instance picks its model by GUID.
+//! the shared library under `binaries/<platform>/<modelIdentifier>.<ext>` (FMI 2.0, 2.3:
+//! `linux64`; FMI 3.0, 2.5: `x86_64-linux`). One cdylib serves every model of both versions,
+//! so each FMU gets a copy of the same library renamed to its model identifier; the instance
+//! picks its model by GUID (FMI 3.0: instantiation token).
 
 use std::fs;
 use std::io::{self, Write};
@@ -10,9 +11,31 @@ use std::path::{Path, PathBuf};
 use zip::CompressionMethod;
 use zip::write::{SimpleFileOptions, ZipWriter};
 
+use super::FmiVersion;
 use super::documentation::documentation_html;
 use super::model::ModelDescription;
-use super::xml::try_model_description_xml;
+
+/// The platform folder of `version` and the library extension of the machine this runs on.
+pub fn platform_of(version: FmiVersion) -> (String, &'static str) {
+    match version {
+        FmiVersion::Fmi2 => {
+            let (folder, ext) = platform();
+            (folder.to_string(), ext)
+        }
+        FmiVersion::Fmi3 => {
+            let arch = match std::env::consts::ARCH {
+                "x86" => "x86",
+                "arm" => "aarch32",
+                other => other,
+            };
+            let os = match std::env::consts::OS {
+                "macos" => "darwin",
+                other => other,
+            };
+            (format!("{arch}-{os}"), std::env::consts::DLL_EXTENSION)
+        }
+    }
+}
 
 /// The FMI 2.0 platform folder and library extension of the machine this runs on.
 pub fn platform() -> (&'static str, &'static str) {
@@ -50,11 +73,12 @@ pub struct FmuDocs<'a> {
 /// The archive paths and contents of an FMU, in the order they are written.
 pub fn fmu_entries(
     desc: &ModelDescription,
+    version: FmiVersion,
     library: &[u8],
     docs: &FmuDocs<'_>,
 ) -> Result<Vec<(String, Vec<u8>)>, String> {
-    let xml = try_model_description_xml(desc)?;
-    let (folder, ext) = platform();
+    let xml = version.try_model_description_xml(desc)?;
+    let (folder, ext) = platform_of(version);
     let mut entries = vec![
         ("modelDescription.xml".into(), xml.into_bytes()),
         (
@@ -63,7 +87,7 @@ pub fn fmu_entries(
         ),
         (
             "documentation/index.html".into(),
-            documentation_html(desc, docs.intro_html, docs.about_html).into_bytes(),
+            documentation_html(desc, version, docs.intro_html, docs.about_html).into_bytes(),
         ),
     ];
     for (path, data) in docs.resources {
@@ -76,11 +100,12 @@ pub fn fmu_entries(
 /// failed run never leaves a half-written FMU), with the library read from `cdylib`.
 pub fn write_fmu(
     desc: &ModelDescription,
+    version: FmiVersion,
     cdylib: &Path,
     docs: &FmuDocs<'_>,
     out: &Path,
 ) -> io::Result<()> {
-    let partial = write_partial_fmu(desc, cdylib, docs, out)?;
+    let partial = write_partial_fmu(desc, version, cdylib, docs, out)?;
     fs::rename(&partial, out).inspect_err(|_| {
         let _ = fs::remove_file(&partial);
     })
@@ -90,13 +115,14 @@ pub fn write_fmu(
 /// FMUs and rename them only when all are written. Nothing is left behind on error.
 pub fn write_partial_fmu(
     desc: &ModelDescription,
+    version: FmiVersion,
     cdylib: &Path,
     docs: &FmuDocs<'_>,
     out: &Path,
 ) -> io::Result<PathBuf> {
     let library = fs::read(cdylib)
         .map_err(|e| io::Error::new(e.kind(), format!("reading {}: {e}", cdylib.display())))?;
-    let entries = fmu_entries(desc, &library, docs).map_err(io::Error::other)?;
+    let entries = fmu_entries(desc, version, &library, docs).map_err(io::Error::other)?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         fs::create_dir_all(dir)?;
     }
@@ -126,7 +152,7 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> io::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::model::{Causality, DefaultExperiment, VarType, Variability, Variable};
+    use crate::fmi::model::{Causality, DefaultExperiment, VarType, Variability, Variable};
     use std::io::Read;
 
     fn desc() -> ModelDescription {
@@ -175,7 +201,7 @@ mod tests {
             about_html: "",
             resources: &[],
         };
-        write_fmu(&desc(), &lib, &docs, &out).unwrap();
+        write_fmu(&desc(), FmiVersion::Fmi2, &lib, &docs, &out).unwrap();
         assert!(!dir.join("dist/Tiny.fmu.partial").exists());
 
         let mut zip = zip::ZipArchive::new(fs::File::open(&out).unwrap()).unwrap();
@@ -204,7 +230,7 @@ mod tests {
         };
         assert_eq!(read(&binary), library);
         let xml = String::from_utf8(read("modelDescription.xml")).unwrap();
-        assert_eq!(xml, crate::fmi2::xml::model_description_xml(&desc()));
+        assert_eq!(xml, crate::fmi::fmi2::xml::model_description_xml(&desc()));
         let html = String::from_utf8(read("documentation/index.html")).unwrap();
         assert!(html.contains("<p>tiny</p>"));
         fs::remove_dir_all(&dir).unwrap();
@@ -220,8 +246,8 @@ mod tests {
             about_html: "",
             resources: &[],
         };
-        write_fmu(&desc(), &lib, &docs, &dir.join("a.fmu")).unwrap();
-        write_fmu(&desc(), &lib, &docs, &dir.join("b.fmu")).unwrap();
+        write_fmu(&desc(), FmiVersion::Fmi2, &lib, &docs, &dir.join("a.fmu")).unwrap();
+        write_fmu(&desc(), FmiVersion::Fmi2, &lib, &docs, &dir.join("b.fmu")).unwrap();
         assert_eq!(
             fs::read(dir.join("a.fmu")).unwrap(),
             fs::read(dir.join("b.fmu")).unwrap()
@@ -238,13 +264,20 @@ mod tests {
             resources: &[],
         };
         let out = dir.join("x.fmu");
-        let err = write_fmu(&desc(), &dir.join("missing.so"), &docs, &out).unwrap_err();
+        let err = write_fmu(
+            &desc(),
+            FmiVersion::Fmi2,
+            &dir.join("missing.so"),
+            &docs,
+            &out,
+        )
+        .unwrap_err();
         assert!(err.to_string().contains("missing.so"), "{err}");
         let lib = dir.join("lib.so");
         fs::write(&lib, b"x").unwrap();
         let mut bad = desc();
         bad.variables[0].unit = Some("cubit");
-        let err = write_fmu(&bad, &lib, &docs, &out).unwrap_err();
+        let err = write_fmu(&bad, FmiVersion::Fmi3, &lib, &docs, &out).unwrap_err();
         assert!(err.to_string().contains("unknown unit"), "{err}");
         assert!(!out.exists());
         fs::remove_dir_all(&dir).unwrap();

@@ -1,13 +1,14 @@
 //! The logger bridge: every message of the layer and the model goes through a [`Logger`], which
-//! filters by category (fmi2SetDebugLogging) and hands the survivors to a sink. In the C ABI the
-//! sink calls the importer's variadic logger as `logger(env, name, status, category, "%s", msg)`;
-//! tests use a Rust closure as the sink.
+//! filters by category (fmi2SetDebugLogging / fmi3SetDebugLogging) and hands the survivors to a
+//! sink. In the C ABI the sink calls the importer's callback (FMI 2.0: the variadic logger as
+//! `logger(env, name, status, category, "%s", msg)`; FMI 3.0: `logMessage(env, status,
+//! category, msg)`); tests use a Rust closure as the sink.
 
-use std::ffi::{CStr, CString, c_void};
+use std::ffi::CString;
 
 use super::LAYER_LOG_CATEGORIES;
-use super::abi::{Status, fmi2CallbackLogger, fmi2ComponentEnvironment};
 use super::model::{Log, Severity};
+use super::status::Status;
 
 /// Where accepted messages go: `(status, category, message)`.
 pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
@@ -63,8 +64,8 @@ impl Logger {
         self.log(Status::Fatal, CATEGORY_FATAL, message);
     }
 
-    /// `fmi2SetDebugLogging`: an empty list means every category. All names are checked
-    /// before anything changes.
+    /// `fmi2SetDebugLogging` / `fmi3SetDebugLogging`: an empty list means every category. All
+    /// names are checked before anything changes.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), String> {
         let mut indices = Vec::with_capacity(categories.len());
         for name in categories {
@@ -89,7 +90,7 @@ impl Logger {
 }
 
 /// The [`Log`] handed to a model: forwards to the [`Logger`] and remembers the worst status,
-/// so that an entry point can return `fmi2Warning` when the model warned.
+/// so that an entry point can return a warning when the model warned.
 pub struct ModelLog<'a> {
     logger: &'a Logger,
     pub worst: Status,
@@ -120,40 +121,13 @@ pub fn to_cstring(text: &str) -> CString {
     CString::new(text.replace('\0', "?")).expect("interior NULs were replaced")
 }
 
-/// The importer's environment pointer. The importer hands it to us for its own logger and
-/// promises (FMI 2.0) to accept calls from whichever thread it calls the instance on.
-struct Environment(fmi2ComponentEnvironment);
+/// A pointer the importer gave us only to pass back to its own callbacks. The importer
+/// promises (FMI 2.0 and 3.0) to accept calls from whichever thread it calls the instance on.
+pub struct Environment(pub *mut std::ffi::c_void);
 // SAFETY: the pointer is only passed back to the importer's callback, never dereferenced here.
 unsafe impl Send for Environment {}
 impl Environment {
-    fn get(&self) -> *mut c_void {
+    pub fn get(&self) -> *mut std::ffi::c_void {
         self.0
     }
-}
-
-/// A sink calling the importer's variadic C logger with a fixed `"%s"` format, so that no
-/// message text is ever interpreted as a format string.
-pub fn c_sink(
-    logger: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
-    instance_name: &CStr,
-) -> LogSink {
-    let name = instance_name.to_owned();
-    let env = Environment(env);
-    Box::new(move |status, category, message| {
-        let category = to_cstring(category);
-        let message = to_cstring(message);
-        // SAFETY: the importer gave us this logger for this environment; every string is a
-        // valid NUL-terminated C string that outlives the call.
-        unsafe {
-            logger(
-                env.get(),
-                name.as_ptr(),
-                status,
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            )
-        }
-    })
 }

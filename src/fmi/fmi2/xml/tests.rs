@@ -1,5 +1,6 @@
 use super::*;
-use crate::fmi2::model::{DefaultExperiment, Variable};
+use crate::fmi::LAYER_LOG_CATEGORIES;
+use crate::fmi::model::{DefaultExperiment, Initial, Variability, Variable};
 
 /// A small element tree read back with quick-xml, to test what was written.
 #[derive(Debug)]
@@ -167,6 +168,7 @@ fn top_level_elements_follow_the_xsd_order() {
     assert_eq!(
         root.child_names(),
         [
+            "ModelExchange",
             "CoSimulation",
             "UnitDefinitions",
             "LogCategories",

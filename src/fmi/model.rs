@@ -1,9 +1,11 @@
-//! What a model supplies to the FMI 2.0 Co-Simulation layer: a static description (its
-//! variable table and experiment defaults) and the [`Model`] trait. The layer does everything
-//! else: the C ABI, the state machine, argument checks, logging, FMU state framing and the
-//! modelDescription.xml. Nothing here knows what the model computes.
+//! What a model supplies to the FMI layer: a static description (its variable table and
+//! experiment defaults) and the [`Model`] trait. The layer does everything else, for FMI 2.0
+//! and FMI 3.0, Co-Simulation and Model Exchange: the C ABI, the state machines, argument
+//! checks, logging, FMU state framing and the modelDescription.xml. Nothing here knows what
+//! the model computes, and nothing here is specific to one FMI version.
 
-/// Base type of a variable (FMI 2.0 `Real`, `Integer`, `Boolean`, `String`).
+/// Base type of a variable: FMI 2.0 `Real`, `Integer`, `Boolean`, `String`; FMI 3.0
+/// `Float64`, `Int32`, `Boolean`, `String`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum VarType {
     Real,
@@ -58,7 +60,27 @@ impl Value {
     }
 }
 
-/// One scalar variable of the model. Value references are unique per base type.
+/// The FMI interface an instance was made for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Interface {
+    /// The importer's solver integrates the model's continuous states.
+    ModelExchange,
+    /// The model integrates itself from one communication point to the next.
+    CoSimulation,
+}
+
+impl Interface {
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::ModelExchange => "Model Exchange",
+            Interface::CoSimulation => "Co-Simulation",
+        }
+    }
+}
+
+/// One scalar variable of the model. Value references (`vr`) are the FMI 2.0 ones, unique per
+/// base type; FMI 3.0 numbers all variables of a description together (see
+/// `fmi3::value_reference`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
     pub name: String,
@@ -82,6 +104,12 @@ pub struct Variable {
     /// (ModelStructure). `None`: depends on everything (attribute left out);
     /// `Some(vec![])`: depends on nothing.
     pub dependencies: Option<Vec<String>>,
+    /// Model Exchange: this variable is the time derivative of the continuous state named here
+    /// (FMI `derivative`). The order of these variables in the description is the order of the
+    /// state vector `x`.
+    pub derivative_of: Option<String>,
+    /// Nominal value of a continuous state (`None`: 1).
+    pub nominal: Option<f64>,
 }
 
 impl Variable {
@@ -107,6 +135,8 @@ impl Variable {
             min: None,
             max: None,
             dependencies: None,
+            derivative_of: None,
+            nominal: None,
         }
     }
 }
@@ -146,6 +176,22 @@ pub struct ModelDescription {
     pub identity: String,
 }
 
+impl ModelDescription {
+    /// Model Exchange: `(index of the state, index of its derivative)` in `variables`, in the
+    /// order of the state vector.
+    pub fn continuous_states(&self) -> Vec<(usize, usize)> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter_map(|(d, v)| {
+                let state = v.derivative_of.as_deref()?;
+                let s = self.variables.iter().position(|s| s.name == state)?;
+                Some((s, d))
+            })
+            .collect()
+    }
+}
+
 /// Severity of a message a model sends to the layer's logger.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Severity {
@@ -161,8 +207,12 @@ pub trait Log {
 /// A model behind the FMI layer. The layer has already checked the call sequence, that the
 /// value reference exists with this base type, that the variable may be set now (causality,
 /// variability, state) and that a Real is finite and within min/max. A model returns
-/// `Err(message)` for anything else it refuses; the layer turns it into `fmi2Error` with the
-/// message. A model must leave its state unchanged when it returns `Err`.
+/// `Err(message)` for anything else it refuses; the layer turns it into `fmi2Error` /
+/// `fmi3Error` with the message. A model must leave its state unchanged when it returns `Err`.
+///
+/// Model Exchange: the layer checks the lengths of the state vectors against the description
+/// (the variables with `derivative_of`) and that every state set is finite; the defaults serve
+/// a model without continuous states.
 pub trait Model: Send {
     /// Getters take `&mut self` so that a model may compute its outputs lazily (e.g. only
     /// when an input changed since the last read).
@@ -203,6 +253,33 @@ pub trait Model: Send {
 
     /// Restore from bytes made by `save_state` of the same model; all or nothing.
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+
+    /// The interface of the instance (called once after `create`, and after every reset).
+    fn set_interface(&mut self, _interface: Interface) {}
+
+    /// Model Exchange: the importer's time (`fmi2SetTime` / `fmi3SetTime`).
+    fn set_time(&mut self, _time: f64) {}
+
+    /// Model Exchange: the continuous states, in the order of the description.
+    fn get_continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: new continuous states (all finite, checked by the layer).
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: the time derivatives of the continuous states at the current time,
+    /// states and inputs.
+    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: the importer accepted an integrator step at the current time and states.
+    fn completed_integrator_step(&mut self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// A model type a library can instantiate: its description and fresh instances (a new

@@ -1,6 +1,8 @@
 //! FMU state framing: an explicit, versioned byte format, so that bytes written by one process
 //! restore in another (same binary and GUID) and anything else is refused before it can
-//! change an instance.
+//! change an instance. FMI 2.0 and FMI 3.0 share it; the mode code says which state machine
+//! (and which state of it) the bytes come from, so an instance refuses the bytes of another
+//! FMI version.
 //!
 //! Layout (all integers little-endian):
 //! ```text
@@ -8,20 +10,20 @@
 //! format version   u32      FORMAT_VERSION
 //! GUID length      u32, then the GUID bytes (UTF-8)
 //! payload length   u64, then the payload:
-//!     layer length u64, then the layer part (LayerState::encode)
+//!     layer length u64, then the layer part (LayerState::encode: mode code u8, time f64,
+//!                  start time f64, stop time and tolerance as flag u8 + f64)
 //!     model length u64, then the model part (Model::save_state)
 //! crc32            u32      of every byte before it
 //! ```
 
-use super::instance::State;
-
 pub const MAGIC: &[u8; 8] = b"SRFMUST\0";
 pub const FORMAT_VERSION: u32 = 1;
 
-/// What the layer itself must restore: time, state machine and experiment settings.
+/// What the layer itself must restore: the state-machine mode, time and experiment settings.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LayerState {
-    pub state: State,
+    /// The mode of the state machine (`Mode::code` of the FMI version).
+    pub mode: u8,
     pub time: f64,
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -37,7 +39,7 @@ fn put_option(out: &mut Vec<u8>, value: Option<f64>) {
 
 impl LayerState {
     fn encode(&self, out: &mut Vec<u8>) {
-        out.push(self.state.code());
+        out.push(self.mode);
         out.extend_from_slice(&self.time.to_le_bytes());
         out.extend_from_slice(&self.start_time.to_le_bytes());
         put_option(out, self.stop_time);
@@ -52,14 +54,13 @@ impl LayerState {
             ));
         }
         let mut r = Reader::new(bytes);
-        let code = r.bytes(1)?[0];
-        let state = State::from_code(code).ok_or(format!("unknown state code {code}"))?;
+        let mode = r.bytes(1)?[0];
         let time = r.f64()?;
         let start_time = r.f64()?;
         let stop_time = r.option_f64()?;
         let tolerance = r.option_f64()?;
         Ok(LayerState {
-            state,
+            mode,
             time,
             start_time,
             stop_time,
@@ -186,7 +187,7 @@ mod tests {
 
     fn sample() -> (LayerState, Vec<u8>) {
         let layer = LayerState {
-            state: State::StepComplete,
+            mode: 2,
             time: 1.25,
             start_time: 0.5,
             stop_time: Some(10.0),

@@ -10,11 +10,16 @@ use quick_xml::escape::partial_escape as escape;
 use super::model::{Causality, ModelDescription, Value, Variable};
 use super::units::unit_definition;
 use super::xml::{attribute_names, format_real};
-use super::{CS_CAPABILITIES, LAYER_LOG_CATEGORIES, guid};
+use super::{FmiVersion, LAYER_LOG_CATEGORIES, fmi2, fmi3, guid};
 
 /// The HTML page. `intro_html` (what the model is) and `about_html` (references, licence) are
 /// trusted HTML fragments inserted as they are; everything from `desc` is escaped.
-pub fn documentation_html(desc: &ModelDescription, intro_html: &str, about_html: &str) -> String {
+pub fn documentation_html(
+    desc: &ModelDescription,
+    version: FmiVersion,
+    intro_html: &str,
+    about_html: &str,
+) -> String {
     let mut h = String::new();
     let title = escape(desc.model_name.as_str());
     // Writing to a String cannot fail; the results of write! are ignored for that reason.
@@ -42,8 +47,24 @@ pub fn documentation_html(desc: &ModelDescription, intro_html: &str, about_html:
          <th>Causality</th><th>Variability</th><th>Type</th><th>Unit</th><th>Start</th>\
          <th>Range</th><th>Value reference</th><th>Description</th></tr></thead>\n<tbody>\n",
     );
-    for v in &desc.variables {
+    if version == FmiVersion::Fmi3 {
+        let _ = writeln!(
+            h,
+            "<tr><td><code>time</code></td><td>independent</td><td>continuous</td><td>Float64</td>\
+             <td>s</td><td></td><td></td><td>{}</td><td>Simulation time</td></tr>",
+            fmi3::TIME_VR
+        );
+    }
+    for (i, v) in desc.variables.iter().enumerate() {
         let (ty, causality, variability) = attribute_names(v);
+        let ty = match version {
+            FmiVersion::Fmi2 => ty,
+            FmiVersion::Fmi3 => fmi3::type_name(v.ty),
+        };
+        let vr = match version {
+            FmiVersion::Fmi2 => v.vr,
+            FmiVersion::Fmi3 => fmi3::value_reference(i),
+        };
         let unit = match (v.unit, v.display_unit) {
             (Some(u), Some(d)) => format!("{u} ({d})"),
             (Some(u), None) => u.to_owned(),
@@ -64,7 +85,7 @@ pub fn documentation_html(desc: &ModelDescription, intro_html: &str, about_html:
             escape(v.name.as_str()),
             escape(unit.as_str()),
             start_text(v),
-            v.vr,
+            vr,
             escape(v.description.as_str()),
         );
     }
@@ -81,21 +102,40 @@ pub fn documentation_html(desc: &ModelDescription, intro_html: &str, about_html:
         format_real(e.tolerance)
     );
 
+    let token = match version {
+        FmiVersion::Fmi2 => "GUID",
+        FmiVersion::Fmi3 => "instantiationToken",
+    };
     let _ = writeln!(
         h,
-        "<h2 id=\"usage\">Simulating it</h2>\n<p>An FMI 2.0 Co-Simulation FMU \
-         (<code>modelIdentifier=\"{}\"</code>, GUID <code>{}</code>). With \
-         <a href=\"https://github.com/CATIA-Systems/FMPy\">FMPy</a>:</p>\n<pre><code>{}</code></pre>",
+        "<h2 id=\"usage\">Simulating it</h2>\n<p>An {} FMU for Co-Simulation and Model \
+         Exchange (<code>modelIdentifier=\"{}\"</code>, {token} <code>{}</code>). With \
+         <a href=\"https://github.com/CATIA-Systems/FMPy\">FMPy</a> (Model Exchange: \
+         <code>fmi_type='ModelExchange'</code>, FMPy's solver integrates the model):</p>\n\
+         <pre><code>{}</code></pre>",
+        version.name(),
         escape(desc.model_identifier.as_str()),
         escape(guid(desc).as_str()),
         escape(fmpy_example(desc).as_str())
     );
 
-    h.push_str("<h2 id=\"capabilities\">Capabilities</h2>\n<ul>\n");
-    for (flag, value) in CS_CAPABILITIES {
-        let _ = writeln!(h, "<li><code>{flag}=\"{value}\"</code></li>");
+    h.push_str("<h2 id=\"capabilities\">Capabilities</h2>\n");
+    type Flags = Vec<(&'static str, &'static str)>;
+    let (me, cs): (Flags, Flags) = match version {
+        FmiVersion::Fmi2 => (
+            fmi2::ME_CAPABILITIES.to_vec(),
+            fmi2::CS_CAPABILITIES.to_vec(),
+        ),
+        FmiVersion::Fmi3 => (fmi3::me_capabilities(), fmi3::cs_capabilities()),
+    };
+    for (element, flags) in [("ModelExchange", me), ("CoSimulation", cs)] {
+        let _ = writeln!(h, "<h3><code>&lt;{element}&gt;</code></h3>\n<ul>");
+        for (flag, value) in flags {
+            let _ = writeln!(h, "<li><code>{flag}=\"{value}\"</code></li>");
+        }
+        h.push_str("</ul>\n");
     }
-    h.push_str("</ul>\n<h3>Log categories</h3>\n<ul>\n");
+    h.push_str("<h3>Log categories</h3>\n<ul>\n");
     let categories = LAYER_LOG_CATEGORIES.iter().map(|(n, d)| (*n, *d)).chain(
         desc.log_categories
             .iter()
@@ -209,7 +249,7 @@ fn fmpy_example(desc: &ModelDescription) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::model::{DefaultExperiment, VarType, Variability};
+    use crate::fmi::model::{DefaultExperiment, VarType, Variability};
 
     fn desc() -> ModelDescription {
         ModelDescription {
@@ -255,7 +295,7 @@ mod tests {
 
     #[test]
     fn page_has_intro_table_usage_and_about() {
-        let html = documentation_html(&desc(), "<p>INTRO</p>", "<p>ABOUT</p>");
+        let html = documentation_html(&desc(), FmiVersion::Fmi2, "<p>INTRO</p>", "<p>ABOUT</p>");
         assert!(html.starts_with("<!DOCTYPE html>"));
         assert!(html.contains("<title>Pendulum &lt;test&gt;</title>"));
         assert!(html.contains("<p class=\"lead\">A &amp; B</p>"));

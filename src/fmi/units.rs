@@ -94,6 +94,7 @@ pub const UNITS: &[UnitDefinition] = &[
     unit("J", si(1, 2, -2, 0, 0), &[]),
     unit("W", si(1, 2, -3, 0, 0), &[]),
     unit("A", si(0, 0, 0, 1, 0), &[]),
+    unit("A/s", si(0, 0, -1, 1, 0), &[]),
     unit("V", si(1, 2, -3, -1, 0), &[]),
     unit("V/rad", si(1, 2, -3, -1, -1), &[]),
     unit("V.s/rad", si(1, 2, -2, -1, -1), &[]),

@@ -5,6 +5,10 @@
 //! variable plus the model's own dynamic state). [`Declared`] turns a [`DeclaredModel`] and its
 //! declarations into a [`Model`] for the layer.
 //!
+//! Model Exchange: a declaration marked [`Declaration::state`]`(k)` is the continuous state
+//! `x[k]`; the layer adds its derivative `der(<name>)` (a continuous local computed by
+//! [`DeclaredModel::get_derivatives`]) after the model's own declarations, in the order of `x`.
+//!
 //! Nothing here is specific to one FMI version: causality, variability and initial are the
 //! concepts both FMI 2.0 and 3.0 share.
 
@@ -26,6 +30,9 @@ enum Access<M, T> {
     /// A start value until initialization ends, then computed (outputs with
     /// `initial="exact"`, such as the robot's start pose).
     Start(FieldFn<M, T>, ComputeFn<M, T>),
+    /// Model Exchange: element `k` of the state derivatives (read through
+    /// [`DeclaredModel::get_derivatives`]).
+    Derivative(usize),
 }
 
 enum Typed<M> {
@@ -71,7 +78,24 @@ pub struct Declaration<M> {
     pub max: Option<f64>,
     /// For outputs: `None` depends on every input, `Some(vec![])` on none.
     pub dependencies: Option<Vec<String>>,
+    /// Model Exchange: this variable is the continuous state `x[k]`.
+    pub state: Option<usize>,
+    pub nominal: Option<f64>,
     typed: Typed<M>,
+}
+
+/// The unit of the time derivative of a quantity in `unit` (for `der(x)`), as the unit table
+/// names it.
+pub fn per_second(unit: &str) -> Option<&'static str> {
+    Some(match unit {
+        "1" => "1/s",
+        "m" => "m/s",
+        "m/s" => "m/s2",
+        "rad" => "rad/s",
+        "rad/s" => "rad/s2",
+        "A" => "A/s",
+        _ => return None,
+    })
 }
 
 /// The display unit the layer's unit table pairs with a unit.
@@ -101,7 +125,43 @@ impl<M: 'static> Declaration<M> {
             min: None,
             max: None,
             dependencies: None,
+            state: None,
+            nominal: None,
             typed: T::typed(AccessOf(access)).0,
+        }
+    }
+
+    /// A continuous local variable computed from the model (e.g. a Model Exchange state that
+    /// is no output).
+    pub fn local<T: Scalar>(
+        name: impl Into<String>,
+        compute: impl Fn(&mut M) -> Result<T, String> + Send + Sync + 'static,
+    ) -> Self {
+        Declaration {
+            initial: Some(Initial::Calculated),
+            ..Self::new(
+                name,
+                Causality::Local,
+                Variability::Continuous,
+                Access::Computed(Box::new(compute)),
+            )
+        }
+    }
+
+    /// Model Exchange: this variable is the continuous state `x[index]` (see the module
+    /// documentation). Only Real outputs and locals can be states.
+    pub fn state(self, index: usize) -> Self {
+        Declaration {
+            state: Some(index),
+            ..self
+        }
+    }
+
+    /// The nominal value of a continuous state (default 1).
+    pub fn nominal(self, nominal: f64) -> Self {
+        Declaration {
+            nominal: Some(nominal),
+            ..self
         }
     }
 
@@ -247,15 +307,17 @@ impl<M, T: Clone> Access<M, T> {
     fn field(&self) -> Option<&FieldFn<M, T>> {
         match self {
             Access::Field(f) | Access::Start(f, _) => Some(f),
-            Access::Computed(_) => None,
+            Access::Computed(_) | Access::Derivative(_) => None,
         }
     }
 
+    /// The value; a derivative is read by [`Declared`] itself.
     fn get(&self, m: &mut M, initialized: bool) -> Result<T, String> {
         match self {
             Access::Field(f) => Ok(f(m).clone()),
             Access::Start(f, _) if !initialized => Ok(f(m).clone()),
             Access::Start(_, c) | Access::Computed(c) => c(m),
+            Access::Derivative(_) => Err("a derivative is read through the model".into()),
         }
     }
 
@@ -282,12 +344,40 @@ pub trait DeclaredModel: Send + Sized + 'static {
     fn save_dynamics(&self) -> Vec<u8>;
     /// Restores `save_dynamics`' bytes on a model whose stored variables are already set.
     fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String>;
+
+    /// The interface of the instance (called on every fresh model).
+    fn set_interface(&mut self, _interface: Interface) {}
+
+    /// Model Exchange: the importer's time.
+    fn set_time(&mut self, _time: f64) {}
+
+    /// Model Exchange: `x[k]` of the declarations marked `state(k)`.
+    fn get_continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: new states (finite, of the declared length).
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: `dx/dt` at the current time, states and inputs.
+    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: the importer accepted an integrator step here.
+    fn completed_integrator_step(&mut self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// The declarations of one model type, with value references assigned per base type in
 /// declaration order.
 pub struct Declarations<M> {
     list: Vec<Declaration<M>>,
+    /// The number of continuous states.
+    states: usize,
     /// Per base type (Real, Integer, Boolean, String): value reference → index in `list`.
     by_vr: [Vec<usize>; 4],
 }
@@ -302,12 +392,55 @@ fn type_index(ty: VarType) -> usize {
 }
 
 impl<M: DeclaredModel> Declarations<M> {
-    pub fn new(list: Vec<Declaration<M>>) -> Self {
+    /// The declarations, followed by the derivative `der(<name>)` of every declaration marked
+    /// as a continuous state, in the order of the state vector.
+    ///
+    /// # Panics
+    /// If the states are not numbered `0..n`, each once, or a state is not a continuous Real
+    /// (a programming error in the model's declarations, caught by its tests).
+    pub fn new(mut list: Vec<Declaration<M>>) -> Self {
+        let mut states: Vec<(usize, String, Option<&'static str>, Option<f64>)> = list
+            .iter()
+            .filter_map(|d| {
+                let k = d.state?;
+                assert!(
+                    matches!(d.typed, Typed::Real(_)) && d.variability == Variability::Continuous,
+                    "state {} must be a continuous Real",
+                    d.name
+                );
+                Some((k, d.name.clone(), d.unit, d.nominal))
+            })
+            .collect();
+        states.sort_by_key(|s| s.0);
+        for (i, (k, name, _, _)) in states.iter().enumerate() {
+            assert_eq!(
+                *k, i,
+                "continuous states must be numbered 0..n, each once ({name})"
+            );
+        }
+        for (k, name, unit, _) in states {
+            let mut d = Declaration::new(
+                format!("der({name})"),
+                Causality::Local,
+                Variability::Continuous,
+                Access::<M, f64>::Derivative(k),
+            )
+            .initial(Initial::Calculated)
+            .describe(format!("time derivative of {name}"));
+            d.unit = unit
+                .map(|u| per_second(u).unwrap_or_else(|| panic!("no unit for der({name}) of {u}")));
+            list.push(d);
+        }
         let mut by_vr: [Vec<usize>; 4] = Default::default();
         for (i, d) in list.iter().enumerate() {
             by_vr[type_index(d.ty())].push(i);
         }
-        Declarations { list, by_vr }
+        let states = list.iter().filter(|d| d.state.is_some()).count();
+        Declarations {
+            list,
+            states,
+            by_vr,
+        }
     }
 
     fn vr_of(&self, index: usize) -> u32 {
@@ -346,6 +479,15 @@ impl<M: DeclaredModel> Declarations<M> {
                     min: d.min,
                     max: d.max,
                     dependencies: d.dependencies.clone(),
+                    derivative_of: match &d.typed {
+                        Typed::Real(Access::Derivative(k)) => self
+                            .list
+                            .iter()
+                            .find(|s| s.state == Some(*k))
+                            .map(|s| s.name.clone()),
+                        _ => None,
+                    },
+                    nominal: d.nominal,
                     ..Variable::new(
                         d.name.clone(),
                         self.vr_of(i),
@@ -390,11 +532,14 @@ impl<M: DeclaredModel> ModelFactory for DeclaredFactory<M> {
     }
 
     fn create(&self) -> Box<dyn Model> {
+        let nx = self.declarations.states;
         Box::new(Declared {
             model: (self.make)(),
             make: self.make.clone(),
             declarations: self.declarations.clone(),
             initialized: false,
+            interface: None,
+            dx: vec![0.0; nx],
         })
     }
 }
@@ -406,6 +551,10 @@ pub struct Declared<M> {
     declarations: Arc<Declarations<M>>,
     /// Initialization has ended: start values now read as outputs.
     initialized: bool,
+    /// Given to every fresh model (a restore makes one).
+    interface: Option<Interface>,
+    /// Model Exchange: scratch for reading one derivative.
+    dx: Vec<f64>,
 }
 
 /// The FMU state of a declared model: every stored variable in declaration order, the
@@ -454,6 +603,14 @@ impl<M: DeclaredModel> Declared<M> {
         access.get(&mut self.model, self.initialized)
     }
 
+    fn fresh(&self) -> M {
+        let mut fresh = (self.make)();
+        if let Some(interface) = self.interface {
+            fresh.set_interface(interface);
+        }
+        fresh
+    }
+
     fn set<T: Clone>(
         &mut self,
         ty: VarType,
@@ -479,6 +636,13 @@ fn next<T>(values: &mut std::vec::IntoIter<T>, what: &str) -> Result<T, String> 
 
 impl<M: DeclaredModel> Model for Declared<M> {
     fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+        if let Typed::Real(Access::Derivative(k)) =
+            &self.declarations.find(VarType::Real, vr)?.typed
+        {
+            let k = *k;
+            self.model.get_derivatives(&mut self.dx)?;
+            return Ok(self.dx[k]);
+        }
         self.get(VarType::Real, vr, real)
     }
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
@@ -547,7 +711,7 @@ impl<M: DeclaredModel> Model for Declared<M> {
                 rest.len()
             ));
         }
-        let mut fresh = (self.make)();
+        let mut fresh = self.fresh();
         let mut reals = snapshot.reals.into_iter();
         let mut integers = snapshot.integers.into_iter();
         let mut booleans = snapshot.booleans.into_iter();
@@ -583,5 +747,30 @@ impl<M: DeclaredModel> Model for Declared<M> {
         self.model = fresh;
         self.initialized = snapshot.initialized;
         Ok(())
+    }
+
+    fn set_interface(&mut self, interface: Interface) {
+        self.interface = Some(interface);
+        self.model.set_interface(interface);
+    }
+
+    fn set_time(&mut self, time: f64) {
+        self.model.set_time(time);
+    }
+
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        self.model.get_continuous_states(x)
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        self.model.set_continuous_states(x)
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        self.model.get_derivatives(dx)
+    }
+
+    fn completed_integrator_step(&mut self) -> Result<(), String> {
+        self.model.completed_integrator_step()
     }
 }

@@ -1,0 +1,80 @@
+//! A generic FMI layer for FMI 2.0 and FMI 3.0, each with Co-Simulation and Model Exchange. A
+//! model implements [`model::Model`] (usually through the declarations of [`variables`]) and
+//! describes itself with a [`model::ModelDescription`]; the layer supplies the C functions,
+//! the state machines, the checks, logging, FMU state serialization and the
+//! modelDescription.xml of both versions. It knows nothing about robots.
+//!
+//! - This module and its direct children are version-neutral: the model trait and the
+//!   variable declarations, units, the FMU-state byte format, logging, the instance and the
+//!   common frame of every entry point, the shared XML rules, packaging and documentation.
+//! - [`fmi2`] and [`fmi3`]: per version the C types, the state machine (its modes and each
+//!   function's rule), the C functions and the modelDescription.xml writer.
+//!
+//! The C functions are `#[no_mangle]` functions of the layer; only the instantiate functions
+//! need the library's model registry and come from [`export_fmi!`](crate::export_fmi).
+
+pub mod calls;
+pub mod documentation;
+pub mod entry;
+pub mod export;
+pub mod fmi2;
+pub mod fmi3;
+pub mod fmu_state;
+pub mod instance;
+pub mod log;
+pub mod model;
+pub mod package;
+pub mod status;
+pub mod units;
+pub mod variables;
+pub mod xml;
+
+pub use model::*;
+pub use status::Status;
+pub use variables::{Declaration, DeclaredFactory, DeclaredModel};
+
+/// The FMI version of an FMU file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FmiVersion {
+    Fmi2,
+    Fmi3,
+}
+
+impl FmiVersion {
+    pub fn name(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "FMI 2.0",
+            FmiVersion::Fmi3 => "FMI 3.0",
+        }
+    }
+
+    /// The modelDescription.xml of `desc` in this version, or every problem found in it.
+    pub fn try_model_description_xml(self, desc: &ModelDescription) -> Result<String, String> {
+        match self {
+            FmiVersion::Fmi2 => fmi2::xml::try_model_description_xml(desc),
+            FmiVersion::Fmi3 => fmi3::xml::try_model_description_xml(desc),
+        }
+    }
+}
+
+/// The GUID of a model: a name-based UUID (v5) of its whole description, so that any change
+/// of the variable table or defaults gives a new GUID and an old binary refuses a new XML.
+/// FMI 3.0 uses it as the instantiation token.
+pub fn guid(description: &ModelDescription) -> String {
+    let namespace = uuid::Uuid::from_bytes(*b"spacerobot-fmu\x00\x02");
+    let id = uuid::Uuid::new_v5(&namespace, format!("{description:?}").as_bytes());
+    format!("{{{id}}}")
+}
+
+/// Log categories of the layer itself, declared in every modelDescription.xml before the
+/// model's own. Errors are always logged, whatever fmi2SetDebugLogging / fmi3SetDebugLogging
+/// say.
+pub const LAYER_LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logStatusError",
+        "Errors: illegal calls, bad arguments, refused values",
+    ),
+    ("logStatusWarning", "Warnings"),
+    ("logStatusFatal", "Fatal errors (a panic inside the FMU)"),
+    ("logCalls", "Every FMI function call with its arguments"),
+];
