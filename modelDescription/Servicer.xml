@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{5e8af745-08ca-5d33-af3f-43e4c59e1ad0}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{cb2e05e7-a065-5878-8e5d-62f7aae7a11d}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -22,6 +22,10 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -1148,263 +1152,303 @@
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="base.quaternion.w" valueReference="257" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.dddq_ref[1]" valueReference="257" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="base.quaternion.x" valueReference="258" description="base attitude quaternion, x" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.dddq_ref[2]" valueReference="258" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="base.quaternion.y" valueReference="259" description="base attitude quaternion, y" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.dddq_ref[3]" valueReference="259" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="base.quaternion.z" valueReference="260" description="base attitude quaternion, z" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.dddq_ref[4]" valueReference="260" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="base.omega.x" valueReference="261" description="base angular velocity (inertial) x" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.dddq_ref[1]" valueReference="261" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="base.omega.y" valueReference="262" description="base angular velocity (inertial) y" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.dddq_ref[2]" valueReference="262" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="base.omega.z" valueReference="263" description="base angular velocity (inertial) z" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.dddq_ref[3]" valueReference="263" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="system.cm.x" valueReference="264" description="system CM x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.dddq_ref[1]" valueReference="264" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="system.cm.y" valueReference="265" description="system CM y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.dddq_ref[2]" valueReference="265" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="system.cm.z" valueReference="266" description="system CM z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.dddq_ref[3]" valueReference="266" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="system.p.x" valueReference="267" description="linear momentum x" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.w" valueReference="267" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="system.p.y" valueReference="268" description="linear momentum y" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.x" valueReference="268" description="base attitude quaternion, x" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="system.p.z" valueReference="269" description="linear momentum z" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.y" valueReference="269" description="base attitude quaternion, y" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="system.L.x" valueReference="270" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.quaternion.z" valueReference="270" description="base attitude quaternion, z" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="system.L.y" valueReference="271" description="angular momentum about the system CM, y" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.omega.x" valueReference="271" description="base angular velocity (inertial) x" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="system.L.z" valueReference="272" description="angular momentum about the system CM, z" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.omega.y" valueReference="272" description="base angular velocity (inertial) y" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="system.energy" valueReference="273" description="kinetic energy, rotors included" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="base.omega.z" valueReference="273" description="base angular velocity (inertial) z" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="grapple.current[1]" valueReference="274" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.x" valueReference="274" description="system CM x" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="grapple.current[2]" valueReference="275" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.y" valueReference="275" description="system CM y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="grapple.current[3]" valueReference="276" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.z" valueReference="276" description="system CM z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="grapple.current[4]" valueReference="277" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.x" valueReference="277" description="linear momentum x" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="tool.current[1]" valueReference="278" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.y" valueReference="278" description="linear momentum y" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="tool.current[2]" valueReference="279" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.z" valueReference="279" description="linear momentum z" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="tool.current[3]" valueReference="280" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.x" valueReference="280" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="boom.current[1]" valueReference="281" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.y" valueReference="281" description="angular momentum about the system CM, y" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="boom.current[2]" valueReference="282" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.z" valueReference="282" description="angular momentum about the system CM, z" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="boom.current[3]" valueReference="283" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.energy" valueReference="283" description="kinetic energy, rotors included" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="grapple.torque[1]" valueReference="284" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[1]" valueReference="284" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="grapple.torque[2]" valueReference="285" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[2]" valueReference="285" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="grapple.torque[3]" valueReference="286" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[3]" valueReference="286" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="grapple.torque[4]" valueReference="287" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[4]" valueReference="287" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="tool.torque[1]" valueReference="288" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[1]" valueReference="288" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="tool.torque[2]" valueReference="289" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[2]" valueReference="289" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="tool.torque[3]" valueReference="290" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[3]" valueReference="290" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="boom.torque[1]" valueReference="291" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[1]" valueReference="291" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="boom.torque[2]" valueReference="292" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[2]" valueReference="292" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="boom.torque[3]" valueReference="293" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[3]" valueReference="293" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="grapple.voltage[1]" valueReference="294" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[1]" valueReference="294" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="grapple.voltage[2]" valueReference="295" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[2]" valueReference="295" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="grapple.voltage[3]" valueReference="296" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[3]" valueReference="296" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="grapple.voltage[4]" valueReference="297" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[4]" valueReference="297" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="tool.voltage[1]" valueReference="298" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[1]" valueReference="298" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="tool.voltage[2]" valueReference="299" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[2]" valueReference="299" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="tool.voltage[3]" valueReference="300" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[3]" valueReference="300" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="boom.voltage[1]" valueReference="301" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[1]" valueReference="301" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="boom.voltage[2]" valueReference="302" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[2]" valueReference="302" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="boom.voltage[3]" valueReference="303" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[3]" valueReference="303" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="grapple.tip.x" valueReference="304" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[1]" valueReference="304" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="grapple.tip.y" valueReference="305" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[2]" valueReference="305" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="grapple.tip.z" valueReference="306" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[3]" valueReference="306" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="grapple.tip.vx" valueReference="307" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.voltage[4]" valueReference="307" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="grapple.tip.vy" valueReference="308" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.voltage[1]" valueReference="308" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="grapple.tip.vz" valueReference="309" description="tip velocity z" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.voltage[2]" valueReference="309" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="tool.tip.x" valueReference="310" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="tool.voltage[3]" valueReference="310" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="tool.tip.y" valueReference="311" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.voltage[1]" valueReference="311" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="tool.tip.z" valueReference="312" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.voltage[2]" valueReference="312" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="tool.tip.vx" valueReference="313" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="boom.voltage[3]" valueReference="313" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="tool.tip.vy" valueReference="314" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.tip.x" valueReference="314" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="tool.tip.vz" valueReference="315" description="tip velocity z" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.tip.y" valueReference="315" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="boom.tip.x" valueReference="316" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.z" valueReference="316" description="tip z" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="boom.tip.y" valueReference="317" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.tip.vx" valueReference="317" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="boom.tip.z" valueReference="318" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.tip.vy" valueReference="318" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="boom.tip.vx" valueReference="319" description="tip velocity x" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.vz" valueReference="319" description="tip velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="boom.tip.vy" valueReference="320" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.tip.x" valueReference="320" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="boom.tip.vz" valueReference="321" description="tip velocity z" causality="output" variability="continuous">
+    <ScalarVariable name="tool.tip.y" valueReference="321" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 334 -->
+    <ScalarVariable name="tool.tip.z" valueReference="322" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 335 -->
+    <ScalarVariable name="tool.tip.vx" valueReference="323" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 336 -->
+    <ScalarVariable name="tool.tip.vy" valueReference="324" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 337 -->
+    <ScalarVariable name="tool.tip.vz" valueReference="325" description="tip velocity z" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 338 -->
+    <ScalarVariable name="boom.tip.x" valueReference="326" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 339 -->
+    <ScalarVariable name="boom.tip.y" valueReference="327" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 340 -->
+    <ScalarVariable name="boom.tip.z" valueReference="328" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 341 -->
+    <ScalarVariable name="boom.tip.vx" valueReference="329" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 342 -->
+    <ScalarVariable name="boom.tip.vy" valueReference="330" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 343 -->
+    <ScalarVariable name="boom.tip.vz" valueReference="331" description="tip velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1436,16 +1480,6 @@
       <Unknown index="226" dependencies=""/>
       <Unknown index="227" dependencies=""/>
       <Unknown index="228" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies=""/>
-      <Unknown index="271" dependencies=""/>
-      <Unknown index="272" dependencies=""/>
-      <Unknown index="273" dependencies=""/>
-      <Unknown index="274" dependencies=""/>
-      <Unknown index="275" dependencies=""/>
-      <Unknown index="276" dependencies=""/>
-      <Unknown index="277" dependencies=""/>
-      <Unknown index="278" dependencies=""/>
       <Unknown index="279" dependencies=""/>
       <Unknown index="280" dependencies=""/>
       <Unknown index="281" dependencies=""/>
@@ -1473,26 +1507,26 @@
       <Unknown index="303" dependencies=""/>
       <Unknown index="304" dependencies=""/>
       <Unknown index="305" dependencies=""/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="315"/>
-      <Unknown index="316" dependencies=""/>
-      <Unknown index="317" dependencies=""/>
-      <Unknown index="318" dependencies=""/>
-      <Unknown index="319" dependencies=""/>
-      <Unknown index="320" dependencies=""/>
-      <Unknown index="321" dependencies=""/>
-      <Unknown index="322" dependencies=""/>
-      <Unknown index="323" dependencies=""/>
-      <Unknown index="324" dependencies=""/>
-      <Unknown index="325" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
       <Unknown index="326" dependencies=""/>
       <Unknown index="327" dependencies=""/>
       <Unknown index="328" dependencies=""/>
@@ -1501,18 +1535,18 @@
       <Unknown index="331" dependencies=""/>
       <Unknown index="332" dependencies=""/>
       <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
       <Unknown index="279"/>
       <Unknown index="280"/>
       <Unknown index="281"/>
@@ -1568,6 +1602,16 @@
       <Unknown index="331"/>
       <Unknown index="332"/>
       <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

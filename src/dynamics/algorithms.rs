@@ -277,35 +277,20 @@ pub(crate) fn forward_dynamics(
     Ok(())
 }
 
-/// Free-floating inverse dynamics: `H [a_b; qdd] + C = [0; tau]` with the base floating
-/// (`a_b` unknown), for the free joints (locked ones: `qdd = 0`, `tau` = 0 here). The map is
-/// affine in `qdd`, so it is split into a feedforward part (with `C`) and a linear feedback
-/// part (without): `tau_ff` for `qdd_ff`, `tau_fb` for `qdd_fb`, and
-/// `tau(qdd_ff + qdd_fb) = tau_ff + tau_fb`. Needs [`crba`] and [`rnea_bias`] (and reads the
-/// unfactored blocks, so it may run before or after [`forward_dynamics`]).
+/// Free-floating inverse dynamics: the joint torques `tau` for joint accelerations `qdd` with
+/// the base floating, `H [a_b; qdd] + C = [0; tau]` (`a_b` unknown), for the free joints
+/// (locked ones: `qdd = 0`, `tau` = 0 here). `with_bias = false` leaves `C` out: the map is
+/// then linear in `qdd` (the servo's feedback part). Needs [`crba`], and [`rnea_bias`] when
+/// `with_bias` (it reads the unfactored blocks, so it may run before or after
+/// [`forward_dynamics`]).
 pub(crate) fn inverse_free_floating(
     model: &MultibodyModel,
     data: &MultibodyData,
-    qdd_ff: &[f64],
-    qdd_fb: &[f64],
-    tau_ff: &mut [f64],
-    tau_fb: &mut [f64],
-) -> Result<(), String> {
-    let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
-    free_floating_part(model, data, &hbb, qdd_ff, true, tau_ff);
-    free_floating_part(model, data, &hbb, qdd_fb, false, tau_fb);
-    Ok(())
-}
-
-/// One part of [`inverse_free_floating`], given the factored `H_bb`.
-fn free_floating_part(
-    model: &MultibodyModel,
-    data: &MultibodyData,
-    hbb: &InertiaSolver,
     qdd: &[f64],
     with_bias: bool,
     tau: &mut [f64],
-) {
+) -> Result<(), String> {
+    let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
     let mut a_base = [0.0; 6];
     if with_bias {
         for (a, c) in a_base.iter_mut().zip(&data.c) {
@@ -344,26 +329,28 @@ fn free_floating_part(
             tau[k] = sum;
         }
     }
+    Ok(())
 }
 
-/// Base twist giving zero total momentum for joint rates `dq`: `H_bb v0 = -H_bq dq` (needs
-/// [`crba`] and [`dense_mass_matrix`]).
+/// Base twist giving zero total momentum for joint rates `dq`: `H_bb v0 = -H_bq dq`, solved
+/// through the base's composite inertia (needs [`crba`]).
 pub(crate) fn zero_momentum_base_twist(
     model: &MultibodyModel,
     data: &MultibodyData,
     dq: &[f64],
 ) -> Result<[f64; 6], String> {
-    let dim = model.dim;
-    let mut hbb = [[0.0; 6]; 6];
+    let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
     let mut v0 = [0.0; 6];
-    for r in 0..6 {
-        hbb[r].copy_from_slice(&data.h[r * dim..r * dim + 6]);
-        v0[r] = -(0..model.n)
-            .map(|k| data.h[r * dim + 6 + k] * dq[k])
-            .sum::<f64>();
+    for (k, col) in data.cols.iter().enumerate().take(model.n) {
+        let f = &col.f;
+        for (v, h) in v0
+            .iter_mut()
+            .zip([f.ang.x, f.ang.y, f.ang.z, f.lin.x, f.lin.y, f.lin.z])
+        {
+            *v -= h * dq[k];
+        }
     }
-    let inv_d = ldl6(&mut hbb)?;
-    solve6(&hbb, &inv_d, &mut v0);
+    hbb.solve(&mut v0);
     Ok(v0)
 }
 

@@ -90,7 +90,7 @@ impl Plant {
             .collect();
         let n = model.n;
         Plant {
-            servo: Servo::new(servo, &motors),
+            servo: Servo::new(servo, &model, &motors),
             origin_yaw: robot.joints().map(|j| j.origin.rpy[2]).collect(),
             motors,
             layout: Layout { n },

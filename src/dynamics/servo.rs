@@ -1,19 +1,34 @@
-//! The servo drive: free-floating computed torque plus PD feedback, turned into motor voltages
-//! by a current loop through each motor's inductance, saturated at `V_max`.
+//! The servo drive: feedforward from the reference motion, free-floating computed-torque
+//! feedback, and a current loop through each motor's inductance, saturated at `V_max`.
 //!
-//! With the references extrapolated from the instant they were sampled (`τ` = time since
-//! then), `q_r = q_ref + dq_ref τ + ddq_ref τ²/2`, `dq_r = dq_ref + ddq_ref τ`, the desired
-//! acceleration is `q̈_d = ddq_ref + kd (dq_r - dq) + kp (q_r - q)`; the base is unactuated, so
-//! `τ_d` solves `H [a_base; q̈_d] + C = [0; τ_d]`. The current loop:
-//! `i_d = (τ_d / N + b N dq) / K`, `V = R i_d + K N dq + L kc (i_d - i)`, clamped to
-//! `±V_max`, so that in the linear range `di/dt = (kc + R/L) (i_d - i)`. Locked joints' motors
-//! get 0 V.
+//! The references are extrapolated from the instant they were sampled (`τ` = time since then):
+//! `q_r = q_ref + dq_ref τ + ddq_ref τ²/2 + dddq_ref τ³/6` and its derivatives, so that
+//! references held over several steps describe one continuous motion.
+//! - Feedforward: `τ_ff(τ)`, the free-floating inverse dynamics of the reference motion
+//!   (`H(q_r) [a_b; q̈_r] + C(q_r, ν_r) = [0; τ_ff]`, the base twist of `ν_r` the zero-momentum
+//!   one for `dq_r`), and its rate `τ̇_ff`: the motor current that produces it,
+//!   `i_ff = (τ_ff / N + b N dq) / K`, and its rate `di_ff/dt = (τ̇_ff / N + b N q̈_r) / K`.
+//!   `τ_ff` is a function of the reference time alone, so it is evaluated on a grid of
+//!   reference time (four Chebyshev–Lobatto nodes per [`SEGMENT`]) and interpolated with its
+//!   derivative: one inverse dynamics per millisecond, whatever the integrator does.
+//! - Feedback: `q̈_fb = kd (dq_r - dq) + kp (q_r - q)` through the free-floating inverse
+//!   dynamics at the actual state (the linear part, no bias), as a current `i_fb` bounded by
+//!   what `V_max` can slew at the position loop's bandwidth.
+//! - Current loop: `V = R i_d + K N dq + L (di_ff/dt + kc (i_d - i))`, `i_d = i_ff + i_fb`,
+//!   clamped to `±V_max`. With exact references and model and `kp = kd = kc = 0` this is pure
+//!   feedforward and the robot follows the references exactly.
+//!
+//! Locked joints' motors get 0 V.
 
-use super::algorithms::inverse_free_floating;
+use super::algorithms::{
+    crba, inverse_free_floating, kinematics, rnea_bias, zero_momentum_base_twist,
+};
 use super::data::MultibodyData;
 use super::model::MultibodyModel;
 use super::plant::MotorModel;
 use super::simulator::Inputs;
+use super::spatial::Motion;
+use nalgebra::Vector3;
 
 /// Servo gains.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,29 +73,79 @@ impl ServoGains {
     }
 }
 
+/// Length of reference time over which the feedforward is one cubic (s).
+pub const SEGMENT: f64 = 4e-3;
+
+/// Chebyshev–Lobatto nodes of a segment, as fractions of it: `(1 - cos(kπ/3)) / 2`.
+const NODES: [f64; 4] = [0.0, 0.25, 0.75, 1.0];
+
+/// The references of one joint extrapolated `tau` after they were sampled:
+/// `(q, dq, ddq, dddq)`.
+pub fn extrapolate(inputs: &Inputs, k: usize, tau: f64) -> (f64, f64, f64, f64) {
+    let (q, dq, a, j) = (
+        inputs.q_ref[k],
+        inputs.dq_ref[k],
+        inputs.ddq_ref[k],
+        inputs.dddq_ref[k],
+    );
+    (
+        q + tau * (dq + tau * (0.5 * a + tau * j / 6.0)),
+        dq + tau * (a + 0.5 * tau * j),
+        a + tau * j,
+        j,
+    )
+}
+
+/// The feedforward torque on one segment of reference time: its value at the nodes, per joint.
+struct Segment {
+    index: i64,
+    /// `[joint][node]`, flattened.
+    torque: Vec<f64>,
+}
+
 /// The servo and its workspace.
 pub(crate) struct Servo {
     gains: ServoGains,
-    /// Generalized force of the reference acceleration alone (with the bias), and of the PD
-    /// correction on top of it.
-    tau_ff: Vec<f64>,
-    tau_fb: Vec<f64>,
-    qdd_ff: Vec<f64>,
+    /// The reference motion's own multibody workspace (the feedforward is evaluated on it).
+    reference: MultibodyData,
+    /// The two most recent feedforward segments, and the references they were computed for.
+    segments: [Segment; 2],
+    computed_for: Inputs,
+    q_r: Vec<f64>,
+    dq_r: Vec<f64>,
+    ddq_r: Vec<f64>,
+    /// The feedforward torque and its rate at the current reference time.
+    ff_torque: Vec<f64>,
+    ff_rate: Vec<f64>,
     qdd_fb: Vec<f64>,
+    tau_fb: Vec<f64>,
+    /// The reference motion's inverse dynamics at one node.
+    node_torque: Vec<f64>,
     /// Per joint, the bound of the feedback current: what the voltage limit can slew at the
     /// position loop's bandwidth, `V_max / (L √kp)`.
     i_fb_max: Vec<f64>,
 }
 
 impl Servo {
-    pub fn new(gains: ServoGains, motors: &[MotorModel]) -> Self {
+    pub fn new(gains: ServoGains, model: &MultibodyModel, motors: &[MotorModel]) -> Self {
         let n = motors.len();
+        let segment = || Segment {
+            index: i64::MIN,
+            torque: vec![0.0; 4 * n],
+        };
         Servo {
             gains,
-            tau_ff: vec![0.0; n],
-            tau_fb: vec![0.0; n],
-            qdd_ff: vec![0.0; n],
+            reference: MultibodyData::new(model),
+            segments: [segment(), segment()],
+            computed_for: Inputs::zeros(n),
+            q_r: vec![0.0; n],
+            dq_r: vec![0.0; n],
+            ddq_r: vec![0.0; n],
+            ff_torque: vec![0.0; n],
+            ff_rate: vec![0.0; n],
             qdd_fb: vec![0.0; n],
+            tau_fb: vec![0.0; n],
+            node_torque: vec![0.0; n],
             i_fb_max: motors
                 .iter()
                 .map(|m| gains.v_max / (m.l * gains.kp.sqrt().max(1e-9)))
@@ -88,8 +153,86 @@ impl Servo {
         }
     }
 
+    /// The free-floating inverse dynamics of the reference motion at reference time `tau`,
+    /// into `node_torque`.
+    fn reference_torque(
+        &mut self,
+        model: &MultibodyModel,
+        inputs: &Inputs,
+        tau: f64,
+    ) -> Result<(), String> {
+        for k in 0..model.n {
+            let locked = model.joints[k].locked;
+            let (q, dq, ddq, _) = extrapolate(inputs, k, tau);
+            self.q_r[k] = if locked { inputs.q_ref[k] } else { q };
+            self.dq_r[k] = if locked { 0.0 } else { dq };
+            self.ddq_r[k] = if locked { 0.0 } else { ddq };
+        }
+        let data = &mut self.reference;
+        kinematics(model, data, &self.q_r);
+        crba(model, data);
+        let v0 = zero_momentum_base_twist(model, data, &self.dq_r)?;
+        let base = Motion::new(
+            Vector3::new(v0[0], v0[1], v0[2]),
+            Vector3::new(v0[3], v0[4], v0[5]),
+        );
+        rnea_bias(model, data, &base, &self.dq_r);
+        inverse_free_floating(model, data, &self.ddq_r, true, &mut self.node_torque)
+    }
+
+    /// The feedforward torque and its rate at reference time `tau`, per joint, into
+    /// `ff_torque` and `ff_rate`, through the cached segment that holds `tau` (computed if
+    /// needed).
+    fn feedforward(
+        &mut self,
+        model: &MultibodyModel,
+        inputs: &Inputs,
+        tau: f64,
+    ) -> Result<(), String> {
+        if !same_references(&self.computed_for, inputs) {
+            for s in &mut self.segments {
+                s.index = i64::MIN;
+            }
+            for (dst, src) in [
+                (&mut self.computed_for.q_ref, &inputs.q_ref),
+                (&mut self.computed_for.dq_ref, &inputs.dq_ref),
+                (&mut self.computed_for.ddq_ref, &inputs.ddq_ref),
+                (&mut self.computed_for.dddq_ref, &inputs.dddq_ref),
+            ] {
+                dst.copy_from_slice(src);
+            }
+        }
+        let index = (tau / SEGMENT).floor() as i64;
+        let slot = match self.segments.iter().position(|s| s.index == index) {
+            Some(slot) => slot,
+            None => {
+                // replace the older one: the other is the segment just before or after
+                let slot = usize::from(self.segments[0].index > self.segments[1].index);
+                let n = model.n;
+                for (node, frac) in NODES.iter().enumerate() {
+                    self.reference_torque(model, inputs, (index as f64 + frac) * SEGMENT)?;
+                    for k in 0..n {
+                        self.segments[slot].torque[4 * k + node] = self.node_torque[k];
+                    }
+                }
+                self.segments[slot].index = index;
+                slot
+            }
+        };
+        // cubic Lagrange interpolation on the nodes, and its derivative
+        let x = tau / SEGMENT - index as f64;
+        let (weights, slopes) = lagrange(x);
+        let segment = &self.segments[slot];
+        for k in 0..model.n {
+            let values = &segment.torque[4 * k..4 * k + 4];
+            self.ff_torque[k] = (0..4).map(|i| weights[i] * values[i]).sum();
+            self.ff_rate[k] = (0..4).map(|i| slopes[i] * values[i]).sum::<f64>() / SEGMENT;
+        }
+        Ok(())
+    }
+
     /// The motor voltages at `(q, dq, current)`, `age` seconds after the references were
-    /// sampled. Needs `crba` and `rnea_bias` at this state.
+    /// sampled. Needs `crba` at this state in `data`.
     #[allow(clippy::too_many_arguments)]
     pub fn voltages(
         &mut self,
@@ -103,29 +246,20 @@ impl Servo {
         age: f64,
         voltage: &mut [f64],
     ) -> Result<(), String> {
-        let g = &self.gains;
-        // Feedforward: the free-floating inverse dynamics of the reference acceleration;
-        // feedback: the computed torque of the PD correction on top of it. The inverse
-        // dynamics is affine in q̈, so both come from one solve.
+        self.feedforward(model, inputs, age)?;
+        let g = self.gains;
         for (k, joint) in model.joints.iter().enumerate() {
-            (self.qdd_ff[k], self.qdd_fb[k]) = if joint.locked {
-                (0.0, 0.0)
+            self.qdd_fb[k] = if joint.locked {
+                0.0
             } else {
-                let acc = inputs.ddq_ref[k];
-                let rate_ref = inputs.dq_ref[k] + acc * age;
-                let pos_ref = inputs.q_ref[k] + (inputs.dq_ref[k] + 0.5 * acc * age) * age;
-                (acc, g.kd * (rate_ref - dq[k]) + g.kp * (pos_ref - q[k]))
+                let (q_r, dq_r, ddq_r, _) = extrapolate(inputs, k, age);
+                self.ddq_r[k] = ddq_r;
+                g.kd * (dq_r - dq[k]) + g.kp * (q_r - q[k])
             };
         }
-        inverse_free_floating(
-            model,
-            data,
-            &self.qdd_ff,
-            &self.qdd_fb,
-            &mut self.tau_ff,
-            &mut self.tau_fb,
-        )?;
+        inverse_free_floating(model, data, &self.qdd_fb, false, &mut self.tau_fb)?;
         for (k, (joint, m)) in model.joints.iter().zip(motors).enumerate() {
+            let (tau_ff, tau_ff_rate) = (self.ff_torque[k], self.ff_rate[k]);
             voltage[k] = if joint.locked {
                 0.0
             } else {
@@ -135,11 +269,44 @@ impl Servo {
                 // torque.
                 let i_fb_max = self.i_fb_max[k];
                 let i_fb = (self.tau_fb[k] / (m.gear * m.k)).clamp(-i_fb_max, i_fb_max);
-                let i_d = (self.tau_ff[k] / m.gear + m.b * rotor_rate) / m.k + i_fb;
-                let v = m.r * i_d + m.k * rotor_rate + m.l * g.current_gain * (i_d - current[k]);
+                let i_ff = (tau_ff / m.gear + m.b * rotor_rate) / m.k;
+                let i_ff_rate = (tau_ff_rate / m.gear + m.b * m.gear * self.ddq_r[k]) / m.k;
+                let i_d = i_ff + i_fb;
+                let v = m.r * i_d
+                    + m.k * rotor_rate
+                    + m.l * (i_ff_rate + g.current_gain * (i_d - current[k]));
                 v.clamp(-g.v_max, g.v_max)
             };
         }
         Ok(())
     }
+}
+
+/// Cubic Lagrange weights on [`NODES`] at `x` in [0, 1], and their derivatives.
+fn lagrange(x: f64) -> ([f64; 4], [f64; 4]) {
+    let mut w = [0.0; 4];
+    let mut d = [0.0; 4];
+    for i in 0..4 {
+        let mut value = 1.0;
+        let mut slope = 0.0;
+        for j in 0..4 {
+            if j == i {
+                continue;
+            }
+            let denom = NODES[i] - NODES[j];
+            slope = slope * (x - NODES[j]) / denom + value / denom;
+            value *= (x - NODES[j]) / denom;
+        }
+        w[i] = value;
+        d[i] = slope;
+    }
+    (w, d)
+}
+
+fn same_references(a: &Inputs, b: &Inputs) -> bool {
+    let same = |x: &[f64], y: &[f64]| x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+    same(&a.q_ref, &b.q_ref)
+        && same(&a.dq_ref, &b.dq_ref)
+        && same(&a.ddq_ref, &b.ddq_ref)
+        && same(&a.dddq_ref, &b.dddq_ref)
 }

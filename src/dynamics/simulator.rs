@@ -7,8 +7,10 @@ use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 #[cfg(test)]
+use super::algorithms::dense_mass_matrix;
+#[cfg(test)]
 use super::algorithms::rnea_bias;
-use super::algorithms::{crba, dense_mass_matrix, kinematics, zero_momentum_base_twist};
+use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Tolerance};
 use super::plant::{Layout, Plant, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
 use super::servo::ServoGains;
@@ -21,7 +23,8 @@ use crate::robot::{JointNames, Robot};
 pub enum Drive {
     /// The `voltage` inputs go straight to the motors (no saturation).
     Voltage,
-    /// The servo tracks `q_ref`, `dq_ref`, `ddq_ref` and produces voltages within `v_max`.
+    /// The servo tracks `q_ref`, `dq_ref`, `ddq_ref`, `dddq_ref` and produces voltages within
+    /// `v_max`.
     Servo,
 }
 
@@ -52,6 +55,7 @@ pub struct Inputs {
     pub q_ref: Vec<f64>,
     pub dq_ref: Vec<f64>,
     pub ddq_ref: Vec<f64>,
+    pub dddq_ref: Vec<f64>,
     /// Time since the references were sampled (0 when they were just set): the servo
     /// extrapolates them over `age + τ`, so references held over several steps describe one
     /// continuous motion.
@@ -65,6 +69,7 @@ impl Inputs {
             q_ref: vec![0.0; n_joints],
             dq_ref: vec![0.0; n_joints],
             ddq_ref: vec![0.0; n_joints],
+            dddq_ref: vec![0.0; n_joints],
             age: 0.0,
         }
     }
@@ -259,7 +264,6 @@ impl Simulator {
         let plant = &mut self.plant;
         kinematics(&plant.model, &mut plant.data, q);
         crba(&plant.model, &mut plant.data);
-        dense_mass_matrix(&plant.model, &mut plant.data);
         let v0 = zero_momentum_base_twist(&plant.model, &plant.data, dq)?;
         x[Layout::OMEGA..Layout::VEL + 3].copy_from_slice(&v0);
         self.fsal_valid = false;
@@ -272,11 +276,12 @@ impl Simulator {
 
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), String> {
         let n = self.plant.model.n;
-        let fields: [(&str, &[f64]); 4] = [
+        let fields: [(&str, &[f64]); 5] = [
             ("V", &inputs.voltage),
             ("q_ref", &inputs.q_ref),
             ("dq_ref", &inputs.dq_ref),
             ("ddq_ref", &inputs.ddq_ref),
+            ("dddq_ref", &inputs.dddq_ref),
         ];
         for (name, values) in fields {
             if values.len() != n {

@@ -567,26 +567,29 @@ fn locked_joint_behaves_as_one_rigid_link() {
     assert!(a.joints[1].torque.abs() > 1e-6);
 }
 
-fn quintic(q0: f64, q1: f64, t: f64, duration: f64) -> (f64, f64, f64) {
+/// The rest-to-rest quintic from `q0` to `q1` over `duration`: `(q, dq, ddq, dddq)` at `t`.
+fn quintic(q0: f64, q1: f64, t: f64, duration: f64) -> (f64, f64, f64, f64) {
     let s = (t / duration).clamp(0.0, 1.0);
     let d = q1 - q0;
-    let (p, v, a) = if t >= duration {
-        (1.0, 0.0, 0.0)
+    let (p, v, a, j) = if t >= duration {
+        (1.0, 0.0, 0.0, 0.0)
     } else {
         (
             s * s * s * (10.0 - 15.0 * s + 6.0 * s * s),
             30.0 * s * s * (1.0 - s) * (1.0 - s) / duration,
             60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (duration * duration),
+            60.0 * (1.0 - 6.0 * s + 6.0 * s * s) / (duration * duration * duration),
         )
     };
-    (q0 + d * p, d * v, d * a)
+    (q0 + d * p, d * v, d * a, d * j)
 }
 
-#[test]
-#[cfg_attr(debug_assertions, ignore = "10 s at 1 ms steps: run with --release")]
-fn servo_tracks_a_quintic_rest_to_rest_motion() {
+/// The servo on the paper robot following quintics of every joint over 10 s at 1 ms
+/// communication steps: `(max tracking error, final error, peak |V|, max voltage jump at
+/// the communication points)`, angles in rad.
+fn servo_run(gains: ServoGains) -> (f64, f64, f64, f64) {
     let params = paper();
-    let mut sim = simulator(&params, Drive::Servo);
+    let mut sim = Simulator::new(&params, Drive::Servo, gains, Tolerance::default()).unwrap();
     let q_final = [30.0 * DEG, 30.0 * DEG, 140.0 * DEG, -40.0 * DEG];
     let mut state = sim
         .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
@@ -596,13 +599,17 @@ fn servo_tracks_a_quintic_rest_to_rest_motion() {
     let (mut worst, mut worst_v, mut worst_jump) = (0.0f64, 0.0f64, 0.0f64);
     let set_refs = |inputs: &mut Inputs, t: f64| {
         for k in 0..4 {
-            let (q, dq, ddq) = quintic(Q_PAPER[k], q_final[k], t, duration);
-            inputs.q_ref[k] = q;
-            inputs.dq_ref[k] = dq;
-            inputs.ddq_ref[k] = ddq;
+            (
+                inputs.q_ref[k],
+                inputs.dq_ref[k],
+                inputs.ddq_ref[k],
+                inputs.dddq_ref[k],
+            ) = quintic(Q_PAPER[k], q_final[k], t, duration);
         }
+        inputs.age = 0.0;
     };
-    let steps = (duration / dt).round() as usize;
+    // a second past the motion: the robot must come to rest on the target
+    let steps = ((duration + 1.0) / dt).round() as usize;
     for step in 0..steps {
         let t = step as f64 * dt;
         set_refs(&mut inputs, t);
@@ -618,13 +625,13 @@ fn servo_tracks_a_quintic_rest_to_rest_motion() {
             .iter()
             .map(|j| j.voltage)
             .collect();
-        inputs.age = 0.0;
         set_refs(&mut inputs, t + dt);
         let out = sim.outputs(&state, &inputs).unwrap();
         for k in 0..4 {
-            worst_jump = worst_jump.max((out.joints[k].voltage - v_end[k]).abs());
-        }
-        for k in 0..4 {
+            // the quintic's jerk jumps at its start and end: there the voltage must jump
+            if t > 0.0 && t + dt < duration {
+                worst_jump = worst_jump.max((out.joints[k].voltage - v_end[k]).abs());
+            }
             worst = worst.max((out.joints[k].q - inputs.q_ref[k]).abs());
         }
     }
@@ -632,27 +639,80 @@ fn servo_tracks_a_quintic_rest_to_rest_motion() {
     let final_err = (0..4)
         .map(|k| (out.joints[k].q - q_final[k]).abs())
         .fold(0.0, f64::max);
-    println!(
-        "servo: max error {:.2e} deg, final {:.2e} deg, peak |V| {worst_v:.3} V, \
-         V jump at communication points {worst_jump:.1e} V, base moved {:.2} deg",
-        worst / DEG,
-        final_err / DEG,
-        out.base_theta / DEG
-    );
-    assert!(worst < 0.05 * DEG, "tracking error {} deg", worst / DEG);
-    assert!(
-        final_err < 0.01 * DEG,
-        "final error {} deg",
-        final_err / DEG
-    );
-    assert!(worst_v <= ServoGains::default().v_max);
-    // ddq_ref is held over a step, so i_d steps by H Δddq_ref / K at each communication
-    // point and the current loop turns that into a voltage step of L current_gain Δi_d
-    assert!(
-        worst_jump < 0.1,
-        "servo voltage jumps by {worst_jump} V between steps"
-    );
     assert!(out.base_theta.abs() > 1.0 * DEG, "the base must react");
+    (worst, final_err, worst_v, worst_jump)
+}
+
+#[test]
+#[cfg_attr(debug_assertions, ignore = "11 s at 1 ms steps: run with --release")]
+fn servo_tracks_a_quintic_rest_to_rest_motion() {
+    let (worst, final_err, worst_v, worst_jump) = servo_run(ServoGains::default());
+    println!(
+        "servo: max error {worst:.2e} rad, final {final_err:.2e} rad, peak |V| {worst_v:.3} V, \
+         V jump at communication points {worst_jump:.1e} V"
+    );
+    // observed: 6.4e-10 rad, 4.4e-13 rad, 0.33 V, 2.2e-4 V
+    assert!(worst < 2e-9, "tracking error {worst:e} rad");
+    assert!(final_err < 2e-12, "final error {final_err:e} rad");
+    assert!(worst_v <= ServoGains::default().v_max);
+    // The references are extrapolated with their jerk and the current's rate is fed forward,
+    // so the voltage is continuous across communication points but for the jerk's change
+    // over a step (the quintic's snap, h·q⁽⁴⁾), which the current's rate carries: O(h).
+    assert!(
+        worst_jump < 5e-4,
+        "servo voltage jumps by {worst_jump:e} V between steps"
+    );
+}
+
+/// With every feedback gain 0 the servo is pure feedforward: on the exact model and from rest
+/// it must follow the references by itself, so that any missing feedforward term (back-EMF,
+/// the rotor's viscous loss, the reference acceleration, the current's rate, the gears)
+/// shows. The references are a cubic motion from rest set once and held for 10 s, so the
+/// servo's extrapolation of them is exact.
+#[test]
+#[cfg_attr(debug_assertions, ignore = "10 s at 1 ms steps: run with --release")]
+fn feedforward_alone_tracks_the_exact_model() {
+    let mut params = paper();
+    // geared motors with friction, so every motor term matters
+    for (k, joint) in params
+        .arms
+        .iter_mut()
+        .flat_map(|a| a.joints.iter_mut())
+        .enumerate()
+    {
+        joint.motor.N = [3.0, 7.0, 20.0, 50.0][k];
+        joint.motor.b = 2e-4;
+    }
+    let gains = ServoGains {
+        kp: 0.0,
+        kd: 0.0,
+        current_gain: 0.0,
+        ..ServoGains::default()
+    };
+    let mut sim = Simulator::new(&params, Drive::Servo, gains, Tolerance::default()).unwrap();
+    let mut state = sim
+        .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
+        .unwrap();
+    let jerk = [1.8e-3, -1.2e-3, 0.9e-3, 1.5e-3];
+    let mut inputs = Inputs::zeros(4);
+    inputs.q_ref.copy_from_slice(&Q_PAPER);
+    inputs.dddq_ref.copy_from_slice(&jerk);
+    let dt = 1e-3;
+    let mut worst = 0.0f64;
+    for step in 0..10_000 {
+        let t = step as f64 * dt;
+        sim.advance(&mut state, t, dt, &inputs).unwrap();
+        inputs.age += dt;
+        let t = t + dt;
+        let out = sim.outputs(&state, &inputs).unwrap();
+        for k in 0..4 {
+            let q_ref = Q_PAPER[k] + jerk[k] * t * t * t / 6.0;
+            worst = worst.max((out.joints[k].q - q_ref).abs());
+        }
+    }
+    let moved = jerk[0] * 1000.0 / 6.0;
+    println!("feedforward only: max error {worst:.2e} rad over a {moved:.2} rad motion");
+    assert!(worst < 1e-6, "{worst:e}");
 }
 
 fn run_voltage_schedule(sim: &mut Simulator, state: &mut State, dt: f64, t_end: f64) {
@@ -704,10 +764,12 @@ fn restored_state_replays_bit_identically() {
         for step in from..from + 200 {
             let t = step as f64 * 0.01;
             for k in 0..4 {
-                let (q, dq, ddq) = quintic(Q_PAPER[k], Q_PAPER[k] + 0.3, t, 4.0);
-                inputs.q_ref[k] = q;
-                inputs.dq_ref[k] = dq;
-                inputs.ddq_ref[k] = ddq;
+                (
+                    inputs.q_ref[k],
+                    inputs.dq_ref[k],
+                    inputs.ddq_ref[k],
+                    inputs.dddq_ref[k],
+                ) = quintic(Q_PAPER[k], Q_PAPER[k] + 0.3, t, 4.0);
             }
             sim.advance(state, t, 0.01, inputs).unwrap();
         }

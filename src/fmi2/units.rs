@@ -77,6 +77,7 @@ pub const UNITS: &[UnitDefinition] = &[
     unit("rad", si(0, 0, 0, 0, 1), &[deg("deg")]),
     unit("rad/s", si(0, 0, -1, 0, 1), &[deg("deg/s")]),
     unit("rad/s2", si(0, 0, -2, 0, 1), &[deg("deg/s2")]),
+    unit("rad/s3", si(0, 0, -3, 0, 1), &[deg("deg/s3")]),
     unit("m", si(0, 1, 0, 0, 0), &[]),
     unit("m/s", si(0, 1, -1, 0, 0), &[]),
     unit("m/s2", si(0, 1, -2, 0, 0), &[]),

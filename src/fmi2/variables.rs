@@ -80,6 +80,7 @@ fn display_unit(unit: &str) -> Option<&'static str> {
         "rad" => Some("deg"),
         "rad/s" => Some("deg/s"),
         "rad/s2" => Some("deg/s2"),
+        "rad/s3" => Some("deg/s3"),
         _ => None,
     }
 }

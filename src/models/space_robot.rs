@@ -395,7 +395,7 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
 
     // Inputs.
     type Field = fn(&mut Inputs) -> &mut Vec<f64>;
-    let inputs: [(&str, &'static str, &str, Field); 4] = [
+    let inputs: [(&str, &'static str, &str, Field); 5] = [
         ("V", "V", "motor voltage (voltage drive)", |i| {
             &mut i.voltage
         }),
@@ -413,6 +413,12 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
             "rad/s2",
             "reference joint acceleration (servo drive)",
             |i| &mut i.ddq_ref,
+        ),
+        (
+            "dddq_ref",
+            "rad/s3",
+            "reference joint jerk (servo drive)",
+            |i| &mut i.dddq_ref,
         ),
     ];
     for (key, unit, text, field) in inputs {
