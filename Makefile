@@ -7,15 +7,16 @@ SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 VENV_STAMP := $(VENV)/.requirements-installed
+PACKAGE_STAMP := $(VENV)/.package-installed
 TARGET_DIR := $(or $(CARGO_TARGET_DIR),target)
 CDYLIB := $(TARGET_DIR)/release/libspacerobot_fmu.so
 # libclang-dev: bindgen in fmi-sys (the rust-fmi importer the Rust tests use); binutils: nm.
 DEB_PACKAGES := libclang-dev binutils
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup deb-packages fmus model-descriptions test rust-test python-test demo lint bench clean distclean
+.PHONY: setup deb-packages fmus model-descriptions test rust-test python-test demo study lint bench clean distclean
 
-setup: deb-packages $(VENV_STAMP)
+setup: deb-packages $(PACKAGE_STAMP)
 
 # Installs only what is missing; apt-get runs non-interactively and only when needed.
 deb-packages:
@@ -32,6 +33,12 @@ $(VENV_STAMP): requirements.txt
 	rm -rf $(VENV)
 	$(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --disable-pip-version-check --no-input -q -r requirements.txt
+	touch $@
+
+# The Python package (python/src/spacerobot_fmu), editable: source edits need no reinstall,
+# a changed pyproject.toml (or a new venv) does.
+$(PACKAGE_STAMP): $(VENV_STAMP) python/pyproject.toml
+	$(VENV)/bin/pip install --disable-pip-version-check --no-input -q -e python/
 	touch $@
 
 # One cdylib serves every FMU; the packager copies it into dist/<modelIdentifier>.fmu.
@@ -54,7 +61,7 @@ python-test: setup
 	$(VENV)/bin/pytest -q tests/python
 
 demo: setup fmus
-	$(VENV)/bin/python examples/paper_scenario.py
+	$(VENV)/bin/python -m spacerobot_fmu.demo
 
 lint:
 	cargo fmt --check

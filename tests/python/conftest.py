@@ -1,5 +1,9 @@
 """Shared fixtures: the packaged FMUs in dist/ (built by `make fmus`) and the analytic
-solution of the Oscillator test model."""
+solution of the Oscillator test model.
+
+FMU log messages: spacerobot_fmu.fmu.Slave keeps each instance's messages in its `messages`
+(one process-wide FMPy logger routes them; a garbage-collected logger would crash the next FMU
+that logs), so no test installs a logger of its own."""
 
 import math
 import shutil
@@ -60,36 +64,3 @@ def oscillator_exact(m, c, k, force, x0, v0, t):
     x = force / k + decay * (y0 * co + b * s)
     v = decay * ((b * wd - gamma * y0) * co - (y0 * wd + gamma * b) * s)
     return x, v
-
-
-def _capturing_callbacks():
-    """FMI callbacks whose logger appends (status, category, message) to LOG.
-
-    FMPy's native logger proxy keeps one global pointer to the last Python logger it was
-    given, so this logger is made once and lives as long as the process (a logger that is
-    garbage-collected would crash the next FMU that logs)."""
-    from ctypes import byref
-
-    from fmpy.fmi1 import calloc, free
-    from fmpy.fmi2 import (
-        fmi2CallbackAllocateMemoryTYPE,
-        fmi2CallbackFreeMemoryTYPE,
-        fmi2CallbackFunctions,
-        fmi2CallbackLoggerTYPE,
-    )
-    from fmpy.logging import addLoggerProxy
-
-    def log(env, name, status, category, message):
-        LOG.append((status, category.decode(), message.decode()))
-
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(log)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(callbacks))
-    return callbacks, log
-
-
-#: Messages logged through CAPTURING_CALLBACKS; clear it before a test that reads it.
-LOG = []
-CAPTURING_CALLBACKS, _CAPTURING_LOGGER = _capturing_callbacks()

@@ -1,22 +1,16 @@
-"""Unit tests of the generic co-simulation master (examples/cosim.py) and the SSP path
-(examples/ssp.py) with the Oscillator test FMU (damped spring-mass: parameters m, c, k, start
+"""Unit tests of the generic co-simulation master (spacerobot_fmu.cosim) and the SSP path
+(spacerobot_fmu.ssp) with the Oscillator test FMU (damped spring-mass: parameters m, c, k, start
 values x0, v0, input F, outputs x, v)."""
 
 import csv
 import os
-import sys
 from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-
-import cosim  # noqa: E402
-import ssp  # noqa: E402
-
+from spacerobot_fmu import cosim, ssp
 
 
 @pytest.fixture(scope="module")

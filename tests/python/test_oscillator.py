@@ -11,11 +11,12 @@ import textwrap
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi1 import FMICallException
 
-from conftest import oscillator_exact
+from conftest import DIST, oscillator_exact
+from spacerobot_fmu import Slave
 
+OSCILLATOR = DIST / "Oscillator.fmu"
 PARAMS = dict(m=2.0, c=0.8, k=18.0, x0=-0.3, v0=1.5)
 FORCE = 2.0
 FMI2_ERROR = 3
@@ -35,14 +36,7 @@ def vrs(md):
 
 
 def new_slave(md, unzipdir, name="osc"):
-    slave = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=unzipdir,
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName=name,
-    )
-    slave.instantiate()
-    return slave
+    return Slave(OSCILLATOR, name, unzip_dir=unzipdir)
 
 
 def initialize(slave, md):
@@ -214,14 +208,10 @@ def test_illegal_sequences_return_errors(md, extracted_oscillator):
 CONTINUE_IN_CHILD = textwrap.dedent(
     """
     import json, struct, sys
-    from fmpy import read_model_description
-    from fmpy.fmi2 import FMU2Slave
-    fmu_dir, state_file = sys.argv[1], sys.argv[2]
-    md = read_model_description(fmu_dir)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=fmu_dir,
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="child")
-    s.instantiate()
+    from spacerobot_fmu import Slave
+    fmu, fmu_dir, state_file = sys.argv[1], sys.argv[2], sys.argv[4]
+    s = Slave(fmu, "child", unzip_dir=fmu_dir)
+    vr = {v.name: v.valueReference for v in s.model_description.modelVariables}
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     s.exitInitializationMode()
@@ -262,7 +252,8 @@ def test_serialized_state_continues_bit_identically_in_another_process(md, extra
     s.freeInstance()
 
     child = subprocess.run(
-        [sys.executable, "-c", CONTINUE_IN_CHILD, extracted_oscillator, str(state_file), repr(t_saved)],
+        [sys.executable, "-c", CONTINUE_IN_CHILD, str(OSCILLATOR), extracted_oscillator, repr(t_saved),
+         str(state_file)],
         capture_output=True,
         text=True,
         timeout=120,

@@ -10,10 +10,9 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 
-import conftest
 from conftest import DIST, ROOT
+from spacerobot_fmu import Slave
 
 FMU = DIST / "PolynomialPlanner.fmu"
 DEG = math.pi / 180.0
@@ -29,20 +28,13 @@ def planner(tmp_path_factory):
     return md, unzipdir
 
 
-def instantiate(planner, messages):
-    """A planner instance whose log messages go to `messages` (conftest.LOG)."""
+def instantiate(planner):
+    """A planner instance, its value references and its log messages ((status, category,
+    text) tuples, this instance's only)."""
     md, unzipdir = planner
-    assert messages is conftest.LOG
-    messages.clear()
-    slave = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=unzipdir,
-        modelIdentifier="PolynomialPlanner",
-        instanceName="planner",
-    )
-    slave.instantiate(callbacks=conftest.CAPTURING_CALLBACKS, loggingOn=True)
+    slave = Slave(FMU, "planner", unzip_dir=unzipdir, logging_on=True)
     vr = {v.name: v.valueReference for v in md.modelVariables}
-    return slave, vr
+    return slave, vr, slave.messages
 
 
 def core_reference(times):
@@ -60,8 +52,7 @@ def core_reference(times):
 
 def test_paper_plan_through_fmpy_matches_the_core(planner):
     md, _ = planner
-    messages = conftest.LOG
-    slave, vr = instantiate(planner, messages)
+    slave, vr, messages = instantiate(planner)
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.exitInitializationMode()
@@ -89,7 +80,7 @@ def test_paper_plan_through_fmpy_matches_the_core(planner):
 
 
 def test_c_stays_within_its_bounds_along_the_plan(planner):
-    slave, vr = instantiate(planner, conftest.LOG)
+    slave, vr, _ = instantiate(planner)
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.exitInitializationMode()
@@ -104,8 +95,7 @@ def test_c_stays_within_its_bounds_along_the_plan(planner):
 
 
 def test_papers_printed_example_is_refused_with_what_is_feasible(planner):
-    messages = conftest.LOG
-    slave, vr = instantiate(planner, messages)
+    slave, vr, messages = instantiate(planner)
     slave.setupExperiment(startTime=0.0)
     for arm in ("mission", "balance"):
         slave.setBoolean([vr[f"{arm}.b4_auto"]], [False])
@@ -122,8 +112,7 @@ def test_papers_printed_example_is_refused_with_what_is_feasible(planner):
 
 
 def test_unreachable_base_target_is_refused(planner):
-    messages = conftest.LOG
-    slave, vr = instantiate(planner, messages)
+    slave, vr, messages = instantiate(planner)
     slave.setupExperiment(startTime=0.0)
     slave.setReal([vr["base.theta_final"]], [20 * DEG])
     slave.enterInitializationMode()
@@ -136,7 +125,7 @@ def test_unreachable_base_target_is_refused(planner):
 
 @pytest.mark.parametrize("name,value", [("T", 0.0), ("T", -1.0), ("mission.m[1]", 0.0)])
 def test_impossible_parameters_are_refused(planner, name, value):
-    slave, vr = instantiate(planner, conftest.LOG)
+    slave, vr, _ = instantiate(planner)
     slave.setupExperiment(startTime=0.0)
     try:
         slave.setReal([vr[name]], [value])

@@ -1,25 +1,20 @@
-"""The paper's scenario co-simulated with the fmpy master (examples/paper_scenario.py), its
-SSP run by libcosim (examples/ssp.py), and the demo's output files. One demo run is shared by
+"""The paper's scenario co-simulated with the fmpy master (spacerobot_fmu.scenario), its
+SSP run by libcosim (spacerobot_fmu.ssp), and the demo's output files (spacerobot_fmu.demo). One demo run is shared by
 the session (scenario fixture)."""
 
 import math
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from spacerobot_fmu import analysis, cosim, demo, plots, ssp
+from spacerobot_fmu import scenario as ps
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
-
-import cosim  # noqa: E402
-import paper_scenario as ps  # noqa: E402
-import ssp  # noqa: E402
-
 FMU_DIR = Path(os.environ.get("COSIM_FMU_DIR", ROOT / "dist"))
 DEG = math.pi / 180
-
 
 
 @pytest.fixture(scope="session", autouse=True)
@@ -36,7 +31,7 @@ def demo_dir(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def scenario(demo_dir):
-    return ps.main(out_dir=demo_dir, fmu_dir=FMU_DIR, progress=False, echo=False)
+    return demo.main(out_dir=demo_dir, fmu_dir=FMU_DIR, progress=False, echo=False)
 
 
 def matrix(results):
@@ -96,7 +91,7 @@ def test_the_planning_model_becomes_exact_without_offsets_balance_arm_and_rotors
 
 
 def test_heavy_base_reduces_the_total_base_disturbance(scenario):
-    assert ps.disturbance(scenario.heavy) < ps.disturbance(scenario.main)
+    assert analysis.disturbance(scenario.heavy) < analysis.disturbance(scenario.main)
     assert scenario.heavy.parameters["planner"]["base.m"] == 10.0
     assert scenario.heavy.parameters["robot"]["base.I.zz"] == 1.0
 
@@ -155,10 +150,10 @@ def test_whole_system_save_restore_replays_bit_identically(scenario, replay):
 
 
 def test_demo_writes_every_plot_csv_and_the_summary(scenario, demo_dir):
-    for name in ps.PLOT_FILES:
+    for name in plots.PLOT_FILES:
         data = (demo_dir / "plots" / name).read_bytes()
         assert data.startswith(b"\x89PNG") and len(data) > 10_000, name
-    for name in ps.CSV_FILES:
+    for name in plots.CSV_FILES:
         with (demo_dir / "plots" / name).open() as f:
             header = f.readline().strip().split(",")
             assert header[0] == "time" and "robot.base.theta" in header
@@ -196,7 +191,7 @@ def test_robot_voltage_output_is_the_voltage_of_eq_26():
     gaps = []
     for step in (0.002, 0.001):
         case = ps.run_planned_case("ripple", FMU_DIR, stop_time=3.0, step=step, progress=False)
-        rebuilt = ps.motor_voltage_eq26(case, FMU_DIR / "SpaceRobot.fmu", "mission", 1)
+        rebuilt = analysis.motor_voltage_eq26(case, FMU_DIR / "SpaceRobot.fmu", "mission", 1)
         reported = case["robot.mission.voltage[1]"]
         gaps.append(np.abs(rebuilt[1:-1] - reported[1:-1]).max())
     assert 1.8 < gaps[0] / gaps[1] < 2.2, gaps

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 
 from conftest import DIST
+from spacerobot_fmu import Slave
 
 FMU = DIST / "SpaceRobot.fmu"
 DEG = math.pi / 180.0
@@ -32,13 +32,7 @@ class Robot:
         md, unzipdir = robot
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.types = {v.name: v.type for v in md.modelVariables}
-        self.slave = FMU2Slave(
-            guid=md.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier="SpaceRobot",
-            instanceName=name,
-        )
-        self.slave.instantiate()
+        self.slave = Slave(FMU, name, unzip_dir=unzipdir)
         self.slave.setupExperiment(startTime=0.0)
         self.set(**parameters)
         self.t = 0.0

@@ -9,7 +9,7 @@ restores the state of the whole system.
 
 Nothing here knows about the models it runs.
 
-    from cosim import CoSimulation
+    from spacerobot_fmu import CoSimulation
     with CoSimulation({"a": "A.fmu", "b": "B.fmu"},
                       parameters={"a": {"k": 2.0}},
                       connections=[("a.x", "b.F")],
@@ -35,25 +35,21 @@ from __future__ import annotations
 import csv
 import ctypes
 import math
-import shutil
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from .fmu import EXCHANGE_TYPE, Slave
 
 _VALUE_TYPES = {
-    # type name -> (numpy dtype of the exchange buffer, ctypes element, getter, setter)
+    # exchange type -> (numpy dtype of the exchange buffer, ctypes element, getter, setter)
     "Real": (np.float64, ctypes.c_double, "fmi2GetReal", "fmi2SetReal"),
     "Integer": (np.int32, ctypes.c_int32, "fmi2GetInteger", "fmi2SetInteger"),
-    "Enumeration": (np.int32, ctypes.c_int32, "fmi2GetInteger", "fmi2SetInteger"),
     "Boolean": (np.int32, ctypes.c_int32, "fmi2GetBoolean", "fmi2SetBoolean"),
 }
-# Enumerations travel with Integers (same FMI functions).
-_EXCHANGE_TYPE = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
+# the FMI types that can be exchanged every step (Enumerations travel with Integers)
+_EXCHANGE_TYPE = {k: v for k, v in EXCHANGE_TYPE.items() if v != "String"}
 
 VariableRef = str | tuple[str, str]
 
@@ -70,89 +66,30 @@ def split_ref(ref: VariableRef) -> tuple[str, str]:
 
 class _Exchange:
     """One FMI value type's exchange buffer of one instance: the value references read (or
-    written) every step, in one array, so a step costs one get (set) call per type."""
+    written) every step, in one array, so a step costs one get (set) call per type. The calls
+    go to the bare ctypes functions (the status checked here), skipping FMPy's wrapper."""
 
-    def __init__(self, vrs: Sequence[int], type_name: str):
-        dtype, ctype, self.getter, self.setter = _VALUE_TYPES[type_name]
+    def __init__(self, slave: Slave, vrs: Sequence[int], type_name: str):
+        dtype, ctype, getter, setter = _VALUE_TYPES[type_name]
+        self.slave = slave
+        self.getter, self.setter = getter, setter
         self.vrs = (ctypes.c_uint32 * len(vrs))(*vrs)
         self.n = len(vrs)
         self.values = np.zeros(len(vrs), dtype=dtype)
         self.pointer = self.values.ctypes.data_as(ctypes.POINTER(ctype))
+        self._get, self._set = slave.raw(getter), slave.raw(setter)
 
-    def get(self, slave: FMU2Slave) -> None:
+    def get(self) -> None:
         if self.n:
-            getattr(slave, self.getter)(slave.component, self.vrs, self.n, self.pointer)
+            status = self._get(self.slave.component, self.vrs, self.n, self.pointer)
+            if status > 1:
+                self.slave.check(self.getter, status)
 
-    def set(self, slave: FMU2Slave) -> None:
+    def set(self) -> None:
         if self.n:
-            getattr(slave, self.setter)(slave.component, self.vrs, self.n, self.pointer)
-
-
-def set_variable(slave: FMU2Slave, variable, value) -> None:
-    """Set one variable of an instance, converting the value to the variable's FMI type."""
-    t = _EXCHANGE_TYPE.get(variable.type, variable.type)
-    vr = [variable.valueReference]
-    if t == "Real":
-        slave.setReal(vr, [float(value)])
-    elif t == "Integer":
-        slave.setInteger(vr, [int(value)])
-    elif t == "Boolean":
-        slave.setBoolean(vr, [bool(value)])
-    elif t == "String":
-        slave.setString(vr, [str(value)])
-    else:
-        raise TypeError(f"{variable.name}: unsupported type {variable.type}")
-
-
-class Component:
-    """One FMU instance."""
-
-    def __init__(self, name: str, fmu: str | Path, unzip_root: Path):
-        if "." in name:
-            raise ValueError(f"instance name {name!r} must not contain '.'")
-        self.name = name
-        self.fmu = Path(fmu)
-        self.model_description = read_model_description(str(self.fmu))
-        if self.model_description.coSimulation is None:
-            raise ValueError(f"{self.fmu}: not a Co-Simulation FMU")
-        if not self.model_description.fmiVersion.startswith("2."):
-            raise ValueError(f"{self.fmu}: FMI {self.model_description.fmiVersion}, need 2.0")
-        unzip_dir = extract(str(self.fmu), unzipdir=str(unzip_root / name))
-        self.variables = {v.name: v for v in self.model_description.modelVariables}
-        self.slave = FMU2Slave(
-            guid=self.model_description.guid,
-            unzipDirectory=unzip_dir,
-            modelIdentifier=self.model_description.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self.can_get_set_state = bool(self.model_description.coSimulation.canGetAndSetFMUstate)
-        self.instantiated = False
-        self.initialized = False  # left initialization mode: terminate before freeing
-
-    def variable(self, name: str):
-        try:
-            return self.variables[name]
-        except KeyError:
-            raise KeyError(f"{self.name} ({self.fmu.name}) has no variable {name!r}") from None
-
-    def names(self, causality: str) -> list[str]:
-        return [v.name for v in self.model_description.modelVariables if v.causality == causality]
-
-    def set_value(self, name: str, value) -> None:
-        """Set one variable by name (setup-time path, not the step loop)."""
-        set_variable(self.slave, self.variable(name), value)
-
-    def get_value(self, name: str):
-        v = self.variable(name)
-        t = _EXCHANGE_TYPE.get(v.type, v.type)
-        vr = [v.valueReference]
-        if t == "Real":
-            return self.slave.getReal(vr)[0]
-        if t == "Integer":
-            return self.slave.getInteger(vr)[0]
-        if t == "Boolean":
-            return bool(self.slave.getBoolean(vr)[0])
-        return self.slave.getString(vr)[0]
+            status = self._set(self.slave.component, self.vrs, self.n, self.pointer)
+            if status > 1:
+                self.slave.check(self.setter, status)
 
 
 @dataclass(frozen=True)
@@ -254,6 +191,10 @@ class CoSimulation:
     connect_by_name: connect every output to every other instance's input of the same name.
     record: variable references to record at each communication point (default: every output
         of every instance).
+
+    The instances are spacerobot_fmu.fmu.Slave objects (components[name]); reset() returns the
+    whole system to a new initialization with other parameters without instantiating again,
+    which is how a study reuses one system for many samples.
     """
 
     def __init__(
@@ -267,30 +208,31 @@ class CoSimulation:
         start_time: float = 0.0,
         stop_time: float | None = None,
         tolerance: float | None = None,
-        unzip_dir: str | Path | None = None,
     ):
-        self._own_unzip = unzip_dir is None
-        self._unzip_root = Path(tempfile.mkdtemp(prefix="cosim-") if unzip_dir is None else unzip_dir)
-        self.components: dict[str, Component] = {}
+        self.components: dict[str, Slave] = {}
         self._states: list[SystemState] = []
         self._closed = False
+        self._initialized: set[str] = set()  # left initialization mode: terminate before freeing
         try:
             for name, path in fmus.items():
-                self.components[name] = Component(name, path, self._unzip_root)
+                if "." in name:
+                    raise ValueError(f"instance name {name!r} must not contain '.'")
+                self.components[name] = Slave(path, name)
             self.connections = resolve_connections(
                 {n: c.model_description for n, c in self.components.items()}, connections, connect_by_name
             )
             self.record_refs = self._resolve_record(record)
             self._build_exchange()
             self.start_time = float(start_time)
-            self._initialize(parameters or {}, stop_time, tolerance)
+            self._stop_time, self._tolerance = stop_time, tolerance
+            self._initialize(parameters or {})
         except BaseException:
             self.close()
             raise
 
     # ---- set-up -------------------------------------------------------------------------------
 
-    def component(self, name: str) -> Component:
+    def component(self, name: str) -> Slave:
         try:
             return self.components[name]
         except KeyError:
@@ -298,7 +240,7 @@ class CoSimulation:
 
     def _resolve_record(self, record) -> list[tuple[str, str]]:
         if record is None:
-            return [(c.name, n) for c in self.components.values() for n in c.names("output")]
+            return [(name, n) for name, c in self.components.items() for n in c.names("output")]
         refs = []
         for ref in record:
             inst, name = split_ref(ref)
@@ -331,8 +273,8 @@ class CoSimulation:
             d.append(dst_i)
         record_slots = [slot(reads, inst, name) for inst, name in self.record_refs]
 
-        self._reads = {k: _Exchange(v, k[1]) for k, v in reads.items()}
-        self._writes = {k: _Exchange(v, k[1]) for k, v in writes.items()}
+        self._reads = {k: _Exchange(self.components[k[0]], v, k[1]) for k, v in reads.items()}
+        self._writes = {k: _Exchange(self.components[k[0]], v, k[1]) for k, v in writes.items()}
         self._copies = [
             (self._reads[sk].values, np.array(s, dtype=np.intp), self._writes[dk].values, np.array(d, dtype=np.intp))
             for (sk, dk), (s, d) in copies.items()
@@ -345,49 +287,55 @@ class CoSimulation:
         self._row_scratch = np.zeros(total)
         self._row_parts = [(offsets[k], offsets[k] + ex.n, ex.values) for k, ex in self._reads.items()]
         self._record_index = np.array([offsets[k] + i for k, i in record_slots], dtype=np.intp)
-        self._slaves_reads = [
-            (self.components[k[0]].slave, ex) for k, ex in self._reads.items()
-        ]
-        self._slaves_writes = [
-            (self.components[k[0]].slave, ex) for k, ex in self._writes.items()
-        ]
-        self._slaves = [c.slave for c in self.components.values()]
+        self._read_list = list(self._reads.values())
+        self._write_list = list(self._writes.values())
+        self._slaves = list(self.components.values())
+        self._do_steps = [(s, s.raw("fmi2DoStep"), s.component) for s in self._slaves]
         self._rows = np.empty((1024, 1 + len(self.record_refs)))
         self._n_rows = 0
 
-    def _initialize(self, parameters, stop_time, tolerance) -> None:
+    def _initialize(self, parameters) -> None:
         for name in parameters:
             self.component(name)
-        for comp in self.components.values():
-            comp.slave.instantiate()
-            comp.instantiated = True
-            comp.slave.setupExperiment(tolerance=tolerance, startTime=self.start_time, stopTime=stop_time)
-            for var, value in parameters.get(comp.name, {}).items():
-                comp.set_value(var, value)
+        for name, comp in self.components.items():
+            comp.setupExperiment(tolerance=self._tolerance, startTime=self.start_time, stopTime=self._stop_time)
+            comp.set_values(parameters.get(name, {}))
         for slave in self._slaves:
             slave.enterInitializationMode()
         # propagate outputs to inputs; one pass per instance settles any acyclic chain
         for _ in range(len(self.components)):
             self._exchange()
-        for comp in self.components.values():
-            comp.slave.exitInitializationMode()
-            comp.initialized = True
+        for name, comp in self.components.items():
+            comp.exitInitializationMode()
+            self._initialized.add(name)
         self.time = self.start_time
         self.steps = 0
+        self._n_rows = 0
         # a fixed-step run computes the k-th point of its grid instead of summing h:
         # (start, h, k) of the current fixed-step segment
         self._segment = (self.start_time, None, 0)
+
+    def reset(self, parameters: Mapping[str, Mapping[str, object]] | None = None) -> None:
+        """fmi2Reset every instance and initialize the system again with these parameters
+        (instance -> {name: value}; values not given are the FMUs' defaults again). The
+        recorder starts empty; saved states stay valid. If an instance refuses the new
+        parameters the system is left reset but not initialized: reset() again to go on."""
+        for name, comp in self.components.items():
+            comp.clear_messages()
+            comp.reset()
+            self._initialized.discard(name)
+        self._initialize(parameters or {})
 
     # ---- stepping -----------------------------------------------------------------------------
 
     def _exchange(self) -> None:
         """Read every instance's outputs, then write every connected input."""
-        for slave, ex in self._slaves_reads:
-            ex.get(slave)
+        for ex in self._read_list:
+            ex.get()
         for src, si, dst, di in self._copies:
             dst[di] = src[si]
-        for slave, ex in self._slaves_writes:
-            ex.set(slave)
+        for ex in self._write_list:
+            ex.set()
 
     def _record(self) -> None:
         if self._n_rows == len(self._rows):
@@ -410,8 +358,10 @@ class CoSimulation:
         self._exchange()
         self._record()
         t = self.time
-        for slave in self._slaves:
-            slave.fmi2DoStep(slave.component, t, h, 1)
+        for slave, do_step, component in self._do_steps:
+            status = do_step(component, t, h, 1)
+            if status > 1:
+                slave.check("fmi2DoStep", status)
         self.time = t_next
         self.steps += 1
 
@@ -419,8 +369,8 @@ class CoSimulation:
         """Record the current point (outputs after the last step) if not yet recorded."""
         if self._n_rows and self._rows[self._n_rows - 1, 0] == self.time:
             return
-        for slave, ex in self._slaves_reads:
-            ex.get(slave)
+        for ex in self._read_list:
+            ex.get()
         self._record()
 
     def _discard_final(self) -> None:
@@ -496,16 +446,16 @@ class CoSimulation:
     def get(self, ref: VariableRef):
         """Current value of any variable (not for the step loop)."""
         inst, name = split_ref(ref)
-        return self.component(inst).get_value(name)
+        return self.component(inst).get(name)
 
     # ---- state --------------------------------------------------------------------------------
 
     def save_state(self) -> SystemState:
         for comp in self.components.values():
             if not comp.can_get_set_state:
-                raise RuntimeError(f"{comp.name}: FMU cannot get and set its state")
+                raise RuntimeError(f"{comp.instanceName}: FMU cannot get and set its state")
         state = SystemState(
-            fmu_states={c.name: c.slave.getFMUstate() for c in self.components.values()},
+            fmu_states={name: c.getFMUstate() for name, c in self.components.items()},
             time=self.time,
             steps=self.steps,
             recorded_rows=self._n_rows,
@@ -517,7 +467,7 @@ class CoSimulation:
     def restore_state(self, state: SystemState) -> None:
         """Return the whole system to a saved snapshot; the recorder forgets later points."""
         for name, fmu_state in state.fmu_states.items():
-            self.components[name].slave.setFMUstate(fmu_state)
+            self.components[name].setFMUstate(fmu_state)
         self.time = state.time
         self.steps = state.steps
         self._n_rows = state.recorded_rows
@@ -526,7 +476,7 @@ class CoSimulation:
     def free_state(self, state: SystemState) -> None:
         if state in self._states:
             for name, fmu_state in state.fmu_states.items():
-                self.components[name].slave.freeFMUstate(fmu_state)
+                self.components[name].freeFMUstate(fmu_state)
             self._states.remove(state)
 
     # ---- tear-down ----------------------------------------------------------------------------
@@ -537,16 +487,14 @@ class CoSimulation:
         self._closed = True
         for state in list(self._states):
             self.free_state(state)
-        for comp in self.components.values():
+        for name, comp in self.components.items():
             if comp.instantiated:
                 try:
-                    if comp.initialized:
-                        comp.slave.terminate()
+                    if name in self._initialized:
+                        comp.terminate()
                 finally:
-                    comp.slave.freeInstance()
-                comp.instantiated = comp.initialized = False
-        if self._own_unzip:
-            shutil.rmtree(self._unzip_root, ignore_errors=True)
+                    comp.freeInstance()
+        self._initialized.clear()
 
     def __enter__(self) -> "CoSimulation":
         return self

@@ -4,17 +4,16 @@ write_ssp() writes any set of FMUs as a SystemStructure.ssd inside an .ssp zip (
 resources/, connections by name as cosim.py makes them, parameter values as inline ssv
 parameter sets in each component's ParameterBindings, the step in libcosim's osp:FixedStepAlgorithm
 annotation). run_ssp() runs one with libcosim's fixed-step algorithm and returns the recorded
-outputs as a numpy structured array with the same columns as cosim.CoSimulation.results().
+outputs as a numpy structured array with the same columns as CoSimulation.results().
 run_ssp_subprocess() does the same in a child process, because libcosim exits its process when
 an FMU fails to instantiate.
 
-    python examples/ssp.py             # writes dist/PaperScenario.ssp from dist/*.fmu
+    python -m spacerobot_fmu.ssp [--run]   # writes dist/PaperScenario.ssp from dist/*.fmu
 """
 
 from __future__ import annotations
 
 import math
-import os
 import pickle
 import subprocess
 import sys
@@ -25,10 +24,9 @@ from typing import Iterable, Mapping
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
-from fmpy import read_model_description
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import cosim  # noqa: E402
+from . import cosim
+from .fmu import model_description
 
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -61,7 +59,7 @@ def system_structure(
 ) -> str:
     """The SystemStructure.ssd text; component sources are resources/<file name>."""
     parameters = parameters or {}
-    mds = {inst: read_model_description(str(path)) for inst, path in fmus.items()}
+    mds = {inst: model_description(path) for inst, path in fmus.items()}
     links = cosim.resolve_connections(mds, connections, connect_by_name)
     connectors: dict[str, dict[str, str]] = {inst: {} for inst in fmus}  # inst -> name -> kind
     for c in links:
@@ -169,7 +167,6 @@ def run_ssp(
     as initial values, see _apply_start_values_libcosim_skips); returns the recorded variables at every
     communication point h, 2h, ..., stop_time (libcosim shows no values before its first step;
     compare with CoSimulation.results()[1:]) (fields: time, '<inst>.<var>')."""
-    from libcosimpy.CosimEnums import CosimVariableType
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
 
@@ -258,10 +255,10 @@ def run_ssp_subprocess(ssp_path, stop_time, record, step_size=1e-3, timeout=600)
         out = Path(tmp) / "result.pkl"
         args = pickle.dumps((str(ssp_path), stop_time, list(record), step_size, str(out)))
         code = (
-            "import pickle, sys; sys.path.insert(0, %r); import ssp; "
+            "import pickle, sys; from spacerobot_fmu import ssp; "
             "a = pickle.loads(sys.stdin.buffer.read()); "
             "r = ssp.run_ssp(a[0], a[1], a[2], a[3]); "
-            "pickle.dump(r, open(a[4], 'wb'))" % str(Path(__file__).resolve().parent)
+            "pickle.dump(r, open(a[4], 'wb'))"
         )
         proc = subprocess.run([sys.executable, "-c", code], input=args, capture_output=True, timeout=timeout)
         if proc.returncode != 0 or not out.exists():
@@ -275,9 +272,9 @@ def run_ssp_subprocess(ssp_path, stop_time, record, step_size=1e-3, timeout=600)
 
 def paper_ssp(path: str | Path, fmu_dir: str | Path, robot_overrides: dict | None = None,
               base_target: float | None = None, stop_time: float | None = None) -> tuple[Path, dict]:
-    """The paper's scenario (examples/paper_scenario.py) as an SSP; returns the path and the
+    """The paper's scenario (spacerobot_fmu.scenario) as an SSP; returns the path and the
     per-instance parameters written into it."""
-    import paper_scenario as ps
+    from . import scenario as ps
 
     params, _, _ = ps.scenario_parameters(fmu_dir, robot_overrides, base_target)
     path = write_ssp(
@@ -291,20 +288,21 @@ def paper_ssp(path: str | Path, fmu_dir: str | Path, robot_overrides: dict | Non
     return path, params
 
 
-if __name__ == "__main__":
+def main(argv=None) -> None:
     import argparse
 
-    root = Path(__file__).resolve().parents[1]
+    from . import scenario as ps
+    from .paths import default_fmu_dir
+
+    dist = default_fmu_dir()
     parser = argparse.ArgumentParser(description="Write the paper's scenario as dist/PaperScenario.ssp")
-    parser.add_argument("--out", default=str(root / "dist" / "PaperScenario.ssp"))
-    parser.add_argument("--fmus", default=str(root / "dist"))
+    parser.add_argument("--out", default=str(dist / "PaperScenario.ssp"))
+    parser.add_argument("--fmus", default=str(dist))
     parser.add_argument("--run", action="store_true", help="also run it with libcosim and compare with fmpy")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     out, params = paper_ssp(args.out, args.fmus)
     print(f"wrote {out}")
     if args.run:
-        import paper_scenario as ps
-
         variables = {i: ps.variable_names(p) for i, p in ps.fmu_paths(args.fmus).items()}
         record = ps.record_list(variables)
         theirs = run_ssp_subprocess(out, ps.T_MOTION, record, ps.STEP)
@@ -313,3 +311,7 @@ if __name__ == "__main__":
             ours = sim.results()[1:]
         diff = np.abs(theirs.view(np.float64) - ours.view(np.float64)).max()
         print(f"libcosim vs fmpy master: max difference {diff:.3e} over {len(ours)} points")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,185 @@
+"""Post-processing of the paper scenario's cases (scenario.Case): the Fig. 2 circle, the base
+disturbance, eq. (26) rebuilt from the recorded current, peaks, momentum drift and the summary
+table that `make demo` prints."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import numpy as np
+
+from .scenario import (
+    ARMS,
+    DEG,
+    JOINTS,
+    MARGIN_FRACTION,
+    PAPER_BASE_TARGET,
+    THETA_FINAL,
+    VALIDATION_TIME,
+    VALIDATION_VOLTAGE,
+    Case,
+    PlannerProbe,
+    start_value,
+    variable_names,
+)
+
+
+def circle_geometry(robot_fmu: Path, overrides: dict, arm: str) -> dict:
+    """The analytic tip circle of the validation case (elbow locked straight, the two arms
+    point-symmetric about the base CM so the system CM stays at the base CM).
+
+    With the system CM at the origin, tip = r0 + R(theta0) s + sum of link vectors, and
+    r0 = -(1/mT) sum_k m_k (position of body k's CM relative to the base CM). For a straight arm
+    at angle psi and the other arm at psi + pi this collapses to
+        tip = R(theta0) s_arm + (lambda + mu) e(psi),
+        lambda = L - M Lc / mT   (own arm's virtual link),  mu = M Lc / mT  (the other arm's),
+    with M = m1 + m2, M Lc = m1 l1 + m2 (a1 + l2), L = a1 + a2: a circle of radius
+    lambda + mu = L about the virtual ground R(theta0) s_arm (the shoulder, because the CM is
+    the base CM), which turns only with the (small) base rotation."""
+    vs = variable_names(robot_fmu)
+
+    def value(name):
+        return overrides.get(name, start_value(vs, name))
+
+    m1, m2 = value(f"{arm}.m[1]"), value(f"{arm}.m[2]")
+    a1, a2 = value(f"{arm}.a[1]"), value(f"{arm}.a[2]")
+    l1, l2 = value(f"{arm}.l[1]"), value(f"{arm}.l[2]")
+    m_total = value("base.m") + sum(value(f"{a}.m[{i}]") for a in ARMS for i in JOINTS)
+    mass = m1 + m2
+    mass_lc = m1 * l1 + m2 * (a1 + l2)
+    lam = a1 + a2 - mass_lc / m_total
+    mu = mass_lc / m_total
+    mount = np.array([value(f"{arm}.mount.x"), value(f"{arm}.mount.y")])
+    return {"lambda": lam, "mu": mu, "radius": lam + mu, "mount": mount, "M": mass, "mT": m_total}
+
+
+def circle_deviation(case: Case, geometry: dict, arm: str) -> tuple[float, float]:
+    """Max |distance from centre - radius|: about the initial virtual ground (the fixed circle
+    drawn) and about the virtual ground moving with the base (the derivation's exact claim)."""
+    tip = np.stack([case[f"robot.{arm}.tip.x"], case[f"robot.{arm}.tip.y"]], axis=1)
+    base = np.stack([case["robot.base.x"], case["robot.base.y"]], axis=1)
+    th = case["robot.base.theta"]
+    s = geometry["mount"]
+    ground = base + np.stack([np.cos(th) * s[0] - np.sin(th) * s[1], np.sin(th) * s[0] + np.cos(th) * s[1]], axis=1)
+    r = geometry["radius"]
+    fixed = np.abs(np.linalg.norm(tip - ground[0], axis=1) - r).max()
+    moving = np.abs(np.linalg.norm(tip - ground, axis=1) - r).max()
+    return float(fixed), float(moving)
+
+
+def disturbance(case: Case) -> float:
+    th = case["robot.base.theta"]
+    return float(th.max() - th.min())
+
+
+def motor_voltage_eq26(case: Case, robot_fmu: Path, arm: str, joint: int) -> np.ndarray:
+    """The voltage the motor must have seen, from eq. (26) and the recorded current and joint
+    rate: V = L di/dt + R i + K N dq (di/dt by central differences of the 1 ms samples). A
+    cross-check of the robot's <arm>.voltage[i] output."""
+    vs = variable_names(robot_fmu)
+    overrides = case.parameters["robot"]
+
+    def value(name):
+        return overrides.get(name, start_value(vs, name))
+
+    ind, res, k, n = (value(f"{arm}.motor.{p}[{joint}]") for p in ("L", "R", "K", "N"))
+    i = case[f"robot.{arm}.current[{joint}]"]
+    dq = case[f"robot.{arm}.dq[{joint}]"]
+    return ind * np.gradient(i, case["time"]) + res * i + k * n * dq
+
+
+def peak(case: Case, name: str) -> float:
+    key = f"robot.{name}"
+    if key not in case.results.dtype.names:
+        return float("nan")
+    return float(np.abs(case[key]).max())
+
+
+def momentum_drift(case: Case) -> dict:
+    return {
+        n: float(np.abs(case[f"robot.{n}"] - case[f"robot.{n}"][0]).max())
+        for n in ("system.p.x", "system.p.y", "system.L.z")
+        if f"robot.{n}" in case.results.dtype.names
+    }
+
+
+def summary_text(main: Case, heavy: Case, validation: Case | None, circles: dict, timings: dict,
+                 refusal: PlannerProbe | None = None) -> str:
+    r = main.results
+    lines = []
+    add = lines.append
+    add("Paper scenario (Rathee & Pathak 2015): PolynomialPlanner -> SpaceRobot (servo drive), fmpy, 1 ms")
+    if refusal is not None:
+        if refusal.accepted:
+            add("The paper's printed plan (b4 = 20, base to 5 deg): accepted by the planner")
+        else:
+            first = next((m for m in refusal.errors if m.strip()), "(no message)").strip()
+            add("The paper's printed plan (b4 = 20, base to 5 deg) is refused by the planner:")
+            for line in first.splitlines():
+                lines.extend(textwrap.wrap(line, 100, initial_indent="  ", subsequent_indent="      "))
+    lo, hi = main.reachable or (float("nan"), float("nan"))
+    where = "inside the margin, used as is" if abs(main.target - PAPER_BASE_TARGET) < 1e-12 else (
+        f"nearest 5 deg keeping {MARGIN_FRACTION:.0%} of the range from the singular ends")
+    add(
+        f"Base target with automatic b4 and split: reachable final attitudes [{lo / DEG:.2f}, {hi / DEG:.2f}] deg; "
+        f"chosen {main.target / DEG:.2f} deg ({where})"
+    )
+    for arm in ARMS:
+        b4 = main.calculated.get(f"{arm}.b4_used")
+        share = main.calculated.get(f"{arm}.share_used")
+        if b4 is not None:
+            add(f"  {arm}: b4 = {b4:.4g} kg m^2, share of base rotation = {share / DEG:.2f} deg")
+    add("")
+    add(f"{'joint':<12s}{'q target':>11s}{'q final':>11s}{'error':>11s}{'max track':>11s}"
+        f"{'th target':>11s}{'th final':>11s}{'|torque|':>11s}{'|current|':>11s}{'|voltage|':>11s}{'|V| eq.26':>11s}")
+    add(f"{'':<12s}{'deg':>11s}{'deg':>11s}{'deg':>11s}{'err deg':>11s}{'deg':>11s}{'deg':>11s}"
+        f"{'max N m':>11s}{'max A':>11s}{'max V':>11s}{'max V':>11s}")
+    for arm in ARMS:
+        for i in JOINTS:
+            q = r[f"robot.{arm}.q[{i}]"]
+            q_ref = r[f"planner.{arm}.q_ref[{i}]"]
+            th_final = THETA_FINAL[arm][i - 1]
+            add(
+                f"{arm}[{i}]".ljust(12)
+                + f"{q_ref[-1] / DEG:11.4f}{q[-1] / DEG:11.4f}{(q[-1] - q_ref[-1]) / DEG:11.2e}"
+                f"{np.abs(q - q_ref).max() / DEG:11.2e}{th_final:11.3f}{r[f'robot.{arm}.theta[{i}]'][-1] / DEG:11.3f}"
+                f"{peak(main, f'{arm}.torque[{i}]'):11.4g}{peak(main, f'{arm}.current[{i}]'):11.4g}"
+                f"{peak(main, f'{arm}.voltage[{i}]'):11.4g}"
+                f"{np.abs(main.derived.get(f'{arm}.V_eq26[{i}]', np.nan)).max():11.4g}"
+            )
+    add("  |voltage|: the robot's voltage output at the communication points; |V| eq.26: L di/dt + R i + K N dq")
+    add("  from the recorded current and rate (central differences).")
+    mismatch = max(
+        (float(np.abs(main.derived[f"{arm}.V_eq26[{i}]"][1:-1] - main[f"robot.{arm}.voltage[{i}]"][1:-1]).max()), arm, i)
+        for arm in ARMS for i in JOINTS if f"{arm}.V_eq26[{i}]" in main.derived
+    ) if main.derived else None
+    if mismatch is not None:
+        worst, arm, i = mismatch
+        add(f"  They differ by up to {worst:.3g} V ({arm}[{i}]): the servo's references are sampled, so its voltage")
+        add("  jumps at each communication point and relaxes within the step; the gap halves with the step size.")
+    add("")
+    add(f"{'case':<28s}{'planned':>10s}{'actual':>10s}{'diff':>10s}{'disturb.':>10s}{'plan dist.':>11s}")
+    add(f"{'(final base attitude)':<28s}{'deg':>10s}{'deg':>10s}{'deg':>10s}{'deg':>10s}{'deg':>11s}")
+    for case, label in ((main, "Table 2 base (Fig. 8)"), (heavy, "10 kg, 1 kg m^2 (Fig. 9)")):
+        plan = case["planner.base.theta_plan"]
+        act = case["robot.base.theta"]
+        add(
+            f"{label:<28s}{plan[-1] / DEG:10.3f}{act[-1] / DEG:10.3f}{(act[-1] - plan[-1]) / DEG:10.3f}"
+            f"{disturbance(case) / DEG:10.3f}{(plan.max() - plan.min()) / DEG:11.3f}"
+        )
+    add("  (the planning model ignores the shoulder offsets and the coupling between the arms)")
+    add("")
+    drift = momentum_drift(main)
+    add("Momentum drift (max |change|, Table 2 case): " + ", ".join(f"{k} {v:.2e}" for k, v in drift.items()))
+    if validation is not None and circles:
+        add("")
+        add(f"Validation (Fig. 2): base 400 kg / 300 kg m^2, elbows locked, {VALIDATION_VOLTAGE} V on both shoulders, {VALIDATION_TIME:g} s")
+        for arm, (geo, dev_fixed, dev_moving, sweep) in circles.items():
+            add(f"  {arm}: radius lambda + mu = {geo['lambda']:.4f} + {geo['mu']:.4f} = {geo['radius']:.4f} m, swept {sweep:.0f} deg")
+            add(f"    max deviation {dev_fixed * 1e3:.3f} mm from the circle about the initial virtual ground (drawn),")
+            add(f"    {dev_moving:.1e} m about the virtual ground turning with the base")
+    if timings:
+        add("")
+        add("Wall time: " + ", ".join(f"{k} {v:.1f} s" for k, v in timings.items()))
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,103 @@
+"""`make demo`: the paper's scenario end to end (the planner's refusal of the printed plan, the
+paper case, the heavy base of Fig. 9, the validation case of Fig. 2), with plots, CSV, the
+summary table and the same system as an SSP for libcosim.
+
+    python -m spacerobot_fmu.demo [--out DIR] [--fmus DIR]
+
+writes DIR/plots/*.png, DIR/plots/*.csv, DIR/summary.txt and DIR/PaperScenario.ssp (DIR
+defaults to dist/) and prints the summary table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import ssp
+from .analysis import circle_deviation, circle_geometry, motor_voltage_eq26, summary_text
+from .paths import default_fmu_dir, default_out_dir, require
+from .plots import CSV_FILES, write_csv, write_plots
+from .scenario import (
+    ARMS,
+    DEG,
+    HEAVY_BASE,
+    JOINTS,
+    STEP,
+    T_MOTION,
+    Case,
+    PlannerProbe,
+    fmu_paths,
+    paper_printed_example,
+    run_planned_case,
+    run_validation_case,
+)
+
+
+@dataclass
+class Scenario:
+    main: Case
+    heavy: Case
+    validation: Case
+    circles: dict
+    summary: str
+    files: list[Path]
+    timings: dict
+    refusal: PlannerProbe
+
+
+def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, progress: bool = True,
+         echo: bool = True) -> Scenario:
+    out_dir = Path(out_dir) if out_dir is not None else default_out_dir()
+    fmu_dir = Path(fmu_dir) if fmu_dir is not None else default_fmu_dir()
+    plots = out_dir / "plots"
+    plots.mkdir(parents=True, exist_ok=True)
+    require(fmu_paths(fmu_dir).values())
+    t_all = time.perf_counter()
+    refusal = paper_printed_example(fmu_paths(fmu_dir)["planner"])
+    main_case = run_planned_case("paper case (Figs. 3-8)", fmu_dir, progress=progress)
+    heavy = run_planned_case("heavy base (Fig. 9)", fmu_dir, robot_overrides=HEAVY_BASE, progress=progress)
+    validation = run_validation_case(fmu_dir, progress=progress)
+    robot_fmu = fmu_paths(fmu_dir)["robot"]
+    for arm in ARMS:
+        for i in JOINTS:
+            main_case.derived[f"{arm}.V_eq26[{i}]"] = motor_voltage_eq26(main_case, robot_fmu, arm, i)
+    circles = {}
+    for arm in ARMS:
+        geo = circle_geometry(robot_fmu, validation.parameters["robot"], arm)
+        fixed, moving = circle_deviation(validation, geo, arm)
+        q1 = validation[f"robot.{arm}.q[1]"] + validation["robot.base.theta"]
+        circles[arm] = (geo, fixed, moving, abs(q1[-1] - q1[0]) / DEG)
+    files = [
+        write_csv(main_case.results, plots / CSV_FILES[0]),
+        write_csv(heavy.results, plots / CSV_FILES[1]),
+        write_csv(validation.results, plots / CSV_FILES[2]),
+    ]
+    files += write_plots(main_case, heavy, validation, circles, plots)
+    files.append(ssp.write_ssp(out_dir / "PaperScenario.ssp", fmu_paths(fmu_dir), parameters=main_case.parameters,
+                               step_size=STEP, stop_time=T_MOTION, name="PaperScenario"))
+    timings = {
+        "10 s co-simulation (paper case)": main_case.wall_time,
+        "whole demo (build excluded)": time.perf_counter() - t_all,
+    }
+    text = summary_text(main_case, heavy, validation, circles, timings, refusal)
+    (out_dir / "summary.txt").write_text(text)
+    files.append(out_dir / "summary.txt")
+    if echo:
+        print()
+        print(text, end="")
+        print(f"Wrote {len(files)} files to {out_dir} (plots and CSV in {plots})")
+    return Scenario(main_case, heavy, validation, circles, text, files, timings, refusal)
+
+
+def cli(argv=None) -> Scenario:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", default=str(default_out_dir()), help="output directory (plots/ and summary.txt)")
+    parser.add_argument("--fmus", default=str(default_fmu_dir()), help="directory holding the FMUs")
+    args = parser.parse_args(argv)
+    return main(args.out, args.fmus)
+
+
+if __name__ == "__main__":
+    cli()
