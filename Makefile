@@ -63,6 +63,14 @@ python-test: setup
 demo: setup fmus
 	$(VENV)/bin/python -m spacerobot_fmu.demo
 
+# A small default study of each kind on a LocalCluster (one worker per core): dist/studies/.
+# The same command takes --scheduler ADDRESS (or SPACEROBOT_DASK_SCHEDULER) for a cluster.
+STUDY_SAMPLES ?= 200
+study: setup fmus
+	$(VENV)/bin/python -m spacerobot_fmu.studies uncertainty --samples $(STUDY_SAMPLES) --overwrite \
+	  --out dist/studies/uncertainty
+	$(VENV)/bin/python -m spacerobot_fmu.studies reachability --overwrite --out dist/studies/reachability
+
 lint:
 	cargo fmt --check
 	cargo clippy --all-targets -- -D warnings

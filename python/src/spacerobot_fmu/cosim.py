@@ -191,6 +191,7 @@ class CoSimulation:
     connect_by_name: connect every output to every other instance's input of the same name.
     record: variable references to record at each communication point (default: every output
         of every instance).
+    initialize: False leaves the instances instantiated; reset(parameters) initializes them.
 
     The instances are spacerobot_fmu.fmu.Slave objects (components[name]); reset() returns the
     whole system to a new initialization with other parameters without instantiating again,
@@ -208,6 +209,7 @@ class CoSimulation:
         start_time: float = 0.0,
         stop_time: float | None = None,
         tolerance: float | None = None,
+        initialize: bool = True,
     ):
         self.components: dict[str, Slave] = {}
         self._states: list[SystemState] = []
@@ -225,7 +227,8 @@ class CoSimulation:
             self._build_exchange()
             self.start_time = float(start_time)
             self._stop_time, self._tolerance = stop_time, tolerance
-            self._initialize(parameters or {})
+            if initialize:
+                self._initialize(parameters or {})
         except BaseException:
             self.close()
             raise

@@ -1,0 +1,206 @@
+"""Throughput of the uncertainty study's sample (10 s planner -> robot co-simulation at 1 ms) and
+where its time goes.
+
+    python -m spacerobot_fmu.studies.bench [--samples 32] [--out dist/studies/bench.json]
+
+1. bare loop: the same co-simulation (CoSimulation.reset + run, the study's recorder) in one
+   process, no engine: the cost of a sample itself;
+2. the study engine on a LocalCluster of 1 and of 2 workers (cluster start-up measured apart):
+   samples/s, the scaling ratio, the overhead per sample against the bare loop;
+3. what a sample's time is: the FMUs' own work (the same calls with the recorded inputs, bare
+   ctypes), the price of a ctypes call, the same loop through FMPy's wrapper methods, and the
+   master's Python around the calls;
+4. communication steps larger than 1 ms: time per sample and how far the results move.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import json
+import math
+import tempfile
+import time
+from pathlib import Path
+
+
+from ..paths import default_fmu_dir, default_out_dir
+from . import engine, runner, uncertainty
+
+
+def _best(f, repeat: int = 3) -> float:
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        f()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def bare_loop(study, n: int) -> tuple[float, object]:
+    """Seconds per sample of the co-simulation alone (the study's system, reused)."""
+    paths = runner.fmu_paths(study.config, study.fmu_bytes)
+    config = study.config
+    sim = uncertainty._system(config, paths)
+    params = {"planner": config["planner"], "robot": config["robot"]}
+    sim.reset(params)
+    sim.run(config["stop_time"], config["step"])  # warm
+    t0 = time.perf_counter()
+    for _ in range(n):
+        sim.reset(params)
+        sim.run(config["stop_time"], config["step"])
+    return (time.perf_counter() - t0) / n, sim
+
+
+def engine_rate(study, workers: int, n_samples: int) -> dict:
+    """Samples/s of run_study on a LocalCluster started beforehand (start-up reported apart)."""
+    from dask.distributed import LocalCluster
+
+    st = engine.Study(study.kind, study.config, study.samples[:n_samples], study.schema, study.chunk_size,
+                      study.fmu_bytes)
+    t0 = time.perf_counter()
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                           silence_logs=40)
+    startup = time.perf_counter() - t0
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            info = engine.run_study(st, tmp, scheduler=cluster.scheduler_address, progress=False)
+    finally:
+        cluster.close()
+    return {"workers": workers, "samples": n_samples, "cluster_startup_s": startup, "wall_s": info.wall_time,
+            "samples_per_s": n_samples / info.wall_time}
+
+
+def profile(sim, config) -> dict:
+    """Split a sample's time: FMU work, ctypes calls, FMPy's wrapper, the master's Python."""
+    steps = round(config["stop_time"] / config["step"])
+    h = config["step"]
+    planner, robot = sim.components["planner"], sim.components["robot"]
+    links = [c for c in sim.connections]
+    out_vrs = (ctypes.c_uint32 * len(links))(*[planner.variable(c.source[1]).valueReference for c in links])
+    in_vrs = (ctypes.c_uint32 * len(links))(*[robot.variable(c.target[1]).valueReference for c in links])
+    rec = [n for i, n in sim.record_refs if i == "robot"]
+    rec_vrs = (ctypes.c_uint32 * len(rec))(*[robot.variable(n).valueReference for n in rec])
+    buf = (ctypes.c_double * len(links))()
+    rbuf = (ctypes.c_double * len(rec))()
+    params = {"planner": config["planner"], "robot": config["robot"]}
+    get_p, get_r = planner.raw("fmi2GetReal"), robot.raw("fmi2GetReal")
+    set_r = robot.raw("fmi2SetReal")
+    step_p, step_r = planner.raw("fmi2DoStep"), robot.raw("fmi2DoStep")
+    cp, cr = planner.component, robot.component
+    n_in, n_rec = len(links), len(rec)
+
+    def raw_loop():  # the same FMI calls as the master makes, nothing else
+        sim.reset(params)
+        for k in range(steps):
+            t = k * h
+            get_p(cp, out_vrs, n_in, buf)
+            get_r(cr, rec_vrs, n_rec, rbuf)
+            set_r(cr, in_vrs, n_in, buf)
+            step_p(cp, t, h, 1)
+            step_r(cr, t, h, 1)
+
+    def fmpy_loop():  # the same through FMPy's methods (lists, status checks, a frame per call)
+        sim.reset(params)
+        pv, iv, rv = list(out_vrs), list(in_vrs), list(rec_vrs)
+        for k in range(steps):
+            t = k * h
+            values = planner.getReal(pv)
+            robot.getReal(rv)
+            robot.setReal(iv, values)
+            planner.doStep(t, h)
+            robot.doStep(t, h)
+
+    def robot_steps_only():  # the robot's doStep alone, inputs held: a lower bound of FMU work
+        sim.reset(params)
+        for k in range(steps):
+            step_r(cr, k * h, h, 1)
+
+    def master():
+        sim.reset(params)
+        sim.run(config["stop_time"], h)
+
+    def call_cost():  # a ctypes call that does (almost) nothing in the FMU
+        one = (ctypes.c_uint32 * 1)(rec_vrs[0])
+        v = (ctypes.c_double * 1)()
+        for _ in range(steps):
+            get_r(cr, one, 1, v)
+
+    t_master, t_raw, t_fmpy = _best(master), _best(raw_loop), _best(fmpy_loop)
+    t_call = _best(call_cost) / steps
+    calls = 5 * steps
+    return {
+        "steps": steps,
+        "master_s": t_master,
+        "raw_calls_s": t_raw,
+        "fmpy_methods_s": t_fmpy,
+        "robot_dostep_inputs_held_s": _best(robot_steps_only),
+        "ctypes_call_us": t_call * 1e6,
+        "fmu_work_s": t_raw - calls * t_call,
+        "master_python_s": t_master - t_raw,
+    }
+
+
+def step_sizes(sim, config, steps=(1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1)) -> list[dict]:
+    params = {"planner": config["planner"], "robot": config["robot"]}
+    joint_list = [tuple(j) for j in config["joints"]]
+    rows, ref = [], None
+    for h in steps:
+        sim.reset(params)
+        t0 = time.perf_counter()
+        sim.run(config["stop_time"], h)
+        dt = time.perf_counter() - t0
+        m = uncertainty.metrics(sim.results(), joint_list, config["V_max"])
+        if ref is None:
+            ref = m
+        joints = [k for k in m if ".q_error" in k]
+        rows.append({
+            "step": h, "sample_s": dt,
+            "d_base_theta_final": abs(m["base.theta_final"] - ref["base.theta_final"]),
+            "d_joints_final": max(abs(m[k] - ref[k]) for k in joints),
+            "d_peak_current": m["peak_current"] - ref["peak_current"],
+            "d_peak_voltage": m["peak_voltage"] - ref["peak_voltage"],
+        })
+    return rows
+
+
+def main(argv=None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--fmus", default=str(default_fmu_dir()))
+    p.add_argument("--samples", type=int, default=32, help="samples per worker for the engine runs")
+    p.add_argument("--out", default=str(default_out_dir() / "studies" / "bench.json"))
+    args = p.parse_args(argv)
+    study = uncertainty.make_study(args.fmus, samples=2 * args.samples, chunk_size=8)
+    bare, sim = bare_loop(study, 8)
+    print(f"bare loop, one process: {bare * 1e3:.0f} ms per sample ({1 / bare:.2f} samples/s)")
+    runs = [engine_rate(study, 1, args.samples), engine_rate(study, 2, 2 * args.samples)]
+    for r in runs:
+        r["overhead_per_sample_ms"] = (r["workers"] / r["samples_per_s"] - bare) * 1e3
+        print(f"LocalCluster {r['workers']} worker(s): {r['samples_per_s']:.2f} samples/s over {r['samples']} samples "
+              f"(cluster start-up {r['cluster_startup_s']:.1f} s apart); overhead per sample "
+              f"{r['overhead_per_sample_ms']:+.0f} ms of worker time")
+    ratio = runs[1]["samples_per_s"] / runs[0]["samples_per_s"]
+    print(f"scaling 1 -> 2 workers: x{ratio:.2f}")
+    prof = profile(sim, study.config)
+    print(f"one sample ({prof['steps']} steps of 1 ms): master {prof['master_s'] * 1e3:.0f} ms; the same FMI calls bare "
+          f"{prof['raw_calls_s'] * 1e3:.0f} ms, through FMPy's methods {prof['fmpy_methods_s'] * 1e3:.0f} ms; "
+          f"robot doStep alone {prof['robot_dostep_inputs_held_s'] * 1e3:.0f} ms; a ctypes call "
+          f"{prof['ctypes_call_us']:.2f} us -> FMU work {prof['fmu_work_s'] * 1e3:.0f} ms, "
+          f"master's Python {prof['master_python_s'] * 1e3:.0f} ms")
+    steps = step_sizes(sim, study.config)
+    print(f"{'step':>8s}{'ms/sample':>11s}{'d theta0':>11s}{'d joints':>11s}{'d peak I':>11s}{'d peak V':>11s}")
+    for r in steps:
+        print(f"{r['step']:8.3f}{r['sample_s'] * 1e3:11.1f}{r['d_base_theta_final']:11.2e}{r['d_joints_final']:11.2e}"
+              f"{r['d_peak_current']:+11.2e}{r['d_peak_voltage']:+11.2e}")
+    sim.close()
+    report = {"bare_s_per_sample": bare, "engine": runs, "scaling_1_to_2": ratio, "profile": prof,
+              "step_sizes": steps}
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(report, indent=1) + "\n")
+    print(f"wrote {out}")
+    return report
+
+
+if __name__ == "__main__":
+    main()
