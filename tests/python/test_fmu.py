@@ -52,22 +52,28 @@ def test_each_instance_keeps_its_own_messages_and_errors_name_them():
 def test_messages_survive_another_logger_taking_fmpys_proxy_and_dying():
     # in a child: if the proxy still called the collected logger, the process would crash
     code = textwrap.dedent(f"""
-        import gc, math
+        import gc
         from fmpy import simulate_fmu
         from spacerobot_fmu import FMUError, Slave
+
+        def refused(s):
+            s.setupExperiment(startTime=0.0)
+            s.set("base.theta_final", 0.5)
+            s.enterInitializationMode()
+            try:
+                s.exitInitializationMode()
+            except FMUError as e:
+                return "out of reach" in e.message
+            return False
+
+        before = Slave({str(PLANNER)!r}, "before")
         seen = []
         simulate_fmu({str(DIST / "Oscillator.fmu")!r}, stop_time=0.1, debug_logging=True,
                      logger=lambda *args: seen.append(args))
         gc.collect()
-        s = Slave({str(PLANNER)!r})
-        s.setupExperiment(startTime=0.0)
-        s.set("base.theta_final", 0.5)
-        s.enterInitializationMode()
-        try:
-            s.exitInitializationMode()
-        except FMUError as e:
-            print("CAUGHT", "out of reach" in e.message, len(seen) > 0)
+        after = Slave({str(PLANNER)!r}, "after")
+        print("CAUGHT", refused(before), refused(after), len(seen) > 0)
     """)
     child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert child.returncode == 0, child.stderr
-    assert "CAUGHT True True" in child.stdout, child.stdout
+    assert "CAUGHT True True True" in child.stdout, child.stdout

@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
-from .fmu import EXCHANGE_TYPE, Slave
+from .fmu import EXCHANGE_TYPE, Slave, claim_logger
 
 _VALUE_TYPES = {
     # exchange type -> (numpy dtype of the exchange buffer, ctypes element, getter, setter)
@@ -391,6 +391,7 @@ class CoSimulation:
         """Step until stop_time. step_size: a fixed step, or a function of the current time
         giving the next step (the last step is shortened to end exactly at stop_time).
         progress(fraction) is called every progress_every of the way."""
+        claim_logger()  # the step loop's bare calls log through FMPy's proxy: make sure it is ours
         self._discard_final()
         span = stop_time - self.time
         next_report = progress_every

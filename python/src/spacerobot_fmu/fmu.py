@@ -18,8 +18,9 @@ process-wide pointer to the last Python logger it was handed (fmpy.logging.addLo
 short-lived Python logger that is garbage-collected leaves every later FMU that logs calling
 freed memory. So this module makes one logger for the life of the process, hands it to the
 proxy, and routes each message to the instance it came from by the callbacks'
-componentEnvironment (a per-instance key). It reclaims the proxy at every instantiation in case
-other code (fmpy.simulate_fmu with a logger) took it meanwhile. Messages from instances this
+componentEnvironment (a per-instance key). It reclaims the proxy before every FMPy-wrapped call
+and every CoSimulation run, in case other code (fmpy.simulate_fmu with a logger of its own, since
+collected) took it meanwhile. Messages from instances this
 module did not create (fmpy's default callbacks go through the same proxy) are printed as FMPy
 prints them.
 """
@@ -111,11 +112,13 @@ _PROXY_LOCK = threading.Lock()
 
 
 def claim_logger() -> None:
-    """Make this module's logger the one FMPy's native proxy calls (idempotent)."""
+    """Make this module's logger the one FMPy's native proxy calls (idempotent, a few us)."""
+    # a fresh struct each time: addLoggerProxy replaces its logger by the proxy itself, and a
+    # struct handed in twice would make the proxy call itself
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = _LOGGER
     with _PROXY_LOCK:
-        callbacks = fmi2CallbackFunctions()
-        callbacks.logger = _LOGGER
-        addLoggerProxy(byref(callbacks))  # sets the proxy's target to _LOGGER
+        addLoggerProxy(byref(callbacks))
 
 
 def _callbacks(key: int) -> fmi2CallbackFunctions:
@@ -370,6 +373,7 @@ class Slave(FMU2Slave):
             raise FMUError(self.instanceName, function, status, self.error_messages())
 
     def _call(self, fname: str, *args):
+        claim_logger()
         try:
             return super()._call(fname, *args)
         except FMUError:

@@ -8,7 +8,9 @@ private directory; instances are cached per thread.
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
 import tempfile
 import threading
 from pathlib import Path
@@ -30,6 +32,7 @@ def fmu_file(name: str, digest: str, fmu_bytes: dict) -> Path:
         path = _FILES.get(digest)
         if path is None or not path.is_file():
             directory = Path(tempfile.mkdtemp(prefix="spacerobot-study-"))
+            atexit.register(shutil.rmtree, directory, True)
             path = directory / name
             path.write_bytes(fmu_bytes[digest])
             _FILES[digest] = path
