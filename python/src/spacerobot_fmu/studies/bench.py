@@ -19,6 +19,7 @@ import argparse
 import ctypes
 import json
 import math
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -37,38 +38,56 @@ def _best(f, repeat: int = 3) -> float:
     return best
 
 
-def bare_loop(study, n: int) -> tuple[float, object]:
-    """Seconds per sample of the co-simulation alone (the study's system, reused)."""
+def bare_loop(study, n: int, repeat: int = 1) -> tuple[float, object]:
+    """Seconds per sample of the co-simulation alone (the study's system, reused; best of
+    `repeat` rounds of n samples) and the system."""
     paths = runner.fmu_paths(study.config, study.fmu_bytes)
     config = study.config
     sim = uncertainty._system(config, paths)
     params = {"planner": config["planner"], "robot": config["robot"]}
     sim.reset(params)
     sim.run(config["stop_time"], config["step"])  # warm
-    t0 = time.perf_counter()
-    for _ in range(n):
-        sim.reset(params)
-        sim.run(config["stop_time"], config["step"])
-    return (time.perf_counter() - t0) / n, sim
+    def rounds():
+        for _ in range(n):
+            sim.reset(params)
+            sim.run(config["stop_time"], config["step"])
+
+    return _best(rounds, repeat) / n, sim
 
 
-def engine_rate(study, workers: int, n_samples: int) -> dict:
-    """Samples/s of run_study on a LocalCluster started beforehand (start-up reported apart)."""
+def engine_rate(study, workers: int, n_samples: int, repeat: int = 1) -> dict:
+    """Samples/s of run_study on a LocalCluster started beforehand (start-up reported apart);
+    workers 0: the engine's serial path in this process (chunks, Parquet, no Dask)."""
     from dask.distributed import LocalCluster
 
     st = engine.Study(study.kind, study.config, study.samples[:n_samples], study.schema, study.chunk_size,
                       study.fmu_bytes)
+    if workers == 0:
+        with tempfile.TemporaryDirectory() as tmp:
+            engine.run_study(engine.Study(study.kind, study.config, study.samples[-1:], study.schema, 1,
+                                          study.fmu_bytes), Path(tmp) / "warm", workers=0, progress=False)
+            info = engine.run_study(st, Path(tmp) / "run", workers=0, progress=False)
+        return {"workers": 0, "samples": n_samples, "cluster_startup_s": 0.0, "wall_s": info.wall_time,
+                "samples_per_s": n_samples / info.wall_time}
     t0 = time.perf_counter()
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
                            silence_logs=40)
     startup = time.perf_counter() - t0
+    # warm-up: one single-sample chunk per worker, so that imports and the FMU load (once per
+    # worker, by design) are not counted as per-sample cost
+    warm = engine.Study(study.kind, study.config, study.samples[-workers:], study.schema, 1, study.fmu_bytes)
     try:
         with tempfile.TemporaryDirectory() as tmp:
-            info = engine.run_study(st, tmp, scheduler=cluster.scheduler_address, progress=False)
+            t0 = time.perf_counter()
+            engine.run_study(warm, Path(tmp) / "warm", scheduler=cluster.scheduler_address, progress=False)
+            startup += time.perf_counter() - t0
+            # best of `repeat`: the machine is shared, the best run is the least disturbed one
+            wall = min(engine.run_study(st, Path(tmp) / f"run{k}", scheduler=cluster.scheduler_address,
+                                        progress=False).wall_time for k in range(repeat))
     finally:
         cluster.close()
-    return {"workers": workers, "samples": n_samples, "cluster_startup_s": startup, "wall_s": info.wall_time,
-            "samples_per_s": n_samples / info.wall_time}
+    return {"workers": workers, "samples": n_samples, "cluster_startup_s": startup, "wall_s": wall,
+            "samples_per_s": n_samples / wall}
 
 
 def profile(sim, config) -> dict:
@@ -168,18 +187,25 @@ def main(argv=None) -> dict:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--fmus", default=str(default_fmu_dir()))
     p.add_argument("--samples", type=int, default=32, help="samples per worker for the engine runs")
+    p.add_argument("--no-steps", action="store_true", help="skip the communication-step table")
+    p.add_argument("--repeat", type=int, default=3, help="engine runs per worker count (the best is kept)")
     p.add_argument("--out", default=str(default_out_dir() / "studies" / "bench.json"))
     args = p.parse_args(argv)
     study = uncertainty.make_study(args.fmus, samples=2 * args.samples, chunk_size=8)
-    bare, sim = bare_loop(study, 8)
+    bare, sim = bare_loop(study, 8, args.repeat)
     print(f"bare loop, one process: {bare * 1e3:.0f} ms per sample ({1 / bare:.2f} samples/s)")
-    runs = [engine_rate(study, 1, args.samples), engine_rate(study, 2, 2 * args.samples)]
+    serial = engine_rate(study, 0, args.samples // 2)
+    serial["overhead_per_sample_ms"] = (1 / serial["samples_per_s"] - bare) * 1e3
+    print(f"engine, serial in this process: {serial['samples_per_s']:.2f} samples/s; overhead per sample "
+          f"{serial['overhead_per_sample_ms']:+.0f} ms (Parquet per chunk, metrics)")
+    runs = [engine_rate(study, 1, args.samples, args.repeat), engine_rate(study, 2, 2 * args.samples, args.repeat)]
     for r in runs:
         r["overhead_per_sample_ms"] = (r["workers"] / r["samples_per_s"] - bare) * 1e3
         print(f"LocalCluster {r['workers']} worker(s): {r['samples_per_s']:.2f} samples/s over {r['samples']} samples "
-              f"(cluster start-up {r['cluster_startup_s']:.1f} s apart); overhead per sample "
+              f"(cluster start-up and warm-up {r['cluster_startup_s']:.1f} s apart); overhead per sample "
               f"{r['overhead_per_sample_ms']:+.0f} ms of worker time")
-    ratio = runs[1]["samples_per_s"] / runs[0]["samples_per_s"]
+    runs.insert(0, serial)
+    ratio = runs[2]["samples_per_s"] / runs[1]["samples_per_s"]
     print(f"scaling 1 -> 2 workers: x{ratio:.2f}")
     prof = profile(sim, study.config)
     print(f"one sample ({prof['steps']} steps of 1 ms): master {prof['master_s'] * 1e3:.0f} ms; the same FMI calls bare "
@@ -187,13 +213,16 @@ def main(argv=None) -> dict:
           f"robot doStep alone {prof['robot_dostep_inputs_held_s'] * 1e3:.0f} ms; a ctypes call "
           f"{prof['ctypes_call_us']:.2f} us -> FMU work {prof['fmu_work_s'] * 1e3:.0f} ms, "
           f"master's Python {prof['master_python_s'] * 1e3:.0f} ms")
-    steps = step_sizes(sim, study.config)
-    print(f"{'step':>8s}{'ms/sample':>11s}{'d theta0':>11s}{'d joints':>11s}{'d peak I':>11s}{'d peak V':>11s}")
+    steps = [] if args.no_steps else step_sizes(sim, study.config)
+    if steps:
+        print(f"{'step':>8s}{'ms/sample':>11s}{'d theta0':>11s}{'d joints':>11s}{'d peak I':>11s}{'d peak V':>11s}")
     for r in steps:
         print(f"{r['step']:8.3f}{r['sample_s'] * 1e3:11.1f}{r['d_base_theta_final']:11.2e}{r['d_joints_final']:11.2e}"
               f"{r['d_peak_current']:+11.2e}{r['d_peak_voltage']:+11.2e}")
     sim.close()
-    report = {"bare_s_per_sample": bare, "engine": runs, "scaling_1_to_2": ratio, "profile": prof,
+    load = os.getloadavg()
+    print(f"load average during the bench (1, 5 min): {load[0]:.2f}, {load[1]:.2f} on {os.cpu_count()} cores")
+    report = {"load_average": load[:2], "bare_s_per_sample": bare, "engine": runs, "scaling_1_to_2": ratio, "profile": prof,
               "step_sizes": steps}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
