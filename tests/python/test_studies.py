@@ -166,3 +166,13 @@ def test_reachability_at_the_papers_robot_is_the_planners_range(tmp_path):
     for inertia in (0.4, 1.0):
         message = df.loc[(0.0, inertia), "error"]
         assert message.startswith("planner: fmi2") and "base.m = 0: must be finite and > 0" in message
+
+
+def test_an_existing_cluster_from_the_environment_variable(study, serial, tmp_path, monkeypatch):
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        monkeypatch.setenv(engine.SCHEDULER_ENV, cluster.scheduler_address)
+        info = engine.run_study(study, tmp_path, workers=0, progress=False)  # the address wins
+        assert info.engine == f"scheduler {cluster.scheduler_address}"
+    assert_bit_identical(info.table, serial)

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import sys
 from pathlib import Path
 
@@ -61,8 +60,9 @@ def parser() -> argparse.ArgumentParser:
     common.add_argument("--fmus", default=str(default_fmu_dir()), help="directory holding the FMUs")
     common.add_argument("--workers", type=int, default=None,
                         help="LocalCluster worker processes (default: one per core); 0 = serially in this process")
-    common.add_argument("--scheduler", default=os.environ.get(engine.SCHEDULER_ENV),
-                        help=f"address of an existing Dask scheduler (default ${engine.SCHEDULER_ENV})")
+    common.add_argument("--scheduler", default=None,
+                        help=f"address of an existing Dask scheduler (default ${engine.SCHEDULER_ENV} if set; "
+                             "'' for none)")
     common.add_argument("--chunk-size", type=int, default=16, help="samples per task")
     common.add_argument("--resume", action="store_true", help="continue the study in --out, skipping finished chunks")
     common.add_argument("--overwrite", action="store_true", help="discard a study already in --out")

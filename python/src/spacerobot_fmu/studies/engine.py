@@ -210,7 +210,8 @@ def run_study(
 ) -> RunInfo:
     """Run the study's pending chunks and merge the table.
 
-    scheduler: address of an existing Dask scheduler (default: $SPACEROBOT_DASK_SCHEDULER);
+    scheduler: address of an existing Dask scheduler (None: $SPACEROBOT_DASK_SCHEDULER if set;
+    "": none);
     else workers: 0 runs serially in this process, N > 0 a LocalCluster of N worker processes
     (default: one per core). on_chunk(index) is called after each chunk's file is written."""
     from . import runner
@@ -231,7 +232,9 @@ def run_study(
         if on_chunk is not None:
             on_chunk(index)
 
-    scheduler = scheduler or os.environ.get(SCHEDULER_ENV) or None
+    if scheduler is None:  # "" means: no scheduler, whatever the environment says
+        scheduler = os.environ.get(SCHEDULER_ENV)
+    scheduler = scheduler or None
     if scheduler is None and workers == 0:
         engine = "serial"
         for i in pending:
