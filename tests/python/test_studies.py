@@ -176,3 +176,18 @@ def test_an_existing_cluster_from_the_environment_variable(study, serial, tmp_pa
         info = engine.run_study(study, tmp_path, workers=0, progress=False)  # the address wins
         assert info.engine == f"scheduler {cluster.scheduler_address}"
     assert_bit_identical(info.table, serial)
+
+
+def test_command_line_values_take_the_declared_types_and_unknown_names_are_refused():
+    from spacerobot_fmu.studies.__main__ import assignments, grid
+
+    planner = scenario.fmu_paths(FMU_DIR)["planner"]
+    values = assignments(["split_auto=false", "T=8", "mission.b4=0.25"], planner, "--planner-param")
+    assert values == {"split_auto": False, "T": 8.0, "mission.b4": 0.25}
+    assert type(values["split_auto"]) is bool and type(values["T"]) is float
+    with pytest.raises(SystemExit, match="declares no such variable"):
+        assignments(["planning_modle=2"], planner, "--planner-param")
+    with pytest.raises(SystemExit, match="expected NAME=VALUE"):
+        assignments(["T"], planner, "--planner-param")
+    assert grid("1,2.5") == [1.0, 2.5]
+    assert grid("1:100:3") == [1.0, 10.0, 100.0]
