@@ -3,13 +3,15 @@ solution of the Oscillator test model.
 
 FMU log messages: spacerobot_fmu.fmu.Slave keeps each instance's messages in its `messages`
 (one process-wide FMPy logger routes them; a garbage-collected logger would crash the next FMU
-that logs), so no test installs a logger of its own."""
+that logs), so no test installs a logger of its own: LOG below is fed by that same logger."""
 
 import math
 import shutil
 from pathlib import Path
 
 import pytest
+
+from spacerobot_fmu.fmu import callbacks_for
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = ROOT / "dist"
@@ -64,3 +66,9 @@ def oscillator_exact(m, c, k, force, x0, v0, t):
     x = force / k + decay * (y0 * co + b * s)
     v = decay * ((b * wd - gamma * y0) * co - (y0 * wd + gamma * b) * s)
     return x, v
+
+
+#: Messages (status, category, text) of the instances made with CAPTURING_CALLBACKS (tests that
+#: call an FMU's C functions themselves) or Slave(..., messages=LOG); clear it before reading.
+LOG = []
+CAPTURING_CALLBACKS = callbacks_for(LOG)

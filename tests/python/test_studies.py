@@ -108,11 +108,11 @@ def test_a_dying_worker_is_replaced_and_its_chunk_rerun_once(study, serial, tmp_
 
 def test_refused_samples_carry_the_fmus_message_and_the_study_completes(study, serial, tmp_path):
     bad = uncertainty.make_study(FMU_DIR, chunk_size=4, **SEEDED)
-    bad.samples[5]["mission.l[1]"] = 0.5  # the CM off the 0.4 m link
+    bad.samples[5]["mission.I[2]"] = 0.05  # above ixx + iyy = 0.04 of the link: not a rigid body
     df = engine.run_study(bad, tmp_path / "bad", workers=0, progress=False).table.to_pandas()
     ref = serial.to_pandas()
     assert df.loc[5, "error"].startswith("robot: fmi2")  # the instance, then the FMU's own words
-    assert "mission.l[1] = 0.5: the CM must lie on the link" in df.loc[5, "error"]
+    assert "mission.I[2]" in df.loc[5, "error"] and "at most the sum of the other two" in df.loc[5, "error"]
     assert math.isnan(df.loc[5, "base.theta_error"])
     others = df.index != 5
     assert df.loc[others, "error"].isna().all()

@@ -121,6 +121,15 @@ def claim_logger() -> None:
         addLoggerProxy(byref(callbacks))
 
 
+def callbacks_for(sink) -> fmi2CallbackFunctions:
+    """FMI callbacks whose log messages go to `sink` (anything with append; LogMessage tuples)
+    through this module's one logger: for importers that call an FMU's C functions themselves.
+    Keep the returned struct alive while instances use it."""
+    key = next(_KEYS)
+    _SINKS[key] = sink
+    return _callbacks(key)
+
+
 def _callbacks(key: int) -> fmi2CallbackFunctions:
     """Callbacks for one instance: the native proxy as logger, `key` as environment."""
     probe = fmi2CallbackFunctions()
@@ -156,9 +165,11 @@ def file_digest(path: str | Path) -> str:
 
 def extracted(fmu: str | Path) -> Path:
     """The FMU unpacked once per process (keyed by path, size and mtime: a rebuilt FMU is
-    unpacked anew); removed when the process exits."""
+    unpacked anew); removed when the process exits. A directory is taken as extracted."""
     global _EXTRACT_ROOT
     p = Path(fmu).resolve()
+    if p.is_dir():
+        return p
     st = p.stat()
     key = (str(p), st.st_size, st.st_mtime_ns)
     with _EXTRACT_LOCK:
@@ -224,12 +235,14 @@ def parse_value(variable, text: str):
 class Slave(FMU2Slave):
     """One FMI 2.0 Co-Simulation instance of an FMU file, instantiated on construction.
 
-    fmu: path of the .fmu; instance_name: defaults to the model identifier; unzip_dir: an
-    already extracted copy (default: extracted once per process); logging_on: the FMU's
-    loggingOn, every category (errors reach self.messages either way; never stdout)."""
+    fmu: path of the .fmu (or of an extracted FMU's directory); instance_name: defaults to the
+    model identifier; unzip_dir: an already extracted copy (default: extracted once per
+    process); logging_on: the FMU's loggingOn, every category (errors reach the messages either
+    way; never stdout); messages: where this instance's messages go (default: a deque of the
+    last 2000, self.messages)."""
 
     def __init__(self, fmu: str | Path, instance_name: str | None = None, *, unzip_dir: str | Path | None = None,
-                 logging_on: bool = False, instantiate: bool = True):
+                 logging_on: bool = False, instantiate: bool = True, messages=None):
         self.fmu = Path(fmu)
         md = model_description(self.fmu)
         if md.coSimulation is None:
@@ -240,7 +253,7 @@ class Slave(FMU2Slave):
         self.variables = {v.name: v for v in md.modelVariables}
         self.logging_on = logging_on
         self._key = next(_KEYS)
-        self.messages: deque[LogMessage] = deque(maxlen=_MAX_MESSAGES)
+        self.messages = deque(maxlen=_MAX_MESSAGES) if messages is None else messages
         super().__init__(
             guid=md.guid,
             unzipDirectory=str(unzip_dir if unzip_dir is not None else extracted(self.fmu)),

@@ -7,6 +7,9 @@ inertia <arm>.I[i]; per motor the rotor inertia <arm>.motor.J[i]. Each value is 
 a lognormal factor of mean 1 and the given relative standard deviation (positive whatever the
 spread; exactly 1 at zero spread). Principal moments that would break the triangle inequality
 (I.zz > I.xx + I.yy) are made a flat plate (I.xx = I.yy = I.zz / 2), which the summary counts.
+A link's <arm>.I[i] is its moment about the joint axis, its other two moments fixed by the robot
+description: at large spreads the FMU may refuse a sample for the triangle inequality, and that
+sample is recorded with the FMU's message.
 
 The planner gets the nominal parameters only (the plan is the same for every sample: the
 planner is deterministic, so re-initializing it after fmi2Reset re-makes the same plan bit for
