@@ -14,10 +14,11 @@ What is computed (once per session, about 3 s):
 - the accepted plan (automatic b4 and split): the planner's summary log at
   fmi2ExitInitializationMode and its calculated parameters;
 - the demo's co-simulations (PolynomialPlanner -> SpaceRobot in servo drive, 1 ms, Jacobi, as
-  examples/cosim.py and examples/paper_scenario.py do it): the Table 2 case and the heavy-base
+  spacerobot_fmu.cosim and spacerobot_fmu.scenario do it): the Table 2 case and the heavy-base
   case (Fig. 9), 10 s each, and the Fig. 2 validation case (SpaceRobot alone, voltage drive).
-Only FMPy and ctypes are used: the scenario's constants are repeated here from
-examples/paper_scenario.py (the README's "What make demo shows" describes them).
+Only the FMPy slave wrapper (spacerobot_fmu.Slave) and ctypes are used, not the package's master
+or scenario: the scenario's constants are repeated here from spacerobot_fmu.scenario (the
+README's "What make demo shows" describes them).
 
 Figures left out: wall times and benchmarks (machine-dependent), the paper's own claims (60 deg,
 10 deg), and "the difference falls below 1e-6 rad" (asserted by test_scenario.py with its own run).
@@ -40,7 +41,7 @@ README = ROOT / "README.md"
 DEG = math.pi / 180.0
 ARMS, JOINTS = ("mission", "balance"), (1, 2)
 
-# ---- the scenario (examples/paper_scenario.py) ----------------------------------------------
+# ---- the scenario (spacerobot_fmu.scenario) ----------------------------------------------
 T_MOTION, STEP_NS = 10.0, 1_000_000
 PAPER_BASE_TARGET = 5.0 * DEG
 PAPER_PRINTED_B4 = 20.0
@@ -218,17 +219,14 @@ def formatted(value: float, printed: str, fmt: str | None) -> str:
 
 
 class Model:
-    """One instance (FMPy FMU2Slave, the capturing logger of conftest) with name-based access."""
+    """One instance (spacerobot_fmu.Slave, its messages in conftest.LOG) with name-based access."""
 
     def __init__(self, unzipdir, name, log=False):
-        from fmpy import read_model_description
-        from fmpy.fmi2 import FMU2Slave
+        from spacerobot_fmu import Slave
 
-        self.md = read_model_description(unzipdir)
+        self.slave = Slave(unzipdir, name, logging_on=log, messages=conftest.LOG)
+        self.md = self.slave.model_description
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipdir,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.slave.instantiate(callbacks=conftest.CAPTURING_CALLBACKS, loggingOn=log)
         self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output"]
         self.out_vrs = (ctypes.c_uint * len(self.outputs))(*[self.vars[n].valueReference for n in self.outputs])
         self.out_values = np.zeros(len(self.outputs))
