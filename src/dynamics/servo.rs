@@ -286,16 +286,12 @@ impl Servo {
 fn lagrange(x: f64) -> ([f64; 4], [f64; 4]) {
     let mut w = [0.0; 4];
     let mut d = [0.0; 4];
-    for i in 0..4 {
-        let mut value = 1.0;
-        let mut slope = 0.0;
-        for j in 0..4 {
-            if j == i {
-                continue;
-            }
-            let denom = NODES[i] - NODES[j];
-            slope = slope * (x - NODES[j]) / denom + value / denom;
-            value *= (x - NODES[j]) / denom;
+    for (i, &xi) in NODES.iter().enumerate() {
+        let (mut value, mut slope) = (1.0, 0.0);
+        for (_, &xj) in NODES.iter().enumerate().filter(|&(j, _)| j != i) {
+            // the product rule, factor by factor
+            slope = slope * (x - xj) / (xi - xj) + value / (xi - xj);
+            value *= (x - xj) / (xi - xj);
         }
         w[i] = value;
         d[i] = slope;
