@@ -80,6 +80,7 @@ mod algorithms;
 mod data;
 mod integrator;
 mod model;
+mod momentum_map;
 mod plant;
 mod servo;
 mod simulator;
@@ -89,5 +90,6 @@ mod spatial;
 mod tests;
 
 pub use integrator::{AdvanceStats, Tolerance};
+pub use momentum_map::MomentumMap;
 pub use servo::ServoGains;
 pub use simulator::{BasePose, Drive, Inputs, JointOutputs, Outputs, Simulator, State, TipOutputs};

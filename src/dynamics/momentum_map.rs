@@ -1,0 +1,41 @@
+//! The zero-momentum map of a robot: with no external force and zero total momentum, the
+//! base twist is a linear function of the joint rates, `ν_b = −H_bb⁻¹ H_bq(q) dq`. The base
+//! rotation along a joint path therefore depends on the path's geometry alone (what the
+//! planner integrates).
+
+use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
+use super::data::MultibodyData;
+use super::model::MultibodyModel;
+use crate::robot::{JointNames, Robot};
+
+pub struct MomentumMap {
+    model: MultibodyModel,
+    data: MultibodyData,
+}
+
+impl MomentumMap {
+    /// The map of `robot` (checked with `Robot::validate`; locks are ignored: every joint
+    /// moves).
+    pub fn new(robot: &Robot) -> Result<Self, String> {
+        robot.validate(&JointNames(robot))?;
+        let mut free = robot.clone();
+        for joint in free.arms.iter_mut().flat_map(|a| a.joints.iter_mut()) {
+            joint.lock = false;
+        }
+        let model = MultibodyModel::new(&free);
+        let data = MultibodyData::new(&model);
+        Ok(MomentumMap { model, data })
+    }
+
+    /// The base twist `(ω, v)` in the base frame for joint angles `q` and rates `dq` (arm
+    /// order, then joint order) at zero total momentum. Does not allocate.
+    pub fn base_twist(&mut self, q: &[f64], dq: &[f64]) -> Result<[f64; 6], String> {
+        let n = self.model.n;
+        if q.len() != n || dq.len() != n {
+            return Err(format!("momentum map: {n} joint angles and rates expected"));
+        }
+        kinematics(&self.model, &mut self.data, q);
+        crba(&self.model, &mut self.data);
+        zero_momentum_base_twist(&self.model, &self.data, dq)
+    }
+}
