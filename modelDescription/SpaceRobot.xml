@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{d8d2dfbb-026f-589c-b3b2-8e321dd8412d}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{f4681df6-e42f-5c16-ae77-96e9d6d346e7}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -23,6 +23,10 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -427,325 +431,337 @@
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="base.z" valueReference="81" description="base CM z (inertial)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="mission.dddq_ref[1]" valueReference="81" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="base.omega" valueReference="82" description="base angular rate about z" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="mission.dddq_ref[2]" valueReference="82" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="system.cm.x" valueReference="83" description="system CM x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="balance.dddq_ref[1]" valueReference="83" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="system.cm.y" valueReference="84" description="system CM y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="balance.dddq_ref[2]" valueReference="84" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="system.p.x" valueReference="85" description="linear momentum x" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.z" valueReference="85" description="base CM z (inertial)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="system.p.y" valueReference="86" description="linear momentum y" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.omega" valueReference="86" description="base angular rate about z" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="system.L.z" valueReference="87" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="system.cm.x" valueReference="87" description="system CM x" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="system.energy" valueReference="88" description="kinetic energy, rotors included" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="system.cm.y" valueReference="88" description="system CM y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="mission.theta[1]" valueReference="89" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.p.x" valueReference="89" description="linear momentum x" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="mission.theta[2]" valueReference="90" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.p.y" valueReference="90" description="linear momentum y" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="balance.theta[1]" valueReference="91" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.L.z" valueReference="91" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="balance.theta[2]" valueReference="92" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.energy" valueReference="92" description="kinetic energy, rotors included" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="mission.current[1]" valueReference="93" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="mission.theta[1]" valueReference="93" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="mission.current[2]" valueReference="94" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="mission.theta[2]" valueReference="94" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="balance.current[1]" valueReference="95" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="balance.theta[1]" valueReference="95" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="balance.current[2]" valueReference="96" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="balance.theta[2]" valueReference="96" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="mission.torque[1]" valueReference="97" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="mission.current[1]" valueReference="97" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="mission.torque[2]" valueReference="98" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="mission.current[2]" valueReference="98" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="balance.torque[1]" valueReference="99" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="balance.current[1]" valueReference="99" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="balance.torque[2]" valueReference="100" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="balance.current[2]" valueReference="100" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="mission.voltage[1]" valueReference="101" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="mission.torque[1]" valueReference="101" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="mission.voltage[2]" valueReference="102" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="mission.torque[2]" valueReference="102" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="balance.voltage[1]" valueReference="103" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="balance.torque[1]" valueReference="103" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="balance.voltage[2]" valueReference="104" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="balance.torque[2]" valueReference="104" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="mission.tip.x" valueReference="105" description="tip (distal end of the last link) x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="mission.voltage[1]" valueReference="105" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="mission.tip.y" valueReference="106" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="mission.voltage[2]" valueReference="106" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="mission.tip.vx" valueReference="107" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="balance.voltage[1]" valueReference="107" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="mission.tip.vy" valueReference="108" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="balance.voltage[2]" valueReference="108" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="balance.tip.x" valueReference="109" description="tip (distal end of the last link) x" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.x" valueReference="109" description="tip (distal end of the last link) x" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="balance.tip.y" valueReference="110" description="tip y" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.y" valueReference="110" description="tip y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="balance.tip.vx" valueReference="111" description="tip velocity x" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.vx" valueReference="111" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="balance.tip.vy" valueReference="112" description="tip velocity y" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.vy" valueReference="112" description="tip velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="base.attitude.w" valueReference="113" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="balance.tip.x" valueReference="113" description="tip (distal end of the last link) x" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="base.attitude.x" valueReference="114" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="balance.tip.y" valueReference="114" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="base.attitude.y" valueReference="115" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="balance.tip.vx" valueReference="115" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="base.attitude.z" valueReference="116" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="balance.tip.vy" valueReference="116" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="base.body.omega.x" valueReference="117" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="base.attitude.w" valueReference="117" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="base.body.omega.y" valueReference="118" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="base.attitude.x" valueReference="118" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="base.body.omega.z" valueReference="119" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="base.attitude.y" valueReference="119" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="base.body.v.x" valueReference="120" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="base.attitude.z" valueReference="120" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="base.body.v.y" valueReference="121" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="base.body.omega.x" valueReference="121" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="base.body.v.z" valueReference="122" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="base.body.omega.y" valueReference="122" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="der(base.x)" valueReference="123" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="60" unit="m/s"/>
+    <ScalarVariable name="base.body.omega.z" valueReference="123" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="der(base.y)" valueReference="124" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="61" unit="m/s"/>
+    <ScalarVariable name="base.body.v.x" valueReference="124" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="der(base.z)" valueReference="125" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="87" unit="m/s"/>
+    <ScalarVariable name="base.body.v.y" valueReference="125" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="der(base.attitude.w)" valueReference="126" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="119" unit="1/s"/>
+    <ScalarVariable name="base.body.v.z" valueReference="126" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="der(base.attitude.x)" valueReference="127" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="120" unit="1/s"/>
+    <ScalarVariable name="der(base.x)" valueReference="127" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="60" unit="m/s"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="der(base.attitude.y)" valueReference="128" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="121" unit="1/s"/>
+    <ScalarVariable name="der(base.y)" valueReference="128" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="61" unit="m/s"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="der(base.attitude.z)" valueReference="129" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="122" unit="1/s"/>
+    <ScalarVariable name="der(base.z)" valueReference="129" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="91" unit="m/s"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="der(base.body.omega.x)" valueReference="130" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="123" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(base.attitude.w)" valueReference="130" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="123" unit="1/s"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="der(base.body.omega.y)" valueReference="131" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="124" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(base.attitude.x)" valueReference="131" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="124" unit="1/s"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="der(base.body.omega.z)" valueReference="132" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="125" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(base.attitude.y)" valueReference="132" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="125" unit="1/s"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="der(base.body.v.x)" valueReference="133" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="126" unit="m/s2"/>
+    <ScalarVariable name="der(base.attitude.z)" valueReference="133" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="126" unit="1/s"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="der(base.body.v.y)" valueReference="134" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="127" unit="m/s2"/>
+    <ScalarVariable name="der(base.body.omega.x)" valueReference="134" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="127" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="der(base.body.v.z)" valueReference="135" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="128" unit="m/s2"/>
+    <ScalarVariable name="der(base.body.omega.y)" valueReference="135" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="128" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="der(mission.q[1])" valueReference="136" description="time derivative of mission.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="63" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.omega.z)" valueReference="136" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="129" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="der(mission.q[2])" valueReference="137" description="time derivative of mission.q[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="64" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.x)" valueReference="137" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="130" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="der(balance.q[1])" valueReference="138" description="time derivative of balance.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="65" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.y)" valueReference="138" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="131" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="der(balance.q[2])" valueReference="139" description="time derivative of balance.q[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="66" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.z)" valueReference="139" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="132" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="der(mission.dq[1])" valueReference="140" description="time derivative of mission.dq[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="67" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(mission.q[1])" valueReference="140" description="time derivative of mission.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="63" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="der(mission.dq[2])" valueReference="141" description="time derivative of mission.dq[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="68" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(mission.q[2])" valueReference="141" description="time derivative of mission.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="64" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="der(balance.dq[1])" valueReference="142" description="time derivative of balance.dq[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="69" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(balance.q[1])" valueReference="142" description="time derivative of balance.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="65" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="der(balance.dq[2])" valueReference="143" description="time derivative of balance.dq[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="70" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(balance.q[2])" valueReference="143" description="time derivative of balance.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="66" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="der(mission.current[1])" valueReference="144" description="time derivative of mission.current[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="99" unit="A/s"/>
+    <ScalarVariable name="der(mission.dq[1])" valueReference="144" description="time derivative of mission.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="67" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="der(mission.current[2])" valueReference="145" description="time derivative of mission.current[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="100" unit="A/s"/>
+    <ScalarVariable name="der(mission.dq[2])" valueReference="145" description="time derivative of mission.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="68" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="der(balance.current[1])" valueReference="146" description="time derivative of balance.current[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="101" unit="A/s"/>
+    <ScalarVariable name="der(balance.dq[1])" valueReference="146" description="time derivative of balance.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="69" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="der(balance.current[2])" valueReference="147" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="102" unit="A/s"/>
+    <ScalarVariable name="der(balance.dq[2])" valueReference="147" description="time derivative of balance.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="70" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="der(mission.current[1])" valueReference="148" description="time derivative of mission.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="103" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="der(mission.current[2])" valueReference="149" description="time derivative of mission.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="104" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="der(balance.current[1])" valueReference="150" description="time derivative of balance.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="105" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="der(balance.current[2])" valueReference="151" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="106" unit="A/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="61" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="62" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="63" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="64" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="65" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="66" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="67" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="68" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="69" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="70" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="87" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="88" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="89" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="90" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="91" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="92" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="93" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="94" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="95" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="96" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="97" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="98" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="99" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="100" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="101" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="102" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="103" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="104" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="105" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="106" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="112" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="113" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="114" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="115" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="116" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="117" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
-      <Unknown index="118" dependencies="60 61 63 64 65 66 67 68 69 70 87 99 100 101 102 119 120 121 122 123 124 125 126 127 128"/>
+      <Unknown index="60" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="61" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="62" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="63" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="64" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="65" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="66" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="67" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="68" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="69" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="70" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="91" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="92" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="93" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="94" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="95" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="96" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="97" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="98" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="99" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="100" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="101" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="102" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="103" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="104" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="105" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="106" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="107" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="108" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="109" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="110" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="116" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="117" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="118" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="119" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="120" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="121" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="122" dependencies="60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
@@ -767,12 +783,12 @@
       <Unknown index="151"/>
       <Unknown index="152"/>
       <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
@@ -836,6 +852,10 @@
       <Unknown index="151"/>
       <Unknown index="152"/>
       <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

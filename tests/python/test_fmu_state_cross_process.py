@@ -2,7 +2,7 @@
 
 The paper's scenario (planner -> robot, robot in servo drive from the paper's start pose, the
 planner's <arm>.q_ref[i], dq_ref[i], ddq_ref[i] set on the robot's inputs of the same names at
-every 1 ms communication point, Jacobi as in examples/cosim.py) runs to t = 4.0 s; both FMU
+every 1 ms communication point, Jacobi as in spacerobot_fmu.cosim) runs to t = 4.0 s; both FMU
 states are serialized (fmi2SerializeFMUstate) to files. A fresh Python process (this file run as
 a script) loads both FMUs, instantiates them, first feeds each corrupted copies of its state
 (every byte with one bit flipped, truncations, one byte too many: each must be refused with
@@ -33,7 +33,7 @@ FMI2_ERROR = 3
 ARMS, JOINTS = ("mission", "balance"), (1, 2)
 COUPLED = [f"{arm}.{kind}[{i}]" for kind in ("q_ref", "dq_ref", "ddq_ref") for arm in ARMS for i in JOINTS]
 
-# The paper's scenario (examples/paper_scenario.py: planner_parameters, robot_parameters).
+# The paper's scenario (spacerobot_fmu.scenario: planner_parameters, robot_parameters).
 THETA_START = {"mission": (0.0, 30.0), "balance": (180.0, 150.0)}
 THETA_FINAL = {"mission": (30.0, 60.0), "balance": (140.0, 100.0)}
 PLANNER_PARAMETERS = {
@@ -53,17 +53,15 @@ def time_at(k: int) -> float:
 
 
 class Model:
-    """One FMU instance (FMPy FMU2Slave) with its variables by name and fixed exchange buffers."""
+    """One FMU instance (spacerobot_fmu.Slave, its messages in conftest.LOG) with its variables
+    by name and fixed exchange buffers."""
 
     def __init__(self, unzipdir: str, name: str):
-        from fmpy import read_model_description
-        from fmpy.fmi2 import FMU2Slave
+        from spacerobot_fmu import Slave
 
-        self.md = read_model_description(unzipdir)
+        self.slave = Slave(unzipdir, name, messages=conftest.LOG)
+        self.md = self.slave.model_description
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=unzipdir,
-                               modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.slave.instantiate(callbacks=conftest.CAPTURING_CALLBACKS, loggingOn=False)
         self.outputs = [v.name for v in self.md.modelVariables if v.causality == "output"]
         self.out_vrs = (ctypes.c_uint * len(self.outputs))(*[self.vars[n].valueReference for n in self.outputs])
         self.out_values = np.zeros(len(self.outputs))

@@ -24,9 +24,9 @@ import numpy as np
 import pinocchio as pin
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 
 from conftest import DIST
+from spacerobot_fmu import Slave
 from pinocchio_reference import ReferenceModel, random_schedule, simulate_robot
 from robots import Robot, load_robot, write_random_robot
 
@@ -70,18 +70,11 @@ def export(exporter, toml_path, out):
 
 
 class Fmu:
-    """One FMU instance with name-based access (FMPy FMU2Slave)."""
+    """One FMU instance with name-based access (spacerobot_fmu.Slave)."""
 
     def __init__(self, fmu, unzipdir, name="robot"):
-        md = read_model_description(str(fmu))
-        self.vars = {v.name: v for v in md.modelVariables}
-        self.slave = FMU2Slave(
-            guid=md.guid,
-            unzipDirectory=extract(str(fmu), unzipdir=str(unzipdir)),
-            modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self.slave.instantiate()
+        self.slave = Slave(fmu, name, unzip_dir=extract(str(fmu), unzipdir=str(unzipdir)))
+        self.vars = self.slave.variables
         self.slave.setupExperiment(startTime=0.0, stopTime=T_END)
 
     def has(self, name):
