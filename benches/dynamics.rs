@@ -7,7 +7,11 @@
 //!   exported `extern "C"` functions (with fmi-sys's variadic C logger installed), voltage
 //!   drive with held or changing voltages, and the servo tracking a moving reference (the
 //!   `fmi2SetReal` of the new inputs is timed with the step);
-//! - `rhs/arms_x_links/AxL`: the RHS for 2–4 arms of 2–7 links (how the cost grows).
+//! - `rhs/arms_x_links/AxL`: the RHS for 2–4 arms of 2–7 links (how the cost grows);
+//! - `fmi2GetDerivatives/paper/{voltage,servo}`: Model Exchange, one right-hand side through
+//!   the C ABI as an importer's solver asks for it (`fmi2SetContinuousStates` of a new state,
+//!   then `fmi2GetDerivatives`);
+//! - `fmi3DoStep_1ms/paper/...`: one 1 ms `fmi3DoStep`, as `fmi2DoStep_1ms/paper/...`.
 //!
 //! Running simulations start from a warm state (100 steps in, the step-size guess adapted) and
 //! are rewound to it every 100 steps (outside the timing) so that every sample sees the same
@@ -418,11 +422,223 @@ fn fmu_do_step(c: &mut Criterion) {
     }
 }
 
+/// The paper robot as an FMI 2.0 Model Exchange instance in Continuous-Time Mode at the
+/// moving start of the `fmi2DoStep_1ms` benches (the CS instance lends its resources folder).
+fn me_instance(servo: bool) -> (CFmu, fmi2Component, Vec<f64>) {
+    let desc = paper();
+    let cs = CFmu::new(&desc, servo);
+    let functions = fmi2CallbackFunctions {
+        logger: Some(callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    let description = space_robot::factory(&desc).description().clone();
+    let guid = CString::new(spacerobot_fmu::fmi::guid(&description)).unwrap();
+    let location = CString::new(format!("file://{}", cs._resources.0.display())).unwrap();
+    let nx = description
+        .variables
+        .iter()
+        .filter(|v| v.derivative_of.is_some())
+        .count();
+    let mut x = vec![0.0; nx];
+    unsafe {
+        let c = dll::fmi2Instantiate(
+            c"bench-me".as_ptr(),
+            0,
+            guid.as_ptr(),
+            location.as_ptr(),
+            &functions,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(dll::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::OK);
+        if servo {
+            let drive = [cs.vr["drive"]];
+            assert_eq!(dll::fmi2SetInteger(c, drive.as_ptr(), 1, &2), Status::OK);
+        }
+        for k in 0..cs.joints.len() {
+            for (var, value) in [("q", Q0[k % 4]), ("dq", DQ0[k % 4])] {
+                let vr = [cs.vr[&cs.name(var, k)]];
+                assert_eq!(dll::fmi2SetReal(c, vr.as_ptr(), 1, &value), Status::OK);
+            }
+            for (var, value) in [("V", 0.2), ("q_ref", Q0[k % 4])] {
+                let vr = [cs.vr[&cs.name(var, k)]];
+                assert_eq!(dll::fmi2SetReal(c, vr.as_ptr(), 1, &value), Status::OK);
+            }
+        }
+        assert_eq!(dll::fmi2EnterInitializationMode(c), Status::OK);
+        assert_eq!(dll::fmi2ExitInitializationMode(c), Status::OK);
+        assert_eq!(dll::fmi2EnterContinuousTimeMode(c), Status::OK);
+        assert_eq!(
+            dll::fmi2GetContinuousStates(c, x.as_mut_ptr(), nx),
+            Status::OK
+        );
+        (cs, c, x)
+    }
+}
+
+/// `fmi2SetContinuousStates` of a state that differs from the last one (as a solver's
+/// stages do), then `fmi2GetDerivatives`: one right-hand side through the C ABI.
+fn fmu_model_exchange(c: &mut Criterion) {
+    for servo in [false, true] {
+        let (_cs, me, x0) = me_instance(servo);
+        let nx = x0.len();
+        let mut x = x0.clone();
+        let mut dx = vec![0.0; nx];
+        let name = if servo { "servo" } else { "voltage" };
+        c.bench_function(&format!("fmi2GetDerivatives/paper/{name}"), |b| {
+            let mut k = 0u64;
+            b.iter(|| {
+                k += 1;
+                // a joint rate perturbed by a few ulp: a new state every call
+                x[13 + 4] = x0[13 + 4] + (k % 7) as f64 * 1e-15;
+                unsafe {
+                    assert_eq!(dll::fmi2SetContinuousStates(me, x.as_ptr(), nx), Status::OK);
+                    assert_eq!(dll::fmi2GetDerivatives(me, dx.as_mut_ptr(), nx), Status::OK);
+                }
+                black_box(dx[0])
+            })
+        });
+        unsafe { dll::fmi2FreeInstance(me) };
+    }
+}
+
+/// One 1 ms `fmi3DoStep` of the paper robot through the C ABI (voltage drive held, servo with
+/// new references every step), from the same warm start as `fmi2DoStep_1ms/paper/...`.
+fn fmu_fmi3_do_step(c: &mut Criterion) {
+    use spacerobot_fmu::fmi::fmi3::types::fmi3Status;
+    let desc = paper();
+    let description = space_robot::factory(&desc).description().clone();
+    let token = CString::new(spacerobot_fmu::fmi::guid(&description)).unwrap();
+    let vr3: std::collections::HashMap<String, u32> = description
+        .variables
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            (
+                v.name.clone(),
+                spacerobot_fmu::fmi::fmi3::value_reference(i),
+            )
+        })
+        .collect();
+    for servo in [false, true] {
+        let cs = CFmu::new(&desc, servo);
+        let path = CString::new(cs._resources.0.display().to_string()).unwrap();
+        let inst = unsafe {
+            dll::fmi3InstantiateCoSimulation(
+                c"bench3".as_ptr(),
+                token.as_ptr(),
+                path.as_ptr(),
+                false,
+                false,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                null_mut(),
+                None,
+                None,
+            )
+        };
+        assert!(!inst.is_null());
+        let set = |name: &str, value: f64| unsafe {
+            let vr = [vr3[name]];
+            assert_eq!(
+                dll::fmi3SetFloat64(inst, vr.as_ptr(), 1, &value, 1),
+                fmi3Status::OK
+            );
+        };
+        if servo {
+            let vr = [vr3["drive"]];
+            unsafe { dll::fmi3SetInt32(inst, vr.as_ptr(), 1, &2, 1) };
+        }
+        for k in 0..cs.joints.len() {
+            set(&cs.name("q", k), Q0[k % 4]);
+            set(&cs.name("dq", k), DQ0[k % 4]);
+            set(&cs.name("V", k), 0.2);
+            set(&cs.name("q_ref", k), Q0[k % 4]);
+        }
+        let mut start: *mut std::ffi::c_void = null_mut();
+        unsafe {
+            assert_eq!(
+                dll::fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
+                fmi3Status::OK
+            );
+            assert_eq!(dll::fmi3ExitInitializationMode(inst), fmi3Status::OK);
+        }
+        let step = |t: f64| unsafe {
+            let (mut e, mut term, mut early, mut last) = (false, false, false, 0.0);
+            assert_eq!(
+                dll::fmi3DoStep(
+                    inst, t, 1e-3, true, &mut e, &mut term, &mut early, &mut last
+                ),
+                fmi3Status::OK
+            );
+        };
+        for k in 0..100 {
+            step(k as f64 * 1e-3);
+        }
+        unsafe { assert_eq!(dll::fmi3GetFMUState(inst, &mut start), fmi3Status::OK) };
+        let n = cs.joints.len();
+        let refs: Vec<u32> = ["q_ref", "dq_ref", "ddq_ref"]
+            .iter()
+            .flat_map(|var| (0..n).map(move |k| (var, k)))
+            .map(|(var, k)| vr3[&cs.name(var, k)])
+            .collect();
+        let mut values = vec![0.0; refs.len()];
+        let name = if servo {
+            "fmi3DoStep_1ms/paper/servo/new_inputs"
+        } else {
+            "fmi3DoStep_1ms/paper/voltage/held"
+        };
+        c.bench_function(name, |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                let mut done = 0;
+                while done < iters {
+                    unsafe { assert_eq!(dll::fmi3SetFMUState(inst, start), fmi3Status::OK) };
+                    let chunk = REWIND_EVERY.min(iters - done);
+                    let t0 = Instant::now();
+                    for s in 0..chunk {
+                        let t = 0.1 + s as f64 * 1e-3;
+                        if servo {
+                            for k in 0..n {
+                                let (q, dq, ddq) = reference(k % 4, t);
+                                (values[k], values[n + k], values[2 * n + k]) = (q, dq, ddq);
+                            }
+                            unsafe {
+                                dll::fmi3SetFloat64(
+                                    inst,
+                                    refs.as_ptr(),
+                                    refs.len(),
+                                    values.as_ptr(),
+                                    refs.len(),
+                                )
+                            };
+                        }
+                        step(t);
+                    }
+                    total += t0.elapsed();
+                    done += chunk;
+                }
+                total
+            })
+        });
+        unsafe {
+            dll::fmi3FreeFMUState(inst, &mut start);
+            dll::fmi3FreeInstance(inst);
+        }
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = shipped_robots, fmu_do_step, scaling
+    targets = shipped_robots, fmu_do_step, scaling, fmu_model_exchange, fmu_fmi3_do_step
 }
 criterion_main!(benches);

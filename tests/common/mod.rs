@@ -17,6 +17,18 @@ pub fn shipped_robot(file: &str) -> RobotDescription {
     load(&shipped(file)).expect("a shipped robot loads")
 }
 
+/// The cdylib of this crate built together with the rlib a test links: cargo leaves it in
+/// `<target>/<profile>/deps/`, beside the test executable.
+pub fn cdylib() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable path");
+    let lib = exe
+        .parent()
+        .expect("test executable has a directory")
+        .join(spacerobot_fmu::fmi::package::cdylib_file_name());
+    assert!(lib.is_file(), "{} is missing", lib.display());
+    lib
+}
+
 pub struct TempDir(pub PathBuf);
 
 impl TempDir {
@@ -52,6 +64,11 @@ impl Fmu {
     /// An instance of the robot (or planner) FMU of `desc`, its description written to a
     /// resources folder of its own.
     pub fn new(desc: &RobotDescription, kind: Kind, tag: &str) -> Fmu {
+        Fmu::of_type(desc, kind, tag, fmi2CoSimulation)
+    }
+
+    /// An instance of `fmu_type` (fmi2CoSimulation or fmi2ModelExchange).
+    pub fn of_type(desc: &RobotDescription, kind: Kind, tag: &str, fmu_type: i32) -> Fmu {
         let resources = TempDir::new(tag);
         std::fs::write(resources.0.join(RESOURCE_FILE), desc.to_resource()).unwrap();
         let description: ModelDescription = match kind {
@@ -66,7 +83,7 @@ impl Fmu {
         let instance = instantiate_with_sink(
             dll::ALL,
             Some(tag),
-            fmi2CoSimulation,
+            fmu_type,
             Some(&guid(&description)),
             Some(&format!("file://{}", resources.0.display())),
             false,
