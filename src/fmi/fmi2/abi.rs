@@ -20,7 +20,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use super::machine::{self, Mode, Mode::*, common, cs, me, settable};
-use super::types::*;
+/// The C types, also under their path of before the split (`fmi2::abi::Status`, ...).
+pub use super::types::*;
 use crate::fmi::calls::{
     apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
     set_continuous_states, set_time,
