@@ -7,7 +7,9 @@
 //!   exported `extern "C"` functions (with fmi-sys's variadic C logger installed), voltage
 //!   drive with held or changing voltages, and the servo tracking a moving reference (the
 //!   `fmi2SetReal` of the new inputs is timed with the step);
-//! - `rhs/arms_x_links/AxL`: the RHS for 2–4 arms of 2–7 links (how the cost grows).
+//! - `rhs/arms_x_links/AxL`: the RHS for 2–4 arms of 2–7 links (how the cost grows);
+//! - `planner/{plan,sample}/{paper,exact}`: planning at initialization and one sample of the
+//!   references, in each planning model.
 //!
 //! Running simulations start from a warm state (100 steps in, the step-size guess adapted) and
 //! are rewound to it every 100 steps (outside the timing) so that every sample sees the same
@@ -418,11 +420,42 @@ fn fmu_do_step(c: &mut Criterion) {
     }
 }
 
+/// The planner: planning at initialization (the root finding of model 2 included) and one
+/// sample of the references (what its fmi2DoStep and outputs cost).
+fn planner(c: &mut Criterion) {
+    use spacerobot_fmu::models::polynomial_planner::default_spec;
+    use spacerobot_fmu::planner::{PlanningModel, plan};
+    let desc = paper();
+    let spec = default_spec(&desc).unwrap();
+    for (name, model) in [
+        ("paper", PlanningModel::Paper),
+        ("exact", PlanningModel::Exact),
+    ] {
+        let spec = spacerobot_fmu::planner::PlanSpec {
+            model,
+            ..spec.clone()
+        };
+        c.bench_function(&format!("planner/plan/{name}"), |b| {
+            b.iter(|| black_box(plan(&desc.robot, &spec).unwrap()))
+        });
+        let plan = plan(&desc.robot, &spec).unwrap();
+        let mut sample = plan.new_sample();
+        let mut t = 0.0;
+        c.bench_function(&format!("planner/sample/{name}"), |b| {
+            b.iter(|| {
+                t = (t + 1e-3) % 10.0;
+                plan.sample_into(black_box(t), &mut sample);
+                black_box(sample.base_theta_plan)
+            })
+        });
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = shipped_robots, fmu_do_step, scaling
+    targets = shipped_robots, fmu_do_step, scaling, planner
 }
 criterion_main!(benches);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{b1447044-df71-5f49-a765-e3e2e90d9ad6}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{8ce44938-e9d2-5425-b5d6-1750daeca53f}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PolynomialPlanner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -19,6 +19,14 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s3">
+      <BaseUnit s="-3" rad="1"/>
+      <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s4">
+      <BaseUnit s="-4" rad="1"/>
+      <DisplayUnit name="deg/s4" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -120,205 +128,276 @@
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="t_start" valueReference="20" description="start of the motion" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="planning_model" valueReference="0" description="1 = the paper&apos;s simplified model (eq. 17: each arm alone, shoulder at the base CM, no rotors); 2 = exact: the full robot&apos;s zero-momentum map (arms coupled, mounts, CM offsets, rotors and gears), the real base ends on base.theta_final" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="T" valueReference="21" description="duration of the motion" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0" start="10.0"/>
+    <ScalarVariable name="mission.mount.x" valueReference="20" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.5"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="base.theta_start" valueReference="22" description="base attitude at the start" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="mission.mount.y" valueReference="21" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="base.theta_final" valueReference="23" description="desired base attitude at the end" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.08726646259971647"/>
+    <ScalarVariable name="balance.mount.x" valueReference="22" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed">
+      <Real unit="m" start="-0.5"/>
     </ScalarVariable>
     <!-- index 25 -->
+    <ScalarVariable name="balance.mount.y" valueReference="23" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="mission.motor.J[1]" valueReference="24" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="mission.motor.N[1]" valueReference="25" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="mission.motor.J[2]" valueReference="26" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="mission.motor.N[2]" valueReference="27" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="balance.motor.J[1]" valueReference="28" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="balance.motor.N[1]" valueReference="29" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="balance.motor.J[2]" valueReference="30" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="balance.motor.N[2]" valueReference="31" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="t_start" valueReference="32" description="start of the motion" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="T" valueReference="33" description="duration of the motion" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="base.theta_start" valueReference="34" description="base attitude at the start" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="base.theta_final" valueReference="35" description="desired base attitude at the end" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.08726646259971647"/>
+    </ScalarVariable>
+    <!-- index 38 -->
     <ScalarVariable name="split_auto" valueReference="0" description="split the base rotation between the arms automatically (largest feasibility margin); false: use &lt;arm&gt;.share" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="mission.theta_start[1]" valueReference="24" description="absolute link angle at the start" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 27 -->
-    <ScalarVariable name="mission.theta_start[2]" valueReference="25" description="absolute link angle at the start" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
-    </ScalarVariable>
-    <!-- index 28 -->
-    <ScalarVariable name="mission.theta_final[1]" valueReference="26" description="absolute link angle at the end" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="mission.theta_final[2]" valueReference="27" description="absolute link angle at the end" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="mission.b4_auto" valueReference="1" description="choose b4 by the paper&apos;s rule (largest range of final base attitudes); false: use b4" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="mission.b4" valueReference="28" description="leading coefficient of the quartic u = g(w)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="20.0"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="mission.share" valueReference="29" description="this arm&apos;s share of the base rotation when split_auto = false" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="balance.theta_start[1]" valueReference="30" description="absolute link angle at the start" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="balance.theta_start[2]" valueReference="31" description="absolute link angle at the start" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
-    </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="balance.theta_final[1]" valueReference="32" description="absolute link angle at the end" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="2.443460952792061"/>
-    </ScalarVariable>
-    <!-- index 36 -->
-    <ScalarVariable name="balance.theta_final[2]" valueReference="33" description="absolute link angle at the end" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="1.7453292519943295"/>
-    </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="balance.b4_auto" valueReference="2" description="choose b4 by the paper&apos;s rule (largest range of final base attitudes); false: use b4" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="balance.b4" valueReference="34" description="leading coefficient of the quartic u = g(w)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="20.0"/>
-    </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="balance.share" valueReference="35" description="this arm&apos;s share of the base rotation when split_auto = false" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.theta_start[1]" valueReference="36" description="absolute link angle at the start" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="mission.b4_used" valueReference="36" description="b4 used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="mission.theta_start[2]" valueReference="37" description="absolute link angle at the start" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="mission.share_used" valueReference="37" description="this arm&apos;s share of the base rotation used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="mission.theta_final[1]" valueReference="38" description="absolute link angle at the end" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="balance.b4_used" valueReference="38" description="b4 used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="mission.theta_final[2]" valueReference="39" description="absolute link angle at the end" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="balance.share_used" valueReference="39" description="this arm&apos;s share of the base rotation used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="mission.b4_auto" valueReference="1" description="choose b4 by the paper&apos;s rule (largest range of final base attitudes); false: use b4" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="base.theta_final_min" valueReference="40" description="smallest reachable final base attitude" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="mission.b4" valueReference="40" description="leading coefficient of the quartic u = g(w)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="20.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="base.theta_final_max" valueReference="41" description="largest reachable final base attitude" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="mission.share" valueReference="41" description="this arm&apos;s share of the base rotation when split_auto = false" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="mission.q_ref[1]" valueReference="42" description="reference relative joint angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="balance.theta_start[1]" valueReference="42" description="absolute link angle at the start" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="mission.q_ref[2]" valueReference="43" description="reference relative joint angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="balance.theta_start[2]" valueReference="43" description="absolute link angle at the start" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="balance.q_ref[1]" valueReference="44" description="reference relative joint angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="balance.theta_final[1]" valueReference="44" description="absolute link angle at the end" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="2.443460952792061"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="balance.q_ref[2]" valueReference="45" description="reference relative joint angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="balance.theta_final[2]" valueReference="45" description="absolute link angle at the end" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="1.7453292519943295"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="mission.dq_ref[1]" valueReference="46" description="reference relative joint rate" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="balance.b4_auto" valueReference="2" description="choose b4 by the paper&apos;s rule (largest range of final base attitudes); false: use b4" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="mission.dq_ref[2]" valueReference="47" description="reference relative joint rate" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="balance.b4" valueReference="46" description="leading coefficient of the quartic u = g(w)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="20.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="balance.dq_ref[1]" valueReference="48" description="reference relative joint rate" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="balance.share" valueReference="47" description="this arm&apos;s share of the base rotation when split_auto = false" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="balance.dq_ref[2]" valueReference="49" description="reference relative joint rate" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="mission.b4_used" valueReference="48" description="b4 used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="mission.ddq_ref[1]" valueReference="50" description="reference relative joint acceleration" causality="output" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="mission.share_used" valueReference="49" description="this arm&apos;s share of the base rotation used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="mission.ddq_ref[2]" valueReference="51" description="reference relative joint acceleration" causality="output" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="balance.b4_used" valueReference="50" description="b4 used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="balance.ddq_ref[1]" valueReference="52" description="reference relative joint acceleration" causality="output" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="balance.share_used" valueReference="51" description="this arm&apos;s share of the base rotation used by the plan" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="balance.ddq_ref[2]" valueReference="53" description="reference relative joint acceleration" causality="output" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="base.theta_final_min" valueReference="52" description="smallest reachable final base attitude (in the planning model)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="mission.theta_ref[1]" valueReference="54" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="base.theta_final_max" valueReference="53" description="largest reachable final base attitude (in the planning model)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="mission.theta_ref[2]" valueReference="55" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="mission.q_ref[1]" valueReference="54" description="reference relative joint angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="balance.theta_ref[1]" valueReference="56" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="mission.q_ref[2]" valueReference="55" description="reference relative joint angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="balance.theta_ref[2]" valueReference="57" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="balance.q_ref[1]" valueReference="56" description="reference relative joint angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="base.theta_plan" valueReference="58" description="planned base attitude (both arms&apos; contributions)" causality="output" variability="continuous">
+    <ScalarVariable name="balance.q_ref[2]" valueReference="57" description="reference relative joint angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="mission.theta0_share" valueReference="59" description="this arm&apos;s contribution to the base rotation so far" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="mission.dq_ref[1]" valueReference="58" description="reference relative joint rate" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="mission.c" valueReference="60" description="argument of acos in eq. (23); must stay in [-1, 1]" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="mission.dq_ref[2]" valueReference="59" description="reference relative joint rate" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="balance.theta0_share" valueReference="61" description="this arm&apos;s contribution to the base rotation so far" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="balance.dq_ref[1]" valueReference="60" description="reference relative joint rate" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="balance.c" valueReference="62" description="argument of acos in eq. (23); must stay in [-1, 1]" causality="output" variability="continuous">
+    <ScalarVariable name="balance.dq_ref[2]" valueReference="61" description="reference relative joint rate" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="mission.ddq_ref[1]" valueReference="62" description="reference relative joint acceleration" causality="output" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="mission.ddq_ref[2]" valueReference="63" description="reference relative joint acceleration" causality="output" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="balance.ddq_ref[1]" valueReference="64" description="reference relative joint acceleration" causality="output" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="balance.ddq_ref[2]" valueReference="65" description="reference relative joint acceleration" causality="output" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="mission.dddq_ref[1]" valueReference="66" description="reference relative joint jerk" causality="output" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="mission.dddq_ref[2]" valueReference="67" description="reference relative joint jerk" causality="output" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="balance.dddq_ref[1]" valueReference="68" description="reference relative joint jerk" causality="output" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="balance.dddq_ref[2]" valueReference="69" description="reference relative joint jerk" causality="output" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="70" description="reference relative joint snap" causality="output" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="71" description="reference relative joint snap" causality="output" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="72" description="reference relative joint snap" causality="output" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="73" description="reference relative joint snap" causality="output" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="mission.theta_ref[1]" valueReference="74" description="planned absolute link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="mission.theta_ref[2]" valueReference="75" description="planned absolute link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="balance.theta_ref[1]" valueReference="76" description="planned absolute link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="balance.theta_ref[2]" valueReference="77" description="planned absolute link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="base.theta_plan" valueReference="78" description="planned base attitude (model 2: the exact one along the planned motion)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="mission.theta0_share" valueReference="79" description="this arm&apos;s contribution to the base rotation so far (model 2: the base rate its joint rates cause through the coupled momentum map; model 1: its share in the paper model)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="mission.c" valueReference="80" description="argument of acos in eq. (23); must stay in [-1, 1]" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="balance.theta0_share" valueReference="81" description="this arm&apos;s contribution to the base rotation so far (model 2: the base rate its joint rates cause through the coupled momentum map; model 1: its share in the paper model)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="balance.c" valueReference="82" description="argument of acos in eq. (23); must stay in [-1, 1]" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
@@ -327,21 +406,29 @@
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -356,6 +443,27 @@
       <Unknown index="64"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

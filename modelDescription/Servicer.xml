@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{cb2e05e7-a065-5878-8e5d-62f7aae7a11d}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{134f6c7a-d9db-5830-9aa4-0866ba6b63e6}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -26,6 +26,10 @@
     <Unit name="rad/s3">
       <BaseUnit s="-3" rad="1"/>
       <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s4">
+      <BaseUnit s="-4" rad="1"/>
+      <DisplayUnit name="deg/s4" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -1192,263 +1196,303 @@
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="base.quaternion.w" valueReference="267" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[1]" valueReference="267" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="base.quaternion.x" valueReference="268" description="base attitude quaternion, x" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[2]" valueReference="268" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="base.quaternion.y" valueReference="269" description="base attitude quaternion, y" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[3]" valueReference="269" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="base.quaternion.z" valueReference="270" description="base attitude quaternion, z" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[4]" valueReference="270" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="base.omega.x" valueReference="271" description="base angular velocity (inertial) x" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.ddddq_ref[1]" valueReference="271" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="base.omega.y" valueReference="272" description="base angular velocity (inertial) y" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.ddddq_ref[2]" valueReference="272" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="base.omega.z" valueReference="273" description="base angular velocity (inertial) z" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.ddddq_ref[3]" valueReference="273" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="system.cm.x" valueReference="274" description="system CM x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.ddddq_ref[1]" valueReference="274" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="system.cm.y" valueReference="275" description="system CM y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.ddddq_ref[2]" valueReference="275" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="system.cm.z" valueReference="276" description="system CM z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.ddddq_ref[3]" valueReference="276" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="system.p.x" valueReference="277" description="linear momentum x" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.w" valueReference="277" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="system.p.y" valueReference="278" description="linear momentum y" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.x" valueReference="278" description="base attitude quaternion, x" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="system.p.z" valueReference="279" description="linear momentum z" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.y" valueReference="279" description="base attitude quaternion, y" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="system.L.x" valueReference="280" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.quaternion.z" valueReference="280" description="base attitude quaternion, z" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="system.L.y" valueReference="281" description="angular momentum about the system CM, y" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.omega.x" valueReference="281" description="base angular velocity (inertial) x" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="system.L.z" valueReference="282" description="angular momentum about the system CM, z" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.omega.y" valueReference="282" description="base angular velocity (inertial) y" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="system.energy" valueReference="283" description="kinetic energy, rotors included" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="base.omega.z" valueReference="283" description="base angular velocity (inertial) z" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="grapple.current[1]" valueReference="284" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.x" valueReference="284" description="system CM x" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="grapple.current[2]" valueReference="285" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.y" valueReference="285" description="system CM y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="grapple.current[3]" valueReference="286" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.z" valueReference="286" description="system CM z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="grapple.current[4]" valueReference="287" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.x" valueReference="287" description="linear momentum x" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="tool.current[1]" valueReference="288" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.y" valueReference="288" description="linear momentum y" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="tool.current[2]" valueReference="289" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.z" valueReference="289" description="linear momentum z" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="tool.current[3]" valueReference="290" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.x" valueReference="290" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="boom.current[1]" valueReference="291" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.y" valueReference="291" description="angular momentum about the system CM, y" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="boom.current[2]" valueReference="292" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.z" valueReference="292" description="angular momentum about the system CM, z" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="boom.current[3]" valueReference="293" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.energy" valueReference="293" description="kinetic energy, rotors included" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="grapple.torque[1]" valueReference="294" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[1]" valueReference="294" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="grapple.torque[2]" valueReference="295" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[2]" valueReference="295" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="grapple.torque[3]" valueReference="296" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[3]" valueReference="296" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="grapple.torque[4]" valueReference="297" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[4]" valueReference="297" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="tool.torque[1]" valueReference="298" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[1]" valueReference="298" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="tool.torque[2]" valueReference="299" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[2]" valueReference="299" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="tool.torque[3]" valueReference="300" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[3]" valueReference="300" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="boom.torque[1]" valueReference="301" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[1]" valueReference="301" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="boom.torque[2]" valueReference="302" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[2]" valueReference="302" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="boom.torque[3]" valueReference="303" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[3]" valueReference="303" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="grapple.voltage[1]" valueReference="304" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[1]" valueReference="304" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="grapple.voltage[2]" valueReference="305" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[2]" valueReference="305" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="grapple.voltage[3]" valueReference="306" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[3]" valueReference="306" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="grapple.voltage[4]" valueReference="307" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[4]" valueReference="307" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="tool.voltage[1]" valueReference="308" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[1]" valueReference="308" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="tool.voltage[2]" valueReference="309" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[2]" valueReference="309" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="tool.voltage[3]" valueReference="310" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[3]" valueReference="310" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="boom.voltage[1]" valueReference="311" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[1]" valueReference="311" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="boom.voltage[2]" valueReference="312" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[2]" valueReference="312" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="boom.voltage[3]" valueReference="313" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[3]" valueReference="313" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="grapple.tip.x" valueReference="314" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[1]" valueReference="314" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="grapple.tip.y" valueReference="315" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[2]" valueReference="315" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="grapple.tip.z" valueReference="316" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[3]" valueReference="316" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="grapple.tip.vx" valueReference="317" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.voltage[4]" valueReference="317" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="grapple.tip.vy" valueReference="318" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.voltage[1]" valueReference="318" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="grapple.tip.vz" valueReference="319" description="tip velocity z" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.voltage[2]" valueReference="319" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="tool.tip.x" valueReference="320" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="tool.voltage[3]" valueReference="320" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="tool.tip.y" valueReference="321" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.voltage[1]" valueReference="321" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="tool.tip.z" valueReference="322" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.voltage[2]" valueReference="322" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="tool.tip.vx" valueReference="323" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="boom.voltage[3]" valueReference="323" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="tool.tip.vy" valueReference="324" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.tip.x" valueReference="324" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="tool.tip.vz" valueReference="325" description="tip velocity z" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.tip.y" valueReference="325" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="boom.tip.x" valueReference="326" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.z" valueReference="326" description="tip z" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="boom.tip.y" valueReference="327" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.tip.vx" valueReference="327" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="boom.tip.z" valueReference="328" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.tip.vy" valueReference="328" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="boom.tip.vx" valueReference="329" description="tip velocity x" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.vz" valueReference="329" description="tip velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="boom.tip.vy" valueReference="330" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.tip.x" valueReference="330" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="boom.tip.vz" valueReference="331" description="tip velocity z" causality="output" variability="continuous">
+    <ScalarVariable name="tool.tip.y" valueReference="331" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 344 -->
+    <ScalarVariable name="tool.tip.z" valueReference="332" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 345 -->
+    <ScalarVariable name="tool.tip.vx" valueReference="333" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 346 -->
+    <ScalarVariable name="tool.tip.vy" valueReference="334" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 347 -->
+    <ScalarVariable name="tool.tip.vz" valueReference="335" description="tip velocity z" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 348 -->
+    <ScalarVariable name="boom.tip.x" valueReference="336" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 349 -->
+    <ScalarVariable name="boom.tip.y" valueReference="337" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 350 -->
+    <ScalarVariable name="boom.tip.z" valueReference="338" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 351 -->
+    <ScalarVariable name="boom.tip.vx" valueReference="339" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 352 -->
+    <ScalarVariable name="boom.tip.vy" valueReference="340" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 353 -->
+    <ScalarVariable name="boom.tip.vz" valueReference="341" description="tip velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1480,16 +1524,6 @@
       <Unknown index="226" dependencies=""/>
       <Unknown index="227" dependencies=""/>
       <Unknown index="228" dependencies=""/>
-      <Unknown index="279" dependencies=""/>
-      <Unknown index="280" dependencies=""/>
-      <Unknown index="281" dependencies=""/>
-      <Unknown index="282" dependencies=""/>
-      <Unknown index="283" dependencies=""/>
-      <Unknown index="284" dependencies=""/>
-      <Unknown index="285" dependencies=""/>
-      <Unknown index="286" dependencies=""/>
-      <Unknown index="287" dependencies=""/>
-      <Unknown index="288" dependencies=""/>
       <Unknown index="289" dependencies=""/>
       <Unknown index="290" dependencies=""/>
       <Unknown index="291" dependencies=""/>
@@ -1517,26 +1551,26 @@
       <Unknown index="313" dependencies=""/>
       <Unknown index="314" dependencies=""/>
       <Unknown index="315" dependencies=""/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
-      <Unknown index="320"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="323"/>
-      <Unknown index="324"/>
-      <Unknown index="325"/>
-      <Unknown index="326" dependencies=""/>
-      <Unknown index="327" dependencies=""/>
-      <Unknown index="328" dependencies=""/>
-      <Unknown index="329" dependencies=""/>
-      <Unknown index="330" dependencies=""/>
-      <Unknown index="331" dependencies=""/>
-      <Unknown index="332" dependencies=""/>
-      <Unknown index="333" dependencies=""/>
-      <Unknown index="334" dependencies=""/>
-      <Unknown index="335" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
       <Unknown index="336" dependencies=""/>
       <Unknown index="337" dependencies=""/>
       <Unknown index="338" dependencies=""/>
@@ -1545,18 +1579,18 @@
       <Unknown index="341" dependencies=""/>
       <Unknown index="342" dependencies=""/>
       <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies=""/>
+      <Unknown index="348" dependencies=""/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies=""/>
+      <Unknown index="351" dependencies=""/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
       <Unknown index="289"/>
       <Unknown index="290"/>
       <Unknown index="291"/>
@@ -1612,6 +1646,16 @@
       <Unknown index="341"/>
       <Unknown index="342"/>
       <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

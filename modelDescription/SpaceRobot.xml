@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{3a3634ec-99b7-52b0-95c9-11db4eed66fd}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{0b3b2eda-4ef5-54c1-bc21-99b37e74874b}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -26,6 +26,10 @@
     <Unit name="rad/s3">
       <BaseUnit s="-3" rad="1"/>
       <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s4">
+      <BaseUnit s="-4" rad="1"/>
+      <DisplayUnit name="deg/s4" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -440,131 +444,147 @@
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="base.z" valueReference="85" description="base CM z (inertial)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="85" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="base.omega" valueReference="86" description="base angular rate about z" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="86" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="system.cm.x" valueReference="87" description="system CM x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="87" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="system.cm.y" valueReference="88" description="system CM y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="88" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="system.p.x" valueReference="89" description="linear momentum x" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.z" valueReference="89" description="base CM z (inertial)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="system.p.y" valueReference="90" description="linear momentum y" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.omega" valueReference="90" description="base angular rate about z" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="system.L.z" valueReference="91" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="system.cm.x" valueReference="91" description="system CM x" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="system.energy" valueReference="92" description="kinetic energy, rotors included" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="system.cm.y" valueReference="92" description="system CM y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="mission.theta[1]" valueReference="93" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.p.x" valueReference="93" description="linear momentum x" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="mission.theta[2]" valueReference="94" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.p.y" valueReference="94" description="linear momentum y" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="balance.theta[1]" valueReference="95" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.L.z" valueReference="95" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="balance.theta[2]" valueReference="96" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.energy" valueReference="96" description="kinetic energy, rotors included" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="mission.current[1]" valueReference="97" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="mission.theta[1]" valueReference="97" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="mission.current[2]" valueReference="98" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="mission.theta[2]" valueReference="98" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="balance.current[1]" valueReference="99" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="balance.theta[1]" valueReference="99" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="balance.current[2]" valueReference="100" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="balance.theta[2]" valueReference="100" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="mission.torque[1]" valueReference="101" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="mission.current[1]" valueReference="101" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="mission.torque[2]" valueReference="102" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="mission.current[2]" valueReference="102" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="balance.torque[1]" valueReference="103" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="balance.current[1]" valueReference="103" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="balance.torque[2]" valueReference="104" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="balance.current[2]" valueReference="104" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="mission.voltage[1]" valueReference="105" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="mission.torque[1]" valueReference="105" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="mission.voltage[2]" valueReference="106" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="mission.torque[2]" valueReference="106" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="balance.voltage[1]" valueReference="107" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="balance.torque[1]" valueReference="107" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="balance.voltage[2]" valueReference="108" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="balance.torque[2]" valueReference="108" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="mission.tip.x" valueReference="109" description="tip (distal end of the last link) x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="mission.voltage[1]" valueReference="109" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="mission.tip.y" valueReference="110" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="mission.voltage[2]" valueReference="110" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="mission.tip.vx" valueReference="111" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="balance.voltage[1]" valueReference="111" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="mission.tip.vy" valueReference="112" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="balance.voltage[2]" valueReference="112" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="balance.tip.x" valueReference="113" description="tip (distal end of the last link) x" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.x" valueReference="113" description="tip (distal end of the last link) x" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="balance.tip.y" valueReference="114" description="tip y" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.y" valueReference="114" description="tip y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="balance.tip.vx" valueReference="115" description="tip velocity x" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.vx" valueReference="115" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="balance.tip.vy" valueReference="116" description="tip velocity y" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.vy" valueReference="116" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="balance.tip.x" valueReference="117" description="tip (distal end of the last link) x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="balance.tip.y" valueReference="118" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="balance.tip.vx" valueReference="119" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="balance.tip.vy" valueReference="120" description="tip velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -581,10 +601,6 @@
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
@@ -601,24 +617,24 @@
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
       <Unknown index="119" dependencies=""/>
       <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
@@ -647,6 +663,10 @@
       <Unknown index="120"/>
       <Unknown index="121"/>
       <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

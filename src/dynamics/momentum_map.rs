@@ -30,12 +30,28 @@ impl MomentumMap {
     /// The base twist `(ω, v)` in the base frame for joint angles `q` and rates `dq` (arm
     /// order, then joint order) at zero total momentum. Does not allocate.
     pub fn base_twist(&mut self, q: &[f64], dq: &[f64]) -> Result<[f64; 6], String> {
+        let mut out = [[0.0; 6]];
+        self.base_twists(q, &[dq], &mut out)?;
+        Ok(out[0])
+    }
+
+    /// [`MomentumMap::base_twist`] for several rate vectors at the same angles (the map is
+    /// linear in the rates: one kinematics pass serves them all).
+    pub fn base_twists(
+        &mut self,
+        q: &[f64],
+        rates: &[&[f64]],
+        out: &mut [[f64; 6]],
+    ) -> Result<(), String> {
         let n = self.model.n;
-        if q.len() != n || dq.len() != n {
+        if q.len() != n || rates.iter().any(|dq| dq.len() != n) || out.len() != rates.len() {
             return Err(format!("momentum map: {n} joint angles and rates expected"));
         }
         kinematics(&self.model, &mut self.data, q);
         crba(&self.model, &mut self.data);
-        zero_momentum_base_twist(&self.model, &self.data, dq)
+        for (twist, dq) in out.iter_mut().zip(rates) {
+            *twist = zero_momentum_base_twist(&self.model, &self.data, dq)?;
+        }
+        Ok(())
     }
 }

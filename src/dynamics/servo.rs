@@ -1,9 +1,11 @@
 //! The servo drive: feedforward from the reference motion, free-floating computed-torque
 //! feedback, and a current loop through each motor's inductance, saturated at `V_max`.
 //!
-//! The references are extrapolated from the instant they were sampled (`τ` = time since then):
-//! `q_r = q_ref + dq_ref τ + ddq_ref τ²/2 + dddq_ref τ³/6` and its derivatives, so that
-//! references held over several steps describe one continuous motion.
+//! The references are extrapolated from the instant they were sampled (`τ` = time since then)
+//! with their first four derivatives (rate, acceleration, jerk, snap):
+//! `q_r = q_ref + dq_ref τ + ddq_ref τ²/2 + dddq_ref τ³/6 + ddddq_ref τ⁴/24` and its derivatives,
+//! so that references held over several steps describe one continuous motion and sampled ones
+//! join with an error of `O(h⁵)` in position, `O(h²)` in the jerk the voltage carries.
 //! - Feedforward: `τ_ff(τ)`, the free-floating inverse dynamics of the reference motion
 //!   (`H(q_r) [a_b; q̈_r] + C(q_r, ν_r) = [0; τ_ff]`, the base twist of `ν_r` the zero-momentum
 //!   one for `dq_r`), and its rate `τ̇_ff`: the motor current that produces it,
@@ -82,17 +84,18 @@ const NODES: [f64; 4] = [0.0, 0.25, 0.75, 1.0];
 /// The references of one joint extrapolated `tau` after they were sampled:
 /// `(q, dq, ddq, dddq)`.
 pub fn extrapolate(inputs: &Inputs, k: usize, tau: f64) -> (f64, f64, f64, f64) {
-    let (q, dq, a, j) = (
+    let (q, dq, a, j, s) = (
         inputs.q_ref[k],
         inputs.dq_ref[k],
         inputs.ddq_ref[k],
         inputs.dddq_ref[k],
+        inputs.ddddq_ref[k],
     );
     (
-        q + tau * (dq + tau * (0.5 * a + tau * j / 6.0)),
-        dq + tau * (a + 0.5 * tau * j),
-        a + tau * j,
-        j,
+        q + tau * (dq + tau * (0.5 * a + tau * (j / 6.0 + tau * s / 24.0))),
+        dq + tau * (a + tau * (0.5 * j + tau * s / 6.0)),
+        a + tau * (j + 0.5 * tau * s),
+        j + tau * s,
     )
 }
 
@@ -198,6 +201,7 @@ impl Servo {
                 (&mut self.computed_for.dq_ref, &inputs.dq_ref),
                 (&mut self.computed_for.ddq_ref, &inputs.ddq_ref),
                 (&mut self.computed_for.dddq_ref, &inputs.dddq_ref),
+                (&mut self.computed_for.ddddq_ref, &inputs.ddddq_ref),
             ] {
                 dst.copy_from_slice(src);
             }
@@ -305,4 +309,5 @@ fn same_references(a: &Inputs, b: &Inputs) -> bool {
         && same(&a.dq_ref, &b.dq_ref)
         && same(&a.ddq_ref, &b.ddq_ref)
         && same(&a.dddq_ref, &b.dddq_ref)
+        && same(&a.ddddq_ref, &b.ddddq_ref)
 }

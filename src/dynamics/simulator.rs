@@ -23,7 +23,7 @@ use crate::robot::{JointNames, Robot};
 pub enum Drive {
     /// The `voltage` inputs go straight to the motors (no saturation).
     Voltage,
-    /// The servo tracks `q_ref`, `dq_ref`, `ddq_ref`, `dddq_ref` and produces voltages within
+    /// The servo tracks `q_ref` with its first four derivatives and produces voltages within
     /// `v_max`.
     Servo,
 }
@@ -56,6 +56,7 @@ pub struct Inputs {
     pub dq_ref: Vec<f64>,
     pub ddq_ref: Vec<f64>,
     pub dddq_ref: Vec<f64>,
+    pub ddddq_ref: Vec<f64>,
     /// Time since the references were sampled (0 when they were just set): the servo
     /// extrapolates them over `age + τ`, so references held over several steps describe one
     /// continuous motion.
@@ -70,6 +71,7 @@ impl Inputs {
             dq_ref: vec![0.0; n_joints],
             ddq_ref: vec![0.0; n_joints],
             dddq_ref: vec![0.0; n_joints],
+            ddddq_ref: vec![0.0; n_joints],
             age: 0.0,
         }
     }
@@ -276,12 +278,13 @@ impl Simulator {
 
     fn check_inputs(&self, inputs: &Inputs) -> Result<(), String> {
         let n = self.plant.model.n;
-        let fields: [(&str, &[f64]); 5] = [
+        let fields: [(&str, &[f64]); 6] = [
             ("V", &inputs.voltage),
             ("q_ref", &inputs.q_ref),
             ("dq_ref", &inputs.dq_ref),
             ("ddq_ref", &inputs.ddq_ref),
             ("dddq_ref", &inputs.dddq_ref),
+            ("ddddq_ref", &inputs.ddddq_ref),
         ];
         for (name, values) in fields {
             if values.len() != n {

@@ -78,6 +78,7 @@ pub const UNITS: &[UnitDefinition] = &[
     unit("rad/s", si(0, 0, -1, 0, 1), &[deg("deg/s")]),
     unit("rad/s2", si(0, 0, -2, 0, 1), &[deg("deg/s2")]),
     unit("rad/s3", si(0, 0, -3, 0, 1), &[deg("deg/s3")]),
+    unit("rad/s4", si(0, 0, -4, 0, 1), &[deg("deg/s4")]),
     unit("m", si(0, 1, 0, 0, 0), &[]),
     unit("m/s", si(0, 1, -1, 0, 0), &[]),
     unit("m/s2", si(0, 1, -2, 0, 0), &[]),

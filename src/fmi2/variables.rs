@@ -81,6 +81,7 @@ fn display_unit(unit: &str) -> Option<&'static str> {
         "rad/s" => Some("deg/s"),
         "rad/s2" => Some("deg/s2"),
         "rad/s3" => Some("deg/s3"),
+        "rad/s4" => Some("deg/s4"),
         _ => None,
     }
 }

@@ -10,7 +10,7 @@ use crate::fmi2::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
     ModelFactory, Severity,
 };
-use crate::planner::{self, ArmSpec, Plan, PlanSpec, Sample};
+use crate::planner::{self, ArmSpec, Plan, PlanSpec, PlanningModel, Sample};
 use crate::robot::Robot;
 use crate::robot::description::RobotDescription;
 
@@ -22,9 +22,14 @@ pub const ENTRY: ModelEntry = ModelEntry {
     },
 };
 
+/// `planning_model` values.
+pub const PAPER_MODEL: i32 = 1;
+pub const EXACT_MODEL: i32 = 2;
+
 /// The plan's own parameters.
 #[derive(Clone, Debug, PartialEq)]
 struct PlanParameters {
+    model: i32,
     t_start: f64,
     duration: f64,
     base_theta_start: f64,
@@ -47,6 +52,7 @@ impl PlanParameters {
     /// the planner (the given `b4` defaults to the paper's printed 20, which is infeasible).
     fn of(desc: &RobotDescription, planner: &crate::robot::description::Planner) -> Self {
         PlanParameters {
+            model: EXACT_MODEL,
             t_start: planner.t_start,
             duration: planner.T,
             base_theta_start: 0.0,
@@ -75,6 +81,11 @@ impl PlanParameters {
     /// The planner's specification: a given `b4` or share only where not automatic.
     fn spec(&self) -> PlanSpec {
         PlanSpec {
+            model: if self.model == PAPER_MODEL {
+                PlanningModel::Paper
+            } else {
+                PlanningModel::Exact
+            },
             t_start: self.t_start,
             duration: self.duration,
             base_theta_start: self.base_theta_start,
@@ -229,6 +240,22 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
     type P = PolynomialPlanner;
     let mut v: Vec<D> = robot_parameters::inertial(robot_desc, robot);
     v.push(
+        D::parameter("planning_model", |m: &mut P| &mut m.parameters.model)
+            .describe(
+                "1 = the paper's simplified model (eq. 17: each arm alone, shoulder at the base CM, \
+                 no rotors); 2 = exact: the full robot's zero-momentum map (arms coupled, mounts, \
+                 CM offsets, rotors and gears), the real base ends on base.theta_final",
+            )
+            .min(PAPER_MODEL as f64)
+            .max(EXACT_MODEL as f64),
+    );
+    v.extend(robot_parameters::mounts(robot_desc, robot));
+    v.extend(robot_parameters::motors(
+        robot_desc,
+        robot,
+        robot_parameters::ROTOR,
+    ));
+    v.push(
         D::parameter("t_start", |m: &mut P| &mut m.parameters.t_start)
             .unit("s")
             .describe("start of the motion"),
@@ -324,7 +351,7 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
             Ok(start + m.plan()?.reachable_total().0)
         })
         .unit("rad")
-        .describe("smallest reachable final base attitude"),
+        .describe("smallest reachable final base attitude (in the planning model)"),
     );
     v.push(
         D::calculated("base.theta_final_max", |m: &mut P| {
@@ -332,12 +359,12 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
             Ok(start + m.plan()?.reachable_total().1)
         })
         .unit("rad")
-        .describe("largest reachable final base attitude"),
+        .describe("largest reachable final base attitude (in the planning model)"),
     );
 
     // Outputs.
     type Read = fn(&crate::planner::ArmSample, usize) -> f64;
-    let refs: [(&str, &'static str, &str, Read); 4] = [
+    let refs: [(&str, &'static str, &str, Read); 6] = [
         ("q_ref", "rad", "reference relative joint angle", |s, j| {
             s.q_ref[j]
         }),
@@ -352,6 +379,18 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
             "rad/s2",
             "reference relative joint acceleration",
             |s, j| s.ddq_ref[j],
+        ),
+        (
+            "dddq_ref",
+            "rad/s3",
+            "reference relative joint jerk",
+            |s, j| s.dddq_ref[j],
+        ),
+        (
+            "ddddq_ref",
+            "rad/s4",
+            "reference relative joint snap",
+            |s, j| s.ddddq_ref[j],
         ),
         ("theta_ref", "rad", "planned absolute link angle", |s, j| {
             s.theta_ref[j]
@@ -376,7 +415,7 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
             Ok(m.sample()?.base_theta_plan)
         })
         .unit("rad")
-        .describe("planned base attitude (both arms' contributions)"),
+        .describe("planned base attitude (model 2: the exact one along the planned motion)"),
     );
     for (a, arm) in robot_desc.arms.iter().enumerate() {
         v.push(
@@ -384,7 +423,10 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
                 Ok(m.sample()?.arms[a].share)
             })
             .unit("rad")
-            .describe("this arm's contribution to the base rotation so far"),
+            .describe(
+                "this arm's contribution to the base rotation so far (model 2: the base rate its joint \
+                 rates cause through the coupled momentum map; model 1: its share in the paper model)",
+            ),
         );
         v.push(
             D::output(format!("{}.c", arm.name), move |m: &mut P| {

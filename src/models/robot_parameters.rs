@@ -9,6 +9,11 @@
 //! `<arm>.mount.x|y|z|roll|pitch|yaw`, `<arm>.cm[i].x|y|z`, `<arm>.I[i].xx..yz`. Motors
 //! `<arm>.motor.J|b|K|R|L|N[i]` and locks `<arm>.lock[i]` for both.
 
+/// Every motor constant.
+pub const MOTOR: &[&str] = &["J", "b", "K", "R", "L", "N"];
+/// The motor constants that shape the zero-momentum map: the rotor and its gear.
+pub const ROTOR: &[&str] = &["J", "N"];
+
 use crate::fmi2::Declaration;
 use crate::robot::{Inertia, Names, Quantity, Robot};
 
@@ -159,8 +164,8 @@ pub fn mounts<M: 'static>(robot: &Robot, lens: Lens<M>) -> Vec<Declaration<M>> {
     out
 }
 
-/// The motor constants of every joint.
-pub fn motors<M: 'static>(robot: &Robot, lens: Lens<M>) -> Vec<Declaration<M>> {
+/// The motor constants of every joint (`keys`: which of `J b K R L N`, in that order).
+pub fn motors<M: 'static>(robot: &Robot, lens: Lens<M>, keys: &[&str]) -> Vec<Declaration<M>> {
     type Field = fn(&mut crate::robot::Motor) -> &mut f64;
     let constants: [(&str, &'static str, &str, Field); 6] = [
         (
@@ -185,6 +190,9 @@ pub fn motors<M: 'static>(robot: &Robot, lens: Lens<M>) -> Vec<Declaration<M>> {
     for (a, arm) in robot.arms.iter().enumerate() {
         for j in 0..arm.joints.len() {
             for (key, unit, text, field) in constants {
+                if !keys.contains(&key) {
+                    continue;
+                }
                 out.push(
                     Declaration::parameter(
                         format!("{}.motor.{key}[{}]", arm.name, j + 1),

@@ -268,7 +268,11 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
     // Parameters.
     v.extend(robot_parameters::inertial(robot_desc, robot));
     v.extend(robot_parameters::mounts(robot_desc, robot));
-    v.extend(robot_parameters::motors(robot_desc, robot));
+    v.extend(robot_parameters::motors(
+        robot_desc,
+        robot,
+        robot_parameters::MOTOR,
+    ));
     v.extend(robot_parameters::locks(robot_desc, robot));
     v.push(
         D::parameter("drive", |m: &mut SpaceRobot| &mut m.drive)
@@ -395,7 +399,7 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
 
     // Inputs.
     type Field = fn(&mut Inputs) -> &mut Vec<f64>;
-    let inputs: [(&str, &'static str, &str, Field); 5] = [
+    let inputs: [(&str, &'static str, &str, Field); 6] = [
         ("V", "V", "motor voltage (voltage drive)", |i| {
             &mut i.voltage
         }),
@@ -419,6 +423,12 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
             "rad/s3",
             "reference joint jerk (servo drive)",
             |i| &mut i.dddq_ref,
+        ),
+        (
+            "ddddq_ref",
+            "rad/s4",
+            "reference joint snap (servo drive)",
+            |i| &mut i.ddddq_ref,
         ),
     ];
     for (key, unit, text, field) in inputs {

@@ -20,8 +20,6 @@
 //! The length of the share interval is concave in `b4`, so the paper's rule for `b4` (the
 //! widest range of final base attitudes) is a 1-D concave maximization.
 
-use crate::robot::Robot;
-
 use super::math::{
     Deltas, ElbowBranch, EndpointCubic, bisect_boundary, feasible_interval, golden_min, sin_of_acos,
 };
@@ -54,20 +52,6 @@ pub struct ArmProblem {
 }
 
 impl ArmProblem {
-    /// The problem of arm `arm` of `params` moving from absolute link angles `theta_start` to
-    /// `theta_final` (`[θ1, θ2]`): `Ok(None)` when they are equal (the arm stays still);
-    /// refused like [`super::plan`] refuses (non-planar arm, elbow-only motion, singular or
-    /// changing elbow branch).
-    pub fn of_arm(
-        params: &Robot,
-        arm: usize,
-        theta_start: [f64; 2],
-        theta_final: [f64; 2],
-    ) -> Result<Option<Self>, String> {
-        let deltas = Deltas::of_arm(params, arm)?;
-        super::plan::arm_problem(&params.arms[arm].name, deltas, theta_start, theta_final)
-    }
-
     /// The problem of an arm going from absolute link angles `theta_start` to `theta_final`
     /// (`[θ1, θ2]`). Requires `θ1` to change and the elbow branch to be kept; the caller
     /// ([`super::plan`]) words the refusals.
@@ -224,4 +208,57 @@ fn widen(a: f64, b: f64) -> Interval {
     let (lo, hi) = (a.min(b), a.max(b));
     let pad = 0.1 * (hi - lo) + 1e-9 * (1.0 + lo.abs().max(hi.abs()));
     (lo - pad, hi + pad)
+}
+
+/// The problem of one arm from its joint angles: `None` for an arm that stays still; refuses
+/// elbow-only motion and singular or changing elbow branches.
+pub(crate) fn arm_problem(
+    name: &str,
+    d: Deltas,
+    start: [f64; 2],
+    end: [f64; 2],
+) -> Result<Option<ArmProblem>, String> {
+    if start == end {
+        return Ok(None);
+    }
+    if start[0] == end[0] {
+        return Err(format!(
+            "{name}: only the elbow moves (theta[1] stays at {}, theta[2] goes {} -> {}): w = \
+             theta[1] is the path parameter of the planner, an elbow-only motion cannot be planned",
+            fmt_angle(start[0]),
+            fmt_angle(start[1]),
+            fmt_angle(end[1])
+        ));
+    }
+    let elbow = |t: [f64; 2]| fmt_angle(t[1] - t[0]);
+    let Some(branch) = ElbowBranch::of(start[0], start[1]) else {
+        return Err(format!(
+            "{name}: the start elbow angle theta[2] - theta[1] = {} is singular (0: stretched, \
+             ±180°: folded): the elbow branch of the inverse transform (24)/(25) is undefined",
+            elbow(start)
+        ));
+    };
+    if ElbowBranch::of(end[0], end[1]) != Some(branch) {
+        return Err(format!(
+            "{name}: elbow branch change: theta[2] - theta[1] goes {} -> {}; the inverse transform \
+             keeps the branch sign(theta[2] - theta[1]) = {:+} of the start, so the final elbow angle \
+             must have the same sign, not be 0 or ±180°, and not wind by a full turn",
+            elbow(start),
+            elbow(end),
+            branch.sigma
+        ));
+    }
+    Ok(Some(ArmProblem::new(d, branch, start, end)))
+}
+
+pub(crate) fn fmt_angle(x: f64) -> String {
+    format!("{x:.9} rad ({:.4}°)", x.to_degrees())
+}
+
+pub(crate) fn fmt_interval((a, b): Interval) -> String {
+    format!("[{}, {}]", fmt_angle(a), fmt_angle(b))
+}
+
+pub(crate) fn fmt_plain((a, b): Interval) -> String {
+    format!("[{a:.6}, {b:.6}]")
 }

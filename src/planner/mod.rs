@@ -10,11 +10,20 @@
 //! the start ([`ElbowBranch`], `σ = sign(θ2 − θ1)`; eq. (25) as printed has the wrong sign
 //! for the balance arm).
 //!
-//! Each arm is planned for its own share of the base rotation (its model is the base with that
-//! arm alone, shoulder at the base CM); the shares add up:
-//! `base.theta_plan = base.theta_start + Σ_arms share_arm(t)`. The joint references are the
-//! robot's relative angles `q[1] = θ1 − base.theta_plan`, `q[2] = θ2 − θ1`, with analytic
-//! rates and accelerations.
+//! Two planning models choose how much base rotation the paths carry
+//! ([`PlanningModel`]):
+//! - **1, the paper's**: each arm is planned for its own share of the base rotation in its
+//!   model of the base with that arm alone, shoulder at the base CM, no rotors; the shares
+//!   add up: `base.theta_plan = base.theta_start + Σ_arms share_arm(t)`. On the real robot
+//!   the base then misses the target (the README gives the numbers).
+//! - **2, exact** (the default): the same polynomial family and transform, with the nominal
+//!   total rotation handed to them solved for (Brent's method) so that the base rotation of
+//!   the full robot's zero-momentum map along the paths ([`ExactRotation`]: both arms
+//!   coupled, mounts, CM offsets, rotors and gears) ends on the target; `base.theta_plan` is
+//!   that exact rotation along the motion.
+//!
+//! The joint references are the robot's relative angles `q[1] = θ1 − base.theta_plan − ψ1`,
+//! `q[2] = θ2 − θ1 − ψ2` (`ψ` the joint origins' yaws) with four analytic rates.
 //!
 //! Feasibility is exact: `c = (v − Δ1)/(2Δ3)` is a cubic along the path, its extremes are in
 //! closed form, and the feasible `(b4, share)` pairs of an arm form a convex set
@@ -45,12 +54,22 @@
 //!   maximizes the smallest relative margin `min(λ, 1 − λ)`.
 //!
 //! ```
-//! use spacerobot_fmu::planner::{PlanSpec, plan};
+//! use spacerobot_fmu::planner::{ArmSpec, PlanSpec, PlanningModel, plan};
 //! use spacerobot_fmu::robot::description::{load, shipped};
 //!
 //! let params = load(&shipped("paper.toml")).unwrap().robot;
-//! let spec = PlanSpec::paper(5f64.to_radians()); // the paper's joint motion, base to 5°
+//! let deg = |a: [f64; 2]| a.map(f64::to_radians);
+//! let arm = |start, end| ArmSpec { theta_start: deg(start), theta_final: deg(end), b4: None, share: None };
+//! let spec = PlanSpec { // the paper's joint motion, base to 5° on the real robot
+//!     model: PlanningModel::Exact,
+//!     t_start: 0.0,
+//!     duration: 10.0,
+//!     base_theta_start: 0.0,
+//!     base_theta_final: 5f64.to_radians(),
+//!     arms: vec![arm([0.0, 30.0], [30.0, 60.0]), arm([180.0, 150.0], [140.0, 100.0])],
+//! };
 //! let plan = plan(&params, &spec).unwrap();
+//! assert!((plan.exact().unwrap().final_attitude() - spec.base_theta_final).abs() < 1e-10);
 //! println!("{}", plan.summary());
 //! let mut sample = plan.new_sample();
 //! plan.sample_into(5.0, &mut sample);
@@ -58,14 +77,16 @@
 //! assert!(mission.c.abs() <= 1.0);
 //! ```
 
-mod arm;
+pub(crate) mod arm;
+mod exact;
 mod math;
 mod plan;
 #[cfg(test)]
 mod tests;
 
 pub use arm::{ArmProblem, C_TOLERANCE, Interval};
+pub use exact::ExactRotation;
 pub use math::{Deltas, ElbowBranch, forward, inverse};
 pub use plan::{
-    ArmReport, ArmSample, ArmSpec, B4Choice, Plan, PlanSpec, Sample, feasibility_report, plan,
+    ArmReport, ArmSample, ArmSpec, B4Choice, Plan, PlanSpec, PlanningModel, Sample, plan,
 };

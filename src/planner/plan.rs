@@ -1,22 +1,37 @@
 //! The dual-arm plan: specification, checks and refusals, the choice of `b4` and of the split
-//! of the base rotation, and allocation-free sampling of the joint references.
+//! of the base rotation, the exact base rotation of planning model 2, and allocation-free
+//! sampling of the joint references.
 
 use std::fmt::Write as _;
 
-use super::arm::{ArmProblem, Interval};
-use super::math::{Deltas, ElbowBranch, EndpointCubic, quintic, sin_of_acos};
+use super::arm::{ArmProblem, Interval, arm_problem, fmt_angle, fmt_interval, fmt_plain};
+use super::exact::{Derivatives, ExactRotation, Path, brent};
+use super::math::{Deltas, EndpointCubic, quintic, sin_of_acos};
+use crate::dynamics::MomentumMap;
 use crate::robot::{JointNames, Robot};
+
+/// Which model of the robot the plan is made with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlanningModel {
+    /// The paper's eq. (17): each arm alone with its shoulder at the base CM, no rotors. The
+    /// real robot's base then misses the planned attitude.
+    Paper,
+    /// The full robot's zero-momentum map (both arms coupled, mounts, CM offsets, rotors and
+    /// gears): the paper's polynomial family with its nominal base rotation solved so that
+    /// the exact final base attitude is the target.
+    Exact,
+}
 
 /// What to plan. Angles in rad, absolute (from the inertial x axis) as in the paper.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanSpec {
+    pub model: PlanningModel,
     /// Start of the motion; before it the references hold the start values.
     pub t_start: f64,
     /// Motion duration `T > 0`; after `t_start + T` the references hold the final values.
     pub duration: f64,
     pub base_theta_start: f64,
-    /// The desired base attitude at the end: `base_theta_final − base_theta_start` is split
-    /// between the arms (see [`ArmSpec::share`]).
+    /// The desired base attitude at the end.
     pub base_theta_final: f64,
     /// One per arm of the robot, in the robot's order.
     pub arms: Vec<ArmSpec>,
@@ -33,36 +48,11 @@ pub struct ArmSpec {
     /// base attitudes), or, if that `b4` cannot reach this arm's share, the middle of the
     /// feasible `b4` interval at the share.
     pub b4: Option<f64>,
-    /// This arm's share of the base rotation (its `θ0` goes from `base_theta_start` to
-    /// `base_theta_start + share` in its own planning model); `None`: the arms without a given
-    /// share split the rest of the rotation so that each sits at the same relative position
-    /// in its feasible share interval (this maximizes the smallest relative margin).
+    /// This arm's share of the base rotation in the paper's model (planning model 1 only);
+    /// `None`: the arms without a given share split the rest of the rotation so that each
+    /// sits at the same relative position in its feasible share interval (this maximizes the
+    /// smallest relative margin).
     pub share: Option<f64>,
-}
-
-impl PlanSpec {
-    /// The paper's section 4 example: mission (0°, 30°) → (30°, 60°), balance
-    /// (180°, 150°) → (140°, 100°), base from 0°, T = 10 s from t = 0, `b4` and split chosen by
-    /// the planner.
-    pub fn paper(base_theta_final: f64) -> Self {
-        let deg = f64::to_radians;
-        let arm = |start: [f64; 2], end: [f64; 2]| ArmSpec {
-            theta_start: start.map(deg),
-            theta_final: end.map(deg),
-            b4: None,
-            share: None,
-        };
-        PlanSpec {
-            t_start: 0.0,
-            duration: 10.0,
-            base_theta_start: 0.0,
-            base_theta_final,
-            arms: vec![
-                arm([0.0, 30.0], [30.0, 60.0]),
-                arm([180.0, 150.0], [140.0, 100.0]),
-            ],
-        }
-    }
 }
 
 /// How an arm's `b4` was chosen.
@@ -90,7 +80,8 @@ pub struct ArmReport {
     pub b4_choice: B4Choice,
     /// The `b4` of the paper's rule, if the arm moves and some `b4` is feasible.
     pub paper_b4: Option<f64>,
-    /// This arm's share of the base rotation.
+    /// This arm's share of the base rotation in the paper's model (the nominal one handed to
+    /// the transform).
     pub share: f64,
     /// Feasible `b4` at the share used (`(−∞, ∞)` for a stationary arm).
     pub b4_interval_at_share: Interval,
@@ -107,23 +98,33 @@ pub struct ArmReport {
 /// A feasible plan, ready to sample.
 #[derive(Clone, Debug)]
 pub struct Plan {
+    model: PlanningModel,
     t_start: f64,
     duration: f64,
     base_theta_start: f64,
-    paths: Vec<ArmPath>,
+    pub(crate) paths: Vec<ArmPath>,
+    /// Per arm, the yaws of the two joints' origins: `q1 = θ1 − θ0 − ψ1`, `q2 = θ2 − θ1 − ψ2`.
+    pub(crate) yaw: Vec<[f64; 2]>,
     reports: Vec<ArmReport>,
+    /// The total base rotation reachable in the plan's model, and in the paper's model (at
+    /// every `b4` the planner may choose, and at the `b4` used).
     reachable_total: Interval,
-    reachable_total_at_b4: Interval,
+    reachable_nominal: Interval,
+    reachable_nominal_at_b4: Interval,
+    /// Planning model 2: the exact base rotation along the path, and the nominal total
+    /// rotation handed to the paper's transform that makes it end on the target.
+    exact: Option<ExactRotation>,
+    nominal_total: f64,
 }
 
 #[derive(Clone, Debug)]
-enum ArmPath {
+pub(crate) enum ArmPath {
     Still { theta: [f64; 2], c: f64 },
     Moving(MovingPath),
 }
 
 #[derive(Clone, Debug)]
-struct MovingPath {
+pub(crate) struct MovingPath {
     problem: ArmProblem,
     cubic: EndpointCubic,
 }
@@ -131,19 +132,27 @@ struct MovingPath {
 /// One arm's references at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ArmSample {
-    /// Relative joint angles for the robot: `q[1] = θ1 − base.theta_plan`, `q[2] = θ2 − θ1`.
+    /// Relative joint angles for the robot: `q[1] = θ1 − base.theta_plan − ψ1`,
+    /// `q[2] = θ2 − θ1 − ψ2` (`ψ` the joint origins' yaws; 0 for the paper's robot).
     pub q_ref: [f64; 2],
     pub dq_ref: [f64; 2],
     pub ddq_ref: [f64; 2],
-    /// Absolute link angles `[θ1, θ2]` and their rates.
+    pub dddq_ref: [f64; 2],
+    pub ddddq_ref: [f64; 2],
+    /// Absolute link angles `[θ1, θ2]` and their first four rates.
     pub theta_ref: [f64; 2],
     pub dtheta_ref: [f64; 2],
     pub ddtheta_ref: [f64; 2],
-    /// This arm's planned contribution to the base attitude, `θ0_arm(t) − θ0_arm(t_start)`,
-    /// and its rates.
+    pub dddtheta_ref: [f64; 2],
+    pub ddddtheta_ref: [f64; 2],
+    /// This arm's contribution to the base attitude since the start, and its rates: in
+    /// planning model 1 its share in the paper's model of it alone, in model 2 its part of the
+    /// exact rotation (the base rate its joint rates cause through the coupled momentum map).
     pub share: f64,
     pub dshare: f64,
     pub ddshare: f64,
+    pub dddshare: f64,
+    pub ddddshare: f64,
     /// The argument of `acos` in eq. (24)/(25), `(v − Δ1)/(2Δ3) = cos(θ2 − θ1)`, as the
     /// polynomial gives it (within [`C_TOLERANCE`](super::C_TOLERANCE) of [−1, 1]).
     pub c: f64,
@@ -152,10 +161,12 @@ pub struct ArmSample {
 /// The references of every arm at one instant.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Sample {
-    /// `base.theta_start + Σ shares` and its rates.
+    /// The planned base attitude and its first four rates.
     pub base_theta_plan: f64,
     pub base_omega_plan: f64,
     pub base_alpha_plan: f64,
+    pub base_jerk_plan: f64,
+    pub base_snap_plan: f64,
     /// In the robot's arm order.
     pub arms: Vec<ArmSample>,
 }
@@ -164,14 +175,6 @@ pub struct Sample {
 /// the arm, the violated condition and what would be feasible.
 pub fn plan(params: &Robot, spec: &PlanSpec) -> Result<Plan, String> {
     Plan::new(params, spec)
-}
-
-/// The initialization log text: the plan's [`Plan::summary`] or the refusal.
-pub fn feasibility_report(params: &Robot, spec: &PlanSpec) -> String {
-    match plan(params, spec) {
-        Ok(plan) => plan.summary(),
-        Err(refusal) => format!("refused: {refusal}"),
-    }
 }
 
 /// The per-arm analysis before the split.
@@ -185,273 +188,91 @@ struct Analysis {
     slice: Result<Interval, f64>,
 }
 
+/// Everything the split and the paths need about the arms.
+struct Arms<'a> {
+    params: &'a Robot,
+    spec: &'a PlanSpec,
+    deltas: Vec<Deltas>,
+    /// `None`: the arm stays still.
+    analyses: Vec<Option<Analysis>>,
+}
+
+impl Arms<'_> {
+    fn name(&self, k: usize) -> &str {
+        &self.params.arms[k].name
+    }
+
+    /// An arm's feasible shares: at its own `b4` (given or paper), or over every `b4` where the
+    /// planner chooses it (`b4_free`).
+    fn interval(&self, k: usize, b4_free: bool) -> Interval {
+        match &self.analyses[k] {
+            None => (0.0, 0.0),
+            Some(a) if b4_free && self.spec.arms[k].b4.is_none() => a.share_range,
+            Some(a) => a.slice.unwrap_or(a.share_range),
+        }
+    }
+
+    fn sum(&self, ks: &[usize], b4_free: bool) -> Interval {
+        ks.iter().fold((0.0, 0.0), |acc, &k| {
+            let i = self.interval(k, b4_free);
+            (acc.0 + i.0, acc.1 + i.1)
+        })
+    }
+
+    /// The total rotation every arm together reaches in the paper's model.
+    fn reachable(&self) -> Interval {
+        let all: Vec<usize> = (0..self.spec.arms.len()).collect();
+        self.sum(&all, true)
+    }
+
+    fn reachable_final(&self, r: Interval) -> String {
+        let t0 = self.spec.base_theta_start;
+        format!("base.theta_final in {}", fmt_interval((t0 + r.0, t0 + r.1)))
+    }
+}
+
 impl Plan {
     pub fn new(params: &Robot, spec: &PlanSpec) -> Result<Plan, String> {
         params.validate(&JointNames(params))?;
         check_spec(params, spec)?;
-        let total = spec.base_theta_final - spec.base_theta_start;
-        let reachable_final = |r: Interval| {
-            format!(
-                "base.theta_final in {}",
-                fmt_interval((spec.base_theta_start + r.0, spec.base_theta_start + r.1))
-            )
-        };
-
-        // Per arm: the model, its motion and its feasible sets.
-        let mut deltas = Vec::with_capacity(spec.arms.len());
-        let mut analyses: Vec<Option<Analysis>> = Vec::with_capacity(spec.arms.len());
-        let mut errors = Vec::new();
-        for (k, arm) in spec.arms.iter().enumerate() {
-            let name = &params.arms[k].name;
-            let d = Deltas::of_arm(params, k)?;
-            deltas.push(d);
-            match analyse_arm(name, d, arm) {
-                Ok(a) => analyses.push(a),
-                Err(e) => {
-                    errors.push(e);
-                    analyses.push(None);
-                }
-            }
-        }
-        if !errors.is_empty() {
-            return Err(errors.join("\n"));
-        }
-        // What the arms reach when the planner chooses every b4.
-        let free_b4_total = analyses.iter().flatten().fold((0.0, 0.0), |acc, a| {
-            (acc.0 + a.share_range.0, acc.1 + a.share_range.1)
-        });
-        for (k, a) in analyses.iter().enumerate() {
-            if let (Some(a), Some(b4)) = (a, spec.arms[k].b4)
-                && let Err(least) = a.slice
-            {
-                errors.push(b4_refusal(
-                    &params.arms[k].name,
-                    a,
-                    b4,
-                    least,
-                    spec.arms[k].share,
-                    &reachable_final(free_b4_total),
-                ));
-            }
-        }
-        if !errors.is_empty() {
-            return Err(errors.join("\n"));
-        }
-
-        // Shares: stationary arms 0, given shares as given, the others split the rest.
-        let mut shares: Vec<Option<f64>> = spec.arms.iter().map(|a| a.share).collect();
-        for (k, a) in analyses.iter().enumerate() {
-            if a.is_none() {
-                match shares[k] {
-                    Some(s) if s != 0.0 => {
-                        return Err(format!(
-                            "{}: start = final configuration, the arm stays still and its share of \
-                             the base rotation is 0, not {}",
-                            params.arms[k].name,
-                            fmt_angle(s)
-                        ));
-                    }
-                    _ => shares[k] = Some(0.0),
-                }
-            }
-        }
-        let free: Vec<usize> = (0..spec.arms.len())
-            .filter(|&k| shares[k].is_none())
+        let arms = analyse_arms(params, spec)?;
+        let yaw: Vec<[f64; 2]> = params
+            .arms
+            .iter()
+            .map(|a| [a.joints[0].origin.rpy[2], a.joints[1].origin.rpy[2]])
             .collect();
-        let given_sum: f64 = shares.iter().flatten().sum();
-        let remaining = total - given_sum;
-
-        // Reachable totals: at the arms' own b4 (given or paper), and with auto b4 free.
-        let interval_of = |k: usize, b4_free: bool| -> Interval {
-            match &analyses[k] {
-                None => (0.0, 0.0),
-                Some(a) if b4_free && spec.arms[k].b4.is_none() => a.share_range,
-                Some(a) => a.slice.unwrap_or(a.share_range),
+        let target = spec.base_theta_final - spec.base_theta_start;
+        let reachable_nominal = arms.reachable();
+        let (paths, reports, exact, reachable_total, nominal_total) = match spec.model {
+            PlanningModel::Paper => {
+                let (paths, reports) = nominal_paths(&arms, target, true)?;
+                (paths, reports, None, reachable_nominal, target)
+            }
+            PlanningModel::Exact => {
+                let s = solve_exact(&arms, &yaw, target)?;
+                (s.paths, s.reports, Some(s.exact), s.range, s.nominal_total)
             }
         };
-        let sum_intervals = |ks: &[usize], b4_free: bool| {
-            ks.iter().fold((0.0, 0.0), |acc, &k| {
-                let i = interval_of(k, b4_free);
-                (acc.0 + i.0, acc.1 + i.1)
-            })
-        };
-        let all: Vec<usize> = (0..spec.arms.len()).collect();
-        let reachable_total = sum_intervals(&all, true);
-
-        if free.is_empty() {
-            if (remaining).abs() > 1e-9 * (1.0 + total.abs()) {
-                return Err(format!(
-                    "the given shares add up to {} but base.theta_final - base.theta_start = {}; \
-                     reachable: {}",
-                    fmt_angle(given_sum),
-                    fmt_angle(total),
-                    reachable_final(reachable_total)
-                ));
-            }
-        } else {
-            let mut split = None;
-            for b4_free in [false, true] {
-                let (lo, hi) = sum_intervals(&free, b4_free);
-                // a target set to a reported end must not fail on the last bit
-                let slack = 1e-12 * (1.0 + lo.abs().max(hi.abs()));
-                if remaining >= lo - slack && remaining <= hi + slack {
-                    split = Some(b4_free);
-                    break;
-                }
-            }
-            let Some(b4_free) = split else {
-                let mut msg = format!(
-                    "base.theta_final = {}: out of reach, the base rotation {} needed from the \
-                     arms {} is outside the reachable {} (given shares: {}); reachable: {}",
-                    fmt_angle(spec.base_theta_final),
-                    fmt_angle(remaining),
-                    free.iter()
-                        .map(|&k| params.arms[k].name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(" + "),
-                    fmt_interval(sum_intervals(&free, true)),
-                    fmt_angle(given_sum),
-                    reachable_final(reachable_total)
-                );
-                for &k in &free {
-                    let _ = write!(
-                        msg,
-                        "; {}: shares in {}",
-                        params.arms[k].name,
-                        fmt_interval(interval_of(k, true))
-                    );
-                    if let Some(b4) = spec.arms[k].b4 {
-                        let _ = write!(msg, " at the given b4 = {b4}");
-                    }
-                }
-                return Err(msg);
-            };
-            let (lo, hi) = sum_intervals(&free, b4_free);
-            // the same relative position λ in every free arm's interval
-            let lambda = if hi > lo {
-                ((remaining - lo) / (hi - lo)).clamp(0.0, 1.0)
-            } else {
-                0.5
-            };
-            for &k in &free {
-                let (a, b) = interval_of(k, b4_free);
-                shares[k] = Some(a + lambda * (b - a));
-            }
-        }
-
-        // b4 per arm, final checks, the paths.
-        let mut paths = Vec::with_capacity(spec.arms.len());
-        let mut reports = Vec::with_capacity(spec.arms.len());
-        for (k, arm) in spec.arms.iter().enumerate() {
-            let name = &params.arms[k].name;
-            let share = shares[k].expect("every share is set");
-            let Some(a) = &analyses[k] else {
-                let c = (arm.theta_start[1] - arm.theta_start[0]).cos();
-                paths.push(ArmPath::Still {
-                    theta: arm.theta_start,
-                    c,
-                });
-                reports.push(ArmReport {
-                    name: name.clone(),
-                    deltas: deltas[k],
-                    moving: false,
-                    b4: 0.0,
-                    b4_choice: B4Choice::Stationary,
-                    paper_b4: None,
-                    share: 0.0,
-                    b4_interval_at_share: (f64::NEG_INFINITY, f64::INFINITY),
-                    share_interval_at_b4: (0.0, 0.0),
-                    b4_range: (f64::NEG_INFINITY, f64::INFINITY),
-                    share_range: (0.0, 0.0),
-                    c_range: (c, c),
-                });
-                continue;
-            };
-            let p = &a.problem;
-            let (b4, choice) = match (arm.b4, a.paper) {
-                (Some(b4), _) => (b4, B4Choice::Given),
-                (None, Some((b4, slice))) if share >= slice.0 && share <= slice.1 => {
-                    (b4, B4Choice::PaperRule)
-                }
-                (None, _) => match p.centred_b4(share) {
-                    Ok(b4) => (b4, B4Choice::CentredAtShare),
-                    Err(least) => {
-                        errors.push(format!(
-                            "{name}: share {}: constraint (23) -1 <= c <= 1 fails for every b4 (at \
-                             best max|c| = {:.6}); feasible shares for {name}: {}; reachable: {}",
-                            fmt_angle(share),
-                            1.0 + least,
-                            fmt_interval(a.share_range),
-                            reachable_final(reachable_total)
-                        ));
-                        continue;
-                    }
-                },
-            };
-            if !p.is_feasible(b4, share) {
-                errors.push(refusal_at(
-                    name,
-                    p,
-                    a,
-                    b4,
-                    share,
-                    &reachable_final(reachable_total),
-                ));
-                continue;
-            }
-            let b4_at_share = p.b4_interval(share).unwrap_or((b4, b4));
-            let share_at_b4 = p.share_interval(b4).unwrap_or((share, share));
-            let cubic = p.cubic(b4, share);
-            reports.push(ArmReport {
-                name: name.clone(),
-                deltas: deltas[k],
-                moving: true,
-                b4,
-                b4_choice: choice,
-                paper_b4: a.paper.map(|(b, _)| b),
-                share,
-                b4_interval_at_share: b4_at_share,
-                share_interval_at_b4: share_at_b4,
-                b4_range: a.b4_range,
-                share_range: a.share_range,
-                c_range: cubic.range(),
-            });
-            paths.push(ArmPath::Moving(MovingPath {
-                problem: p.clone(),
-                cubic,
-            }));
-        }
-        if !errors.is_empty() {
-            return Err(errors.join("\n"));
-        }
-        let reachable_total_at_b4 = reports.iter().fold((0.0, 0.0), |acc, r| {
+        let reachable_nominal_at_b4 = reports.iter().fold((0.0, 0.0), |acc, r| {
             (
                 acc.0 + r.share_interval_at_b4.0,
                 acc.1 + r.share_interval_at_b4.1,
             )
         });
         Ok(Plan {
+            model: spec.model,
             t_start: spec.t_start,
             duration: spec.duration,
             base_theta_start: spec.base_theta_start,
             paths,
+            yaw,
             reports,
             reachable_total,
-            reachable_total_at_b4,
+            reachable_nominal,
+            reachable_nominal_at_b4,
+            exact,
+            nominal_total,
         })
-    }
-
-    pub fn t_start(&self) -> f64 {
-        self.t_start
-    }
-
-    /// The motion duration `T`.
-    pub fn duration(&self) -> f64 {
-        self.duration
-    }
-
-    pub fn t_end(&self) -> f64 {
-        self.t_start + self.duration
     }
 
     /// Per arm, in the robot's order.
@@ -459,15 +280,16 @@ impl Plan {
         &self.reports
     }
 
-    /// The total base rotation the arms can reach: the sum of each arm's share interval at its
-    /// given `b4`, or over all `b4` where `b4` is chosen by the planner.
+    /// The total base rotation reachable in the plan's model: in the paper's model the sum of
+    /// each arm's share interval at its given `b4`, or over all `b4` where the planner chooses
+    /// it; in the exact model the rotation the real robot makes at the ends of that range.
     pub fn reachable_total(&self) -> Interval {
         self.reachable_total
     }
 
-    /// The sum of each arm's share interval at the `b4` it uses.
-    pub fn reachable_total_at_b4(&self) -> Interval {
-        self.reachable_total_at_b4
+    /// Planning model 2: the exact base rotation along the path.
+    pub fn exact(&self) -> Option<&ExactRotation> {
+        self.exact.as_ref()
     }
 
     /// A few lines for the initialization log: per arm the Δ's, `b4`, share, their feasible
@@ -502,14 +324,26 @@ impl Plan {
             }
         }
         let t0 = self.base_theta_start;
-        let (a, b) = self.reachable_total;
-        let (c, d) = self.reachable_total_at_b4;
+        let (a, b) = self.reachable_nominal;
+        let (c, d) = self.reachable_nominal_at_b4;
         let _ = write!(
             s,
             "reachable base.theta_final: {} ({} at the b4 used)",
             fmt_interval((t0 + a, t0 + b)),
             fmt_interval((t0 + c, t0 + d))
         );
+        if let Some(exact) = &self.exact {
+            let (a, b) = self.reachable_total;
+            let _ = write!(
+                s,
+                " in the paper's model;\nexact model (planning_model = 2): reachable base.theta_final {}; \
+                 nominal rotation {} for the target; exact final attitude {} ({} segments)",
+                fmt_interval((t0 + a, t0 + b)),
+                fmt_angle(self.nominal_total),
+                fmt_angle(exact.final_attitude()),
+                exact.segments()
+            );
+        }
         s
     }
 
@@ -530,7 +364,8 @@ impl Plan {
 
     /// The references at time `t`, without allocating when `out` came from
     /// [`Plan::new_sample`]. Before `t_start` and after `t_start + T` the end values hold with
-    /// zero rates (a NaN `t` counts as before the start).
+    /// zero rates (a NaN `t` counts as before the start). Jerk and snap, which jump at both
+    /// ends, are the right-hand limits: at `t_start` the motion's, at `t_start + T` zero.
     ///
     /// Where the path touches `|c| = 1` inside the motion (allowed: (23) is `|c| ≤ 1`) the
     /// elbow reaches the stretched/folded singularity and, on the kept branch, turns back
@@ -540,6 +375,8 @@ impl Plan {
     pub fn sample_into(&self, t: f64, out: &mut Sample) {
         out.arms.resize(self.paths.len(), ArmSample::default());
         let tau = (t - self.t_start) / self.duration;
+        // jerk and snap jump at both ends: give the right-hand limits, what the step from `t` sees
+        let moving = (0.0..1.0).contains(&tau);
         let tau = if tau.is_nan() {
             0.0
         } else {
@@ -548,8 +385,19 @@ impl Plan {
         let (p, dp, ddp) = quintic(tau);
         let xi_rate = dp / self.duration;
         let xi_acc = ddp / (self.duration * self.duration);
-        let (mut total, mut total_rate, mut total_acc) = (0.0, 0.0, 0.0);
-        for (path, s) in self.paths.iter().zip(out.arms.iter_mut()) {
+        // p''' = 60 (1 − 6τ + 6τ²) and p'''' = 360 (2τ − 1) during the motion, 0 outside it
+        let (xi_jerk, xi_snap) = if moving {
+            let t3 = self.duration * self.duration * self.duration;
+            (
+                60.0 * (1.0 + tau * (-6.0 + 6.0 * tau)) / t3,
+                360.0 * (2.0 * tau - 1.0) / (t3 * self.duration),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let xi_dot = [xi_rate, xi_acc, xi_jerk, xi_snap];
+        let mut total = [0.0; 5];
+        for (a, (path, s)) in self.paths.iter().zip(out.arms.iter_mut()).enumerate() {
             match path {
                 ArmPath::Still { theta, c } => {
                     *s = ArmSample {
@@ -558,77 +406,510 @@ impl Plan {
                         ..ArmSample::default()
                     };
                 }
-                ArmPath::Moving(m) => m.sample(p, xi_rate, xi_acc, s),
+                ArmPath::Moving(m) => m.sample(p, xi_dot, s),
             }
-            total += s.share;
-            total_rate += s.dshare;
-            total_acc += s.ddshare;
+            if let Some(exact) = &self.exact {
+                [s.share, s.dshare, s.ddshare, s.dddshare, s.ddddshare] =
+                    in_time(exact.share(a, p), xi_dot);
+            }
+            let shares = [s.share, s.dshare, s.ddshare, s.dddshare, s.ddddshare];
+            for (sum, share) in total.iter_mut().zip(shares) {
+                *sum += share;
+            }
         }
-        out.base_theta_plan = self.base_theta_start + total;
-        out.base_omega_plan = total_rate;
-        out.base_alpha_plan = total_acc;
-        for s in out.arms.iter_mut() {
+        let base = match &self.exact {
+            None => {
+                total[0] += self.base_theta_start;
+                total
+            }
+            Some(exact) => in_time(exact.base(p), xi_dot),
+        };
+        [
+            out.base_theta_plan,
+            out.base_omega_plan,
+            out.base_alpha_plan,
+            out.base_jerk_plan,
+            out.base_snap_plan,
+        ] = base;
+        for (s, [psi1, psi2]) in out.arms.iter_mut().zip(&self.yaw) {
             s.q_ref = [
-                s.theta_ref[0] - out.base_theta_plan,
-                s.theta_ref[1] - s.theta_ref[0],
+                s.theta_ref[0] - out.base_theta_plan - psi1,
+                s.theta_ref[1] - s.theta_ref[0] - psi2,
             ];
             s.dq_ref = [
-                s.dtheta_ref[0] - total_rate,
+                s.dtheta_ref[0] - out.base_omega_plan,
                 s.dtheta_ref[1] - s.dtheta_ref[0],
             ];
             s.ddq_ref = [
-                s.ddtheta_ref[0] - total_acc,
+                s.ddtheta_ref[0] - out.base_alpha_plan,
                 s.ddtheta_ref[1] - s.ddtheta_ref[0],
             ];
+            s.dddq_ref = [
+                s.dddtheta_ref[0] - out.base_jerk_plan,
+                s.dddtheta_ref[1] - s.dddtheta_ref[0],
+            ];
+            s.ddddq_ref = [
+                s.ddddtheta_ref[0] - out.base_snap_plan,
+                s.ddddtheta_ref[1] - s.ddddtheta_ref[0],
+            ];
+        }
+    }
+
+    pub fn model(&self) -> PlanningModel {
+        self.model
+    }
+
+    #[cfg(test)]
+    pub(crate) fn t_start(&self) -> f64 {
+        self.t_start
+    }
+
+    #[cfg(test)]
+    pub(crate) fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    #[cfg(test)]
+    pub(crate) fn t_end(&self) -> f64 {
+        self.t_start + self.duration
+    }
+}
+
+/// A function of `ξ` with its `ξ` derivatives `f`, as a function of time with `ξ`'s time
+/// derivatives `[ξ', ξ'', ξ''', ξ'''']` (Faà di Bruno): the value and its first four time
+/// derivatives.
+fn in_time(f: Derivatives, [v, a, j, s]: [f64; 4]) -> Derivatives {
+    [
+        f[0],
+        f[1] * v,
+        f[2] * v * v + f[1] * a,
+        f[3] * v * v * v + 3.0 * f[2] * v * a + f[1] * j,
+        f[4] * v * v * v * v
+            + 6.0 * f[3] * v * v * a
+            + f[2] * (3.0 * a * a + 4.0 * v * j)
+            + f[1] * s,
+    ]
+}
+
+impl ArmPath {
+    /// Absolute link angles and their `ξ` derivatives at `xi` (the path's geometry, for the
+    /// exact rotation).
+    pub(crate) fn geometry(&self, xi: f64) -> ([f64; 2], [f64; 2]) {
+        match self {
+            ArmPath::Still { theta, .. } => (*theta, [0.0; 2]),
+            ArmPath::Moving(m) => {
+                let mut s = ArmSample::default();
+                m.sample(xi, [1.0, 0.0, 0.0, 0.0], &mut s);
+                (s.theta_ref, s.dtheta_ref)
+            }
         }
     }
 }
 
 impl MovingPath {
-    /// Absolute angles, share and their rates at `ξ = xi` moving at `ξ' = xi_rate`,
-    /// `ξ'' = xi_acc`: the inverse transform with the chain rule, no finite differences.
-    fn sample(&self, xi: f64, xi_rate: f64, xi_acc: f64, s: &mut ArmSample) {
+    /// Absolute angles, share and their rates at `ξ = xi` moving with `[ξ', ξ'', ξ''', ξ'''']`:
+    /// the inverse transform with the chain rule, no finite differences.
+    fn sample(&self, xi: f64, [v, a, j, snap]: [f64; 4], s: &mut ArmSample) {
         let p = &self.problem;
         let d = &p.deltas;
         let sigma = p.branch.sigma();
-        let (c, c_xi, c_xixi) = self.cubic.eval(xi);
-        let c_rate = c_xi * xi_rate;
-        let c_acc = c_xixi * xi_rate * xi_rate + c_xi * xi_acc;
+        // c is a cubic in ξ: c''' = −6β, c'''' = 0
+        let (c, c1, c2) = self.cubic.eval(xi);
+        let c3 = -6.0 * self.cubic.beta;
+        let c_dot = [
+            c1 * v,
+            c2 * v * v + c1 * a,
+            c3 * v * v * v + 3.0 * c2 * v * a + c1 * j,
+            6.0 * c3 * v * v * a + c2 * (3.0 * a * a + 4.0 * v * j) + c1 * snap,
+        ];
         // |c| ≤ 1 + C_TOLERANCE was proven at initialization: this only absorbs rounding
         let c_in = c.clamp(-1.0, 1.0);
         let elbow = c_in.acos();
         let sin_elbow = sin_of_acos(c_in);
-        let (elbow_rate, elbow_acc) = if sin_elbow > 0.0 {
-            // c = cos(e): c' = −sin(e) e', c'' = −cos(e) e'² − sin(e) e''
-            let rate = -c_rate / sin_elbow;
-            (rate, -(c_acc + c_in * rate * rate) / sin_elbow)
+        let e_dot = if sin_elbow > 0.0 {
+            elbow_rates(c_in, sin_elbow, c_dot)
         } else {
-            (0.0, 0.0)
+            [0.0; 4]
         };
         let w = p.w_start + p.h * xi;
-        let (w_rate, w_acc) = (p.h * xi_rate, p.h * xi_acc);
+        let w_dot = [p.h * v, p.h * a, p.h * j, p.h * snap];
         let theta2 = w + sigma * elbow + p.branch.winding();
-        let theta2_rate = w_rate + sigma * elbow_rate;
-        let theta2_acc = w_acc + sigma * elbow_acc;
+        let theta2_dot: [f64; 4] = std::array::from_fn(|k| w_dot[k] + sigma * e_dot[k]);
         // u − u_start = −h ∫ v dξ, and θ0 = (u − Δ2 θ2 − σ Δ3 sqrt(1 − c²))/Δ0
         let du = -p.h * (d.d1 * xi + 2.0 * d.d3 * self.cubic.integral(xi));
         let share = (du
             - d.d2 * (p.h * xi + sigma * (elbow - p.acos_start))
             - sigma * d.d3 * (sin_elbow - p.sin_start))
             / d.d0;
-        // rates from the momentum constraint (18), which the transform satisfies exactly
+        // rates from the momentum constraint (18), which the transform satisfies exactly:
+        // Δ0 θ0' = −(D1 w' + D2 θ2'), D1 and D2 affine in c with slope Δ3; g = w' + θ2'
         let (d1, d2) = d.d1_d2(c_in);
-        let share_rate = -(d1 * w_rate + d2 * theta2_rate) / d.d0;
-        let share_acc =
-            -(d1 * w_acc + d2 * theta2_acc + d.d3 * c_rate * (w_rate + theta2_rate)) / d.d0;
+        let g: [f64; 4] = std::array::from_fn(|k| w_dot[k] + theta2_dot[k]);
+        let coupling = [
+            0.0,
+            d.d3 * c_dot[0] * g[0],
+            d.d3 * (2.0 * c_dot[0] * g[1] + c_dot[1] * g[0]),
+            d.d3 * (3.0 * c_dot[0] * g[2] + 3.0 * c_dot[1] * g[1] + c_dot[2] * g[0]),
+        ];
+        let share_dot: [f64; 4] =
+            std::array::from_fn(|k| -(d1 * w_dot[k] + d2 * theta2_dot[k] + coupling[k]) / d.d0);
         s.theta_ref = [w, theta2];
-        s.dtheta_ref = [w_rate, theta2_rate];
-        s.ddtheta_ref = [w_acc, theta2_acc];
+        [s.dtheta_ref, s.ddtheta_ref, s.dddtheta_ref, s.ddddtheta_ref] =
+            std::array::from_fn(|k| [w_dot[k], theta2_dot[k]]);
         s.share = share;
-        s.dshare = share_rate;
-        s.ddshare = share_acc;
+        [s.dshare, s.ddshare, s.dddshare, s.ddddshare] = share_dot;
         s.c = c;
     }
+}
+
+/// The elbow angle `e = acos(c)`'s first four time derivatives from `c`'s, `sin e > 0`:
+/// `c = cos e` differentiated four times, each solved for the highest derivative of `e`.
+fn elbow_rates(cos_e: f64, sin_e: f64, [c1, c2, c3, c4]: [f64; 4]) -> [f64; 4] {
+    let e1 = -c1 / sin_e;
+    let e2 = -(c2 + cos_e * e1 * e1) / sin_e;
+    let e3 = (sin_e * e1 * e1 * e1 - 3.0 * cos_e * e1 * e2 - c3) / sin_e;
+    let e4 = (cos_e * e1.powi(4) + 6.0 * sin_e * e1 * e1 * e2
+        - 3.0 * cos_e * e2 * e2
+        - 4.0 * cos_e * e1 * e3
+        - c4)
+        / sin_e;
+    [e1, e2, e3, e4]
+}
+
+/// The paper's paths for the nominal total rotation `total`: split over the arms, `b4` by the
+/// paper's rule.
+fn nominal_paths(
+    arms: &Arms,
+    total: f64,
+    intervals: bool,
+) -> Result<(Vec<ArmPath>, Vec<ArmReport>), String> {
+    let shares = split(arms, total)?;
+    arm_paths(arms, &shares, intervals)
+}
+
+/// A planning-model-2 solution: the paper's paths for the nominal total that ends on target.
+struct ExactSolution {
+    paths: Vec<ArmPath>,
+    reports: Vec<ArmReport>,
+    exact: ExactRotation,
+    /// The exact rotations reachable over the paper model's reachable totals.
+    range: Interval,
+    nominal_total: f64,
+}
+
+/// Planning model 2: the nominal total rotation `S` handed to the paper's transform (split
+/// and `b4` by the paper's rules, so every path keeps the paper's feasibility guarantees)
+/// whose exact final rotation is `target`. Brent's method on `S ↦ θ0_exact(S) − target` over
+/// the totals the paper's model reaches, after checking the map is monotone there (ends and
+/// middle) and the target inside its range.
+fn solve_exact(arms: &Arms, yaw: &[[f64; 2]], target: f64) -> Result<ExactSolution, String> {
+    let (params, spec) = (arms.params, arms.spec);
+    let reachable_nominal = arms.reachable();
+    if let Some(k) = spec.arms.iter().position(|a| a.share.is_some()) {
+        return Err(format!(
+            "{}: a given share: planning model 2 (exact) chooses the split of the base \
+                 rotation itself; let it (split_auto = true) or plan with the paper's model \
+                 (planning_model = 1)",
+            arms.name(k)
+        ));
+    }
+    let mut map = MomentumMap::new(params)?;
+    // The exact final attitude of the paper's plan for the nominal total `s`.
+    let mut exact_plan = |s: f64, intervals: bool| {
+        let (paths, reports) = nominal_paths(arms, s, intervals)?;
+        let mut path = Path::new(&paths, yaw, &mut map);
+        let exact = ExactRotation::integrate(&mut path, spec.base_theta_start)?;
+        Ok::<_, String>((paths, reports, exact))
+    };
+    let (lo, hi) = reachable_nominal;
+    let f_lo = exact_plan(lo, false)?.2.final_attitude() - spec.base_theta_start;
+    let f_hi = exact_plan(hi, false)?.2.final_attitude() - spec.base_theta_start;
+    let f_mid = exact_plan(0.5 * (lo + hi), false)?.2.final_attitude() - spec.base_theta_start;
+    let range = (f_lo.min(f_hi), f_lo.max(f_hi));
+    if f_mid < range.0 || f_mid > range.1 {
+        return Err(format!(
+            "planning model 2: the exact final attitude is not monotone in the nominal \
+                 rotation for this motion (ends {} and {}, middle {}); plan it with the \
+                 paper's model (planning_model = 1)",
+            fmt_angle(f_lo),
+            fmt_angle(f_hi),
+            fmt_angle(f_mid)
+        ));
+    }
+    let slack = 1e-12 * (1.0 + range.0.abs().max(range.1.abs()));
+    if target < range.0 - slack || target > range.1 + slack {
+        return Err(format!(
+            "base.theta_final = {}: out of reach of the exact model of the robot; \
+                 reachable: {} with the paper's polynomials (the paper's simplified model \
+                 would claim {})",
+            fmt_angle(spec.base_theta_final),
+            arms.reachable_final(range),
+            fmt_interval((
+                spec.base_theta_start + reachable_nominal.0,
+                spec.base_theta_start + reachable_nominal.1
+            ))
+        ));
+    }
+    let s = brent(
+        |s| Ok(exact_plan(s, false)?.2.final_attitude() - spec.base_theta_start - target),
+        lo,
+        hi,
+        (f_lo - target, f_hi - target),
+        1e-15,
+    )?;
+    let (paths, reports, exact) = exact_plan(s, true)?;
+    Ok(ExactSolution {
+        paths,
+        reports,
+        exact,
+        range,
+        nominal_total: s,
+    })
+}
+
+/// Per arm: the model, its motion and its feasible sets; refuses arms that cannot be planned
+/// and given `b4` that no share makes feasible.
+fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, String> {
+    let mut arms = Arms {
+        params,
+        spec,
+        deltas: Vec::with_capacity(spec.arms.len()),
+        analyses: Vec::with_capacity(spec.arms.len()),
+    };
+    let mut errors = Vec::new();
+    for (k, arm) in spec.arms.iter().enumerate() {
+        let d = Deltas::of_arm(params, k)?;
+        arms.deltas.push(d);
+        match analyse_arm(arms.name(k), d, arm) {
+            Ok(a) => arms.analyses.push(a),
+            Err(e) => {
+                errors.push(e);
+                arms.analyses.push(None);
+            }
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors.join("\n"));
+    }
+    // What the arms reach when the planner chooses every b4.
+    let free_b4_total = arms.analyses.iter().flatten().fold((0.0, 0.0), |acc, a| {
+        (acc.0 + a.share_range.0, acc.1 + a.share_range.1)
+    });
+    for (k, a) in arms.analyses.iter().enumerate() {
+        if let (Some(a), Some(b4)) = (a, spec.arms[k].b4)
+            && let Err(least) = a.slice
+        {
+            errors.push(b4_refusal(
+                arms.name(k),
+                a,
+                b4,
+                least,
+                spec.arms[k].share,
+                &arms.reachable_final(free_b4_total),
+            ));
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors.join("\n"));
+    }
+    Ok(arms)
+}
+
+/// Each arm's share of the nominal `total` rotation: stationary arms 0, given shares as
+/// given, the others split the rest at the same relative position in their feasible share
+/// intervals (at their own `b4` if that reaches, else with `b4` free).
+fn split(arms: &Arms, total: f64) -> Result<Vec<f64>, String> {
+    let spec = arms.spec;
+    let mut shares: Vec<Option<f64>> = spec.arms.iter().map(|a| a.share).collect();
+    for (k, a) in arms.analyses.iter().enumerate() {
+        if a.is_none() {
+            match shares[k] {
+                Some(s) if s != 0.0 => {
+                    return Err(format!(
+                        "{}: start = final configuration, the arm stays still and its share of \
+                         the base rotation is 0, not {}",
+                        arms.name(k),
+                        fmt_angle(s)
+                    ));
+                }
+                _ => shares[k] = Some(0.0),
+            }
+        }
+    }
+    let free: Vec<usize> = (0..spec.arms.len())
+        .filter(|&k| shares[k].is_none())
+        .collect();
+    let given_sum: f64 = shares.iter().flatten().sum();
+    let remaining = total - given_sum;
+    let reachable_total = arms.reachable();
+    if free.is_empty() {
+        if (remaining).abs() > 1e-9 * (1.0 + total.abs()) {
+            return Err(format!(
+                "the given shares add up to {} but base.theta_final - base.theta_start = {}; \
+                 reachable: {}",
+                fmt_angle(given_sum),
+                fmt_angle(total),
+                arms.reachable_final(reachable_total)
+            ));
+        }
+    } else {
+        let mut split = None;
+        for b4_free in [false, true] {
+            let (lo, hi) = arms.sum(&free, b4_free);
+            // a target set to a reported end must not fail on the last bit
+            let slack = 1e-12 * (1.0 + lo.abs().max(hi.abs()));
+            if remaining >= lo - slack && remaining <= hi + slack {
+                split = Some(b4_free);
+                break;
+            }
+        }
+        let Some(b4_free) = split else {
+            let mut msg = format!(
+                "base.theta_final = {}: out of reach, the base rotation {} needed from the \
+                 arms {} is outside the reachable {} (given shares: {}); reachable: {}",
+                fmt_angle(spec.base_theta_start + total),
+                fmt_angle(remaining),
+                free.iter()
+                    .map(|&k| arms.name(k))
+                    .collect::<Vec<_>>()
+                    .join(" + "),
+                fmt_interval(arms.sum(&free, true)),
+                fmt_angle(given_sum),
+                arms.reachable_final(reachable_total)
+            );
+            for &k in &free {
+                let _ = write!(
+                    msg,
+                    "; {}: shares in {}",
+                    arms.name(k),
+                    fmt_interval(arms.interval(k, true))
+                );
+                if let Some(b4) = spec.arms[k].b4 {
+                    let _ = write!(msg, " at the given b4 = {b4}");
+                }
+            }
+            return Err(msg);
+        };
+        let (lo, hi) = arms.sum(&free, b4_free);
+        // the same relative position λ in every free arm's interval
+        let lambda = if hi > lo {
+            ((remaining - lo) / (hi - lo)).clamp(0.0, 1.0)
+        } else {
+            0.5
+        };
+        for &k in &free {
+            let (a, b) = arms.interval(k, b4_free);
+            shares[k] = Some(a + lambda * (b - a));
+        }
+    }
+    Ok(shares
+        .into_iter()
+        .map(|s| s.expect("every share is set"))
+        .collect())
+}
+
+/// Each arm's `b4`, the final checks of (23) and the paths, for these shares; with
+/// `intervals` the reports also get the feasible intervals around the plan (they cost more
+/// than the plan: the exact planner asks for them only for its final plan).
+fn arm_paths(
+    arms: &Arms,
+    shares: &[f64],
+    intervals: bool,
+) -> Result<(Vec<ArmPath>, Vec<ArmReport>), String> {
+    let spec = arms.spec;
+    let reachable_total = arms.reachable();
+    let mut errors = Vec::new();
+    let mut paths = Vec::with_capacity(spec.arms.len());
+    let mut reports = Vec::with_capacity(spec.arms.len());
+    for (k, arm) in spec.arms.iter().enumerate() {
+        let name = arms.name(k);
+        let share = shares[k];
+        let Some(a) = &arms.analyses[k] else {
+            let c = (arm.theta_start[1] - arm.theta_start[0]).cos();
+            paths.push(ArmPath::Still {
+                theta: arm.theta_start,
+                c,
+            });
+            reports.push(ArmReport {
+                name: name.to_string(),
+                deltas: arms.deltas[k],
+                moving: false,
+                b4: 0.0,
+                b4_choice: B4Choice::Stationary,
+                paper_b4: None,
+                share: 0.0,
+                b4_interval_at_share: (f64::NEG_INFINITY, f64::INFINITY),
+                share_interval_at_b4: (0.0, 0.0),
+                b4_range: (f64::NEG_INFINITY, f64::INFINITY),
+                share_range: (0.0, 0.0),
+                c_range: (c, c),
+            });
+            continue;
+        };
+        let p = &a.problem;
+        let (b4, choice) = match (arm.b4, a.paper) {
+            (Some(b4), _) => (b4, B4Choice::Given),
+            (None, Some((b4, slice))) if share >= slice.0 && share <= slice.1 => {
+                (b4, B4Choice::PaperRule)
+            }
+            (None, _) => match p.centred_b4(share) {
+                Ok(b4) => (b4, B4Choice::CentredAtShare),
+                Err(least) => {
+                    errors.push(format!(
+                        "{name}: share {}: constraint (23) -1 <= c <= 1 fails for every b4 (at \
+                         best max|c| = {:.6}); feasible shares for {name}: {}; reachable: {}",
+                        fmt_angle(share),
+                        1.0 + least,
+                        fmt_interval(a.share_range),
+                        arms.reachable_final(reachable_total)
+                    ));
+                    continue;
+                }
+            },
+        };
+        if !p.is_feasible(b4, share) {
+            errors.push(refusal_at(
+                name,
+                p,
+                a,
+                b4,
+                share,
+                &arms.reachable_final(reachable_total),
+            ));
+            continue;
+        }
+        let (b4_at_share, share_at_b4) = if intervals {
+            (
+                p.b4_interval(share).unwrap_or((b4, b4)),
+                p.share_interval(b4).unwrap_or((share, share)),
+            )
+        } else {
+            ((b4, b4), (share, share))
+        };
+        let cubic = p.cubic(b4, share);
+        reports.push(ArmReport {
+            name: name.to_string(),
+            deltas: arms.deltas[k],
+            moving: true,
+            b4,
+            b4_choice: choice,
+            paper_b4: a.paper.map(|(b, _)| b),
+            share,
+            b4_interval_at_share: b4_at_share,
+            share_interval_at_b4: share_at_b4,
+            b4_range: a.b4_range,
+            share_range: a.share_range,
+            c_range: cubic.range(),
+        });
+        paths.push(ArmPath::Moving(MovingPath {
+            problem: p.clone(),
+            cubic,
+        }));
+    }
+    if !errors.is_empty() {
+        return Err(errors.join("\n"));
+    }
+    Ok((paths, reports))
 }
 
 fn check_spec(params: &Robot, spec: &PlanSpec) -> Result<(), String> {
@@ -669,47 +950,6 @@ fn check_spec(params: &Robot, spec: &PlanSpec) -> Result<(), String> {
         }
     }
     Ok(())
-}
-
-/// The problem of one arm from its joint angles: `None` for an arm that stays still; refuses
-/// elbow-only motion and singular or changing elbow branches.
-pub(crate) fn arm_problem(
-    name: &str,
-    d: Deltas,
-    start: [f64; 2],
-    end: [f64; 2],
-) -> Result<Option<ArmProblem>, String> {
-    if start == end {
-        return Ok(None);
-    }
-    if start[0] == end[0] {
-        return Err(format!(
-            "{name}: only the elbow moves (theta[1] stays at {}, theta[2] goes {} -> {}): w = \
-             theta[1] is the path parameter of the planner, an elbow-only motion cannot be planned",
-            fmt_angle(start[0]),
-            fmt_angle(start[1]),
-            fmt_angle(end[1])
-        ));
-    }
-    let elbow = |t: [f64; 2]| fmt_angle(t[1] - t[0]);
-    let Some(branch) = ElbowBranch::of(start[0], start[1]) else {
-        return Err(format!(
-            "{name}: the start elbow angle theta[2] - theta[1] = {} is singular (0: stretched, \
-             ±180°: folded): the elbow branch of the inverse transform (24)/(25) is undefined",
-            elbow(start)
-        ));
-    };
-    if ElbowBranch::of(end[0], end[1]) != Some(branch) {
-        return Err(format!(
-            "{name}: elbow branch change: theta[2] - theta[1] goes {} -> {}; the inverse transform \
-             keeps the branch sign(theta[2] - theta[1]) = {:+} of the start, so the final elbow angle \
-             must have the same sign, not be 0 or ±180°, and not wind by a full turn",
-            elbow(start),
-            elbow(end),
-            branch.sigma
-        ));
-    }
-    Ok(Some(ArmProblem::new(d, branch, start, end)))
 }
 
 /// `None` for an arm that stays still; refuses what [`arm_problem`] refuses and arms for which
@@ -815,16 +1055,4 @@ fn refusal_at(
         fmt_interval(a.share_range)
     );
     msg
-}
-
-fn fmt_angle(x: f64) -> String {
-    format!("{x:.9} rad ({:.4}°)", x.to_degrees())
-}
-
-fn fmt_interval((a, b): Interval) -> String {
-    format!("[{}, {}]", fmt_angle(a), fmt_angle(b))
-}
-
-fn fmt_plain((a, b): Interval) -> String {
-    format!("[{a:.6}, {b:.6}]")
 }

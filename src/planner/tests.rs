@@ -14,9 +14,32 @@ fn params() -> Robot {
     crate::robot::tests::paper()
 }
 
+/// The paper's section 4 example in the paper's planning model: mission (0°, 30°) → (30°,
+/// 60°), balance (180°, 150°) → (140°, 100°), base from 0°, T = 10 s from t = 0, `b4` and
+/// split chosen by the planner.
+fn paper_spec(base_theta_final: f64) -> PlanSpec {
+    let arm = |start: [f64; 2], end: [f64; 2]| ArmSpec {
+        theta_start: start.map(deg),
+        theta_final: end.map(deg),
+        b4: None,
+        share: None,
+    };
+    PlanSpec {
+        model: PlanningModel::Paper,
+        t_start: 0.0,
+        duration: 10.0,
+        base_theta_start: 0.0,
+        base_theta_final,
+        arms: vec![
+            arm([0.0, 30.0], [30.0, 60.0]),
+            arm([180.0, 150.0], [140.0, 100.0]),
+        ],
+    }
+}
+
 /// The paper's joint motion with the given b4 and share per arm and a matching base target.
 fn spec_with(b4: [Option<f64>; 2], share: [Option<f64>; 2], base_final: f64) -> PlanSpec {
-    let mut spec = PlanSpec::paper(base_final);
+    let mut spec = paper_spec(base_final);
     for (k, arm) in spec.arms.iter_mut().enumerate() {
         arm.b4 = b4[k];
         arm.share = share[k];
@@ -26,7 +49,7 @@ fn spec_with(b4: [Option<f64>; 2], share: [Option<f64>; 2], base_final: f64) -> 
 
 /// Only `moving` moves (the other arm stays at its start), with the given b4 and share.
 fn single_arm_spec(moving: usize, b4: f64, share: f64) -> PlanSpec {
-    let mut spec = PlanSpec::paper(share);
+    let mut spec = paper_spec(share);
     let other = 1 - moving;
     spec.arms[other].theta_final = spec.arms[other].theta_start;
     spec.arms[moving].b4 = Some(b4);
@@ -260,7 +283,7 @@ fn analytic_rates_match_central_differences() {
         let h = 1e-4;
         type Get = fn(&Sample, usize, usize) -> f64;
         // (value, its analytic derivative)
-        let channels: [(&str, Get, Get); 5] = [
+        let channels: [(&str, Get, Get); 11] = [
             (
                 "q",
                 |s, k, i| s.arms[k].q_ref[i],
@@ -270,6 +293,21 @@ fn analytic_rates_match_central_differences() {
                 "dq",
                 |s, k, i| s.arms[k].dq_ref[i],
                 |s, k, i| s.arms[k].ddq_ref[i],
+            ),
+            (
+                "ddq",
+                |s, k, i| s.arms[k].ddq_ref[i],
+                |s, k, i| s.arms[k].dddq_ref[i],
+            ),
+            (
+                "dddq",
+                |s, k, i| s.arms[k].dddq_ref[i],
+                |s, k, i| s.arms[k].ddddq_ref[i],
+            ),
+            (
+                "dddtheta",
+                |s, k, i| s.arms[k].dddtheta_ref[i],
+                |s, k, i| s.arms[k].ddddtheta_ref[i],
             ),
             (
                 "theta",
@@ -285,6 +323,21 @@ fn analytic_rates_match_central_differences() {
                 "share",
                 |s, k, _| s.arms[k].share,
                 |s, k, _| s.arms[k].dshare,
+            ),
+            (
+                "dshare",
+                |s, k, _| s.arms[k].dshare,
+                |s, k, _| s.arms[k].ddshare,
+            ),
+            (
+                "ddshare",
+                |s, k, _| s.arms[k].ddshare,
+                |s, k, _| s.arms[k].dddshare,
+            ),
+            (
+                "dddshare",
+                |s, k, _| s.arms[k].dddshare,
+                |s, k, _| s.arms[k].ddddshare,
             ),
         ];
         for (name, value, derivative) in channels {
@@ -537,7 +590,7 @@ fn touching_c_bound_is_accepted_and_exceeding_by_1e_6_is_refused() {
 #[test]
 fn paper_configuration_plans_with_automatic_b4_and_refuses_the_printed_example() {
     let p = params();
-    let plan = plan(&p, &PlanSpec::paper(deg(5.0))).unwrap();
+    let plan = plan(&p, &paper_spec(deg(5.0))).unwrap();
     eprintln!(
         "paper configuration, base 0° -> 5°, automatic b4 and split:\n{}",
         plan.summary()
@@ -551,7 +604,7 @@ fn paper_configuration_plans_with_automatic_b4_and_refuses_the_printed_example()
         let (lo, hi) = r.b4_range;
         assert!(lo < r.b4 && r.b4 < hi);
         // the paper's rule: no b4 in the range gives a wider share interval
-        let arm_spec = &PlanSpec::paper(0.0).arms[k];
+        let arm_spec = &paper_spec(0.0).arms[k];
         let [th1, th2] = arm_spec.theta_start;
         let auto = ArmProblem::new(
             r.deltas,
@@ -747,7 +800,7 @@ fn refusals_name_the_arm_the_condition_and_what_is_feasible() {
 #[test]
 fn a_still_arm_follows_the_base_and_the_other_arm_gets_the_whole_rotation() {
     let p = params();
-    let mut spec = PlanSpec::paper(deg(-8.0));
+    let mut spec = paper_spec(deg(-8.0));
     spec.arms[1].theta_final = spec.arms[1].theta_start;
     let plan = plan(&p, &spec).unwrap();
     assert!(!plan.arms()[1].moving && plan.arms()[1].share == 0.0);
@@ -811,22 +864,195 @@ fn paper_rule_gives_the_widest_share_interval_on_random_configurations() {
 }
 
 #[test]
-fn arm_problem_and_report_are_public_entry_points() {
+fn the_arm_problem_gives_the_plans_ranges() {
     let p = params();
-    let spec = PlanSpec::paper(deg(5.0));
+    let spec = paper_spec(deg(5.0));
     let a = &spec.arms[1];
-    let problem = ArmProblem::of_arm(&p, 1, a.theta_start, a.theta_final)
+    let d = Deltas::of_arm(&p, 1).unwrap();
+    let problem = arm::arm_problem("balance", d, a.theta_start, a.theta_final)
         .unwrap()
         .unwrap();
     let plan = plan(&p, &spec).unwrap();
     assert_eq!(problem.b4_range().unwrap(), plan.arms()[1].b4_range);
     assert!(
-        ArmProblem::of_arm(&p, 1, a.theta_start, a.theta_start)
+        arm::arm_problem("balance", d, a.theta_start, a.theta_start)
             .unwrap()
             .is_none()
     );
-    assert!(feasibility_report(&p, &spec).contains("reachable base.theta_final"));
-    let mut bad = spec.clone();
-    bad.duration = 0.0;
-    assert!(feasibility_report(&p, &bad).starts_with("refused: T = 0"));
+    assert!(plan.summary().contains("reachable base.theta_final"));
+}
+
+// ---- planning model 2: the exact base rotation ----
+
+fn exact_spec(base_final: f64) -> PlanSpec {
+    PlanSpec {
+        model: PlanningModel::Exact,
+        ..paper_spec(base_final)
+    }
+}
+
+/// The robot of Fig. 9: a 10 kg base with 1 kg m².
+fn heavy_base() -> Robot {
+    let mut p = params();
+    p.base.mass = 10.0;
+    p.base.inertia = crate::robot::Inertia::diagonal(1.0, 1.0, 1.0);
+    p
+}
+
+/// The final base attitude of `plan` on the robot `p`, recomputed independently of the
+/// planner's own integral: the dynamics core's zero-momentum map along the sampled planned
+/// joint motion, `θ0(T) = θ0(0) + ∫ ω_z(q_ref, dq_ref) dt`, Simpson's rule on a fine grid.
+fn base_rotation_along_samples(p: &Robot, plan: &Plan) -> f64 {
+    let mut map = crate::dynamics::MomentumMap::new(p).unwrap();
+    let mut rate = |t: f64| {
+        let s = plan.sample(t);
+        let q: Vec<f64> = s.arms.iter().flat_map(|a| a.q_ref).collect();
+        let dq: Vec<f64> = s.arms.iter().flat_map(|a| a.dq_ref).collect();
+        map.base_twist(&q, &dq).unwrap()[2]
+    };
+    let n = 4000;
+    let h = plan.duration() / n as f64;
+    let mut theta0 = plan.sample(plan.t_start()).base_theta_plan;
+    for i in 0..n {
+        let t = plan.t_start() + i as f64 * h;
+        theta0 += h / 6.0 * (rate(t) + 4.0 * rate(t + 0.5 * h) + rate(t + h));
+    }
+    theta0
+}
+
+#[test]
+fn the_exact_plan_ends_on_the_target_by_an_independent_integral() {
+    let cases = [
+        ("paper robot, 5°", params(), 5.0),
+        ("paper robot, 2°", params(), 2.0),
+        ("paper robot, 4.5°", params(), 4.5),
+        ("Fig. 9 base, 2°", heavy_base(), 2.0),
+    ];
+    for (name, p, target) in cases {
+        let plan = plan(&p, &exact_spec(deg(target))).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let exact = plan.exact().unwrap().final_attitude();
+        let independent = base_rotation_along_samples(&p, &plan);
+        println!(
+            "{name}: planner {:.3e} rad off, independent {:.3e} rad off",
+            exact - deg(target),
+            independent - deg(target)
+        );
+        assert!((exact - deg(target)).abs() < 1e-10, "{name}: {exact}");
+        assert!(
+            (independent - deg(target)).abs() < 1e-8,
+            "{name}: {independent}"
+        );
+        assert_eq!(plan.sample(plan.t_end()).base_theta_plan, exact);
+    }
+}
+
+#[test]
+fn the_exact_base_rotation_does_not_depend_on_the_duration() {
+    let p = params();
+    let finals: Vec<f64> = [5.0, 10.0, 20.0]
+        .iter()
+        .map(|&duration| {
+            let spec = PlanSpec {
+                duration,
+                ..exact_spec(deg(5.0))
+            };
+            plan(&p, &spec).unwrap().exact().unwrap().final_attitude()
+        })
+        .collect();
+    for f in &finals {
+        assert!((f - finals[0]).abs() < 1e-10, "{finals:?}");
+    }
+}
+
+#[test]
+fn the_exact_references_are_consistent_in_time_and_with_the_momentum_map() {
+    // q_ref and its four rates and the base's must be derivatives of each other
+    // (the servo's feedforward follows the references' own kinematics), and the planned
+    // base rate the momentum map's at every instant
+    let p = params();
+    let plan = plan(&p, &exact_spec(deg(5.0))).unwrap();
+    let mut map = crate::dynamics::MomentumMap::new(&p).unwrap();
+    let h = 1e-4;
+    // off the series' segment boundaries (dyadic ξ), where the highest rates jump by rounding
+    for i in 0..40 {
+        let t = plan.t_start() + plan.duration() * (i as f64 + 0.3) / 40.0;
+        let (a, b, c) = (plan.sample(t - h), plan.sample(t), plan.sample(t + h));
+        let d1 = |f: fn(&Sample) -> f64| (f(&c) - f(&a)) / (2.0 * h);
+        for (name, value, rate) in [
+            ("base rate", d1(|s| s.base_theta_plan), b.base_omega_plan),
+            (
+                "base acceleration",
+                d1(|s| s.base_omega_plan),
+                b.base_alpha_plan,
+            ),
+            ("base jerk", d1(|s| s.base_alpha_plan), b.base_jerk_plan),
+            ("base snap", d1(|s| s.base_jerk_plan), b.base_snap_plan),
+            ("dq", d1(|s| s.arms[0].q_ref[0]), b.arms[0].dq_ref[0]),
+            ("ddq", d1(|s| s.arms[1].dq_ref[1]), b.arms[1].ddq_ref[1]),
+            ("dddq", d1(|s| s.arms[0].ddq_ref[1]), b.arms[0].dddq_ref[1]),
+            (
+                "ddddq",
+                d1(|s| s.arms[1].dddq_ref[0]),
+                b.arms[1].ddddq_ref[0],
+            ),
+            ("ddddshare", d1(|s| s.arms[0].dddshare), b.arms[0].ddddshare),
+            (
+                "dshare",
+                d1(|s| s.arms[1].theta0_share_value()),
+                b.arms[1].dshare,
+            ),
+        ] {
+            assert!(
+                (value - rate).abs() < 1e-7 * (1.0 + rate.abs()),
+                "{name} at t {t}: {value} vs {rate}"
+            );
+        }
+        let q: Vec<f64> = b.arms.iter().flat_map(|a| a.q_ref).collect();
+        let dq: Vec<f64> = b.arms.iter().flat_map(|a| a.dq_ref).collect();
+        let omega = map.base_twist(&q, &dq).unwrap()[2];
+        assert!(
+            (omega - b.base_omega_plan).abs() < 1e-12,
+            "t {t}: {omega} vs {}",
+            b.base_omega_plan
+        );
+        let shares: f64 = b.arms.iter().map(|a| a.share).sum();
+        assert!((shares - b.base_theta_plan).abs() < 1e-12);
+    }
+}
+
+impl ArmSample {
+    fn theta0_share_value(&self) -> f64 {
+        self.share
+    }
+}
+
+#[test]
+fn targets_outside_the_exact_range_and_the_printed_example_are_refused() {
+    let p = params();
+    let err = plan(&p, &exact_spec(deg(6.0))).unwrap_err();
+    for needle in [
+        "base.theta_final = ",
+        "out of reach of the exact model",
+        "1.0317°",
+        "5.3231°",
+        "paper's simplified model would claim",
+        "6.9236°",
+    ] {
+        assert!(err.contains(needle), "{needle:?} in {err}");
+    }
+    let printed = spec_with([Some(20.0), Some(20.0)], [None, None], deg(5.0));
+    let printed = PlanSpec {
+        model: PlanningModel::Exact,
+        ..printed
+    };
+    let err = plan(&p, &printed).unwrap_err();
+    assert!(
+        err.contains("b4 = 20") && err.contains("max|c| = 19.542458"),
+        "{err}"
+    );
+    let given = PlanSpec {
+        model: PlanningModel::Exact,
+        ..spec_with([None, None], [Some(deg(-7.0)), Some(deg(12.0))], deg(5.0))
+    };
+    assert!(plan(&p, &given).unwrap_err().contains("split_auto = true"));
 }

@@ -1,7 +1,7 @@
 """FMU state across processes for SpaceRobot and PolynomialPlanner, mid-motion, servo drive.
 
 The paper's scenario (planner -> robot, robot in servo drive from the paper's start pose, the
-planner's <arm>.q_ref[i], dq_ref[i], ddq_ref[i] set on the robot's inputs of the same names at
+planner's <arm>.q_ref[i] and its rates up to ddddq_ref[i] set on the robot's inputs of the same names at
 every 1 ms communication point, Jacobi as in spacerobot_fmu.cosim) runs to t = 4.0 s; both FMU
 states are serialized (fmi2SerializeFMUstate) to files. A fresh Python process (this file run as
 a script) loads both FMUs, instantiates them, first feeds each corrupted copies of its state
@@ -31,7 +31,7 @@ SAVE_AT_K, STOP_AT_K = 4000, 6000  # 4.0 s, 6.0 s
 T_MOTION = 10.0
 FMI2_ERROR = 3
 ARMS, JOINTS = ("mission", "balance"), (1, 2)
-COUPLED = [f"{arm}.{kind}[{i}]" for kind in ("q_ref", "dq_ref", "ddq_ref") for arm in ARMS for i in JOINTS]
+COUPLED = [f"{arm}.{kind}[{i}]" for kind in ("q_ref", "dq_ref", "ddq_ref", "dddq_ref", "ddddq_ref") for arm in ARMS for i in JOINTS]
 
 # The paper's scenario (spacerobot_fmu.scenario: planner_parameters, robot_parameters).
 THETA_START = {"mission": (0.0, 30.0), "balance": (180.0, 150.0)}

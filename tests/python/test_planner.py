@@ -136,3 +136,39 @@ def test_impossible_parameters_are_refused(planner, name, value):
     with pytest.raises(FMICallException):
         slave.exitInitializationMode()
     slave.freeInstance()
+
+
+def test_the_papers_planning_model_reproduces_the_previous_planner_bit_for_bit(planner):
+    """planning_model = 1 is the paper's model exactly as the planner was before the exact model
+    came: every output and calculated parameter of the previous PolynomialPlanner.fmu (recorded in
+    tests/python/data/planner_paper_model_reference.json) at the same times, bit for bit."""
+    reference = json.loads((ROOT / "tests/python/data/planner_paper_model_reference.json").read_text())
+    slave, vr, _ = instantiate(planner)
+    slave.setupExperiment(startTime=0.0)
+    slave.setInteger([vr["planning_model"]], [1])
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    names = [n for n in reference[0] if n != "t"]
+    t = 0.0
+    for row in reference:
+        target = float(row["t"])
+        if target > t:
+            slave.doStep(t, target - t)
+            t = target
+        for name in names:
+            assert repr(slave.getReal([vr[name]])[0]) == row[name], (t, name)
+    slave.freeInstance()
+
+
+def test_the_exact_model_ends_the_plan_on_the_target_and_reports_its_range(planner):
+    slave, vr, messages = instantiate(planner)
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    lo, hi = slave.getReal([vr["base.theta_final_min"], vr["base.theta_final_max"]])
+    # the exact model's range, narrower than the paper's [0.32°, 6.92°]
+    assert 0.9 * DEG < lo < 1.2 * DEG and 5.2 * DEG < hi < 5.5 * DEG, (lo / DEG, hi / DEG)
+    assert any("exact model (planning_model = 2)" in m for _, _, m in messages), messages
+    slave.doStep(0.0, 10.0)
+    assert abs(slave.getReal([vr["base.theta_plan"]])[0] - 5 * DEG) < 1e-12
+    slave.freeInstance()

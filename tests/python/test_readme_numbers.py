@@ -11,17 +11,18 @@ What is computed (once per session, about 3 s):
 - the paper's printed example (b4 = 20 on both arms, base to 5 deg): the planner's refusal at
   fmi2ExitInitializationMode names max|c|, the feasible b4 intervals, the paper's rule and the
   reachable final base attitudes;
-- the accepted plan (automatic b4 and split): the planner's summary log at
+- the accepted plan (automatic b4 and split) in each planning model: the planner's summary log at
   fmi2ExitInitializationMode and its calculated parameters;
 - the demo's co-simulations (PolynomialPlanner -> SpaceRobot in servo drive, 1 ms, Jacobi, as
   spacerobot_fmu.cosim and spacerobot_fmu.scenario do it): the Table 2 case and the heavy-base
-  case (Fig. 9), 10 s each, and the Fig. 2 validation case (SpaceRobot alone, voltage drive).
+  case (Fig. 9) with each planning model, 10 s each, and the Fig. 2 validation case (SpaceRobot
+  alone, voltage drive).
 Only the FMPy slave wrapper (spacerobot_fmu.Slave) and ctypes are used, not the package's master
 or scenario: the scenario's constants are repeated here from spacerobot_fmu.scenario (the
 README's "What make demo shows" describes them).
 
 Figures left out: wall times and benchmarks (machine-dependent), the paper's own claims (60 deg,
-10 deg), and "the difference falls below 1e-6 rad" (asserted by test_scenario.py with its own run).
+10 deg), and "the difference falls below 1e-10 rad" (asserted by test_scenario.py with its own run).
 Noise-level figures (momentum drift, tip on the moving circle) are compared as upper bounds:
 the computed value must not exceed ten times the printed one.
 """
@@ -51,13 +52,12 @@ THETA_FINAL = {"mission": (30.0, 60.0), "balance": (140.0, 100.0)}
 HEAVY_BASE = {"base.m": 10.0, "base.I.xx": 1.0, "base.I.yy": 1.0, "base.I.zz": 1.0}
 VALIDATION_BASE = {"base.m": 400.0, "base.I.xx": 300.0, "base.I.yy": 300.0, "base.I.zz": 300.0}
 VALIDATION_VOLTAGE, VALIDATION_TIME, VALIDATION_STEP_NS = 0.15, 15.0, 5_000_000
-# The README's figures are the paper's planning model; a planner that offers a choice
-# (DESIGN.md section 4, `planning_model`) is asked for that one.
-PLANNER_CHOICES = {"planning_model": 1}
+PAPER_MODEL, EXACT_MODEL = 1, 2  # DESIGN.md section 4, `planning_model`
 
 
-def planner_parameters(target: float) -> dict:
-    p = {"T": T_MOTION, "t_start": 0.0, "base.theta_start": 0.0, "base.theta_final": target, "split_auto": True}
+def planner_parameters(target: float, model: int = EXACT_MODEL) -> dict:
+    p = {"T": T_MOTION, "t_start": 0.0, "base.theta_start": 0.0, "base.theta_final": target, "split_auto": True,
+         "planning_model": model}
     for arm in ARMS:
         p[f"{arm}.b4_auto"] = True
         for i in JOINTS:
@@ -106,11 +106,15 @@ def joint_row(arm, i):
     )
 
 
-def case_row(case, label_regex):
+def case_row(case, label_regex, model, miss_fmt):
+    """A row of the summary's case table; a paper-model row is the line after its case's exact row."""
+    prefix = f"{label_regex} " if model == "exact" else rf"{label_regex} exact[^\n]*\n "
     return (
-        SUMMARY, rf"^{label_regex} {{N}} {{N}} {{N}} {{N}} {{N}}$",
-        [N(f"{case}.{key}", fmt=".3f", label=key)
-         for key in ("final_plan", "final_actual", "final_diff", "disturbance", "plan_disturbance")],
+        SUMMARY, rf"^{prefix}{model} \[{{N}}, {{N}}\] {{N}} {{N}} {{N}} {{N}} {{N}}$",
+        [N(f"{case}.reachable_lo", fmt=".2f", label="lo"), N(f"{case}.reachable_hi", fmt=".2f", label="hi")]
+        + [N(f"{case}.{key}", fmt=fmt, label=key)
+           for key, fmt in (("final_plan", ".3f"), ("final_actual", ".3f"), ("miss", miss_fmt),
+                            ("disturbance", ".3f"), ("plan_disturbance", ".3f"))],
     )
 
 
@@ -139,25 +143,51 @@ FIGURES = [
      [N("validation.mission.moving", "validation.balance.moving", fmt=NOISE, label="moving centre"),
       N("validation.mission.fixed_mm", "validation.balance.fixed_mm", label="fixed centre"),
       N("validation.mission.sweep", "validation.balance.sweep", label="sweep")]),
-    (WRONG, r"the exact plan disturbs the base by {N}° \(planned\) and {N}° \(actual\), {N}° with the 10 kg base, "
-            r"whose reachable range \[{N}°, {N}°\] no longer contains 5° \(the demo uses {N}°\)",
-     [N("main.plan_disturbance", label="planned"), N("main.disturbance", label="actual"),
-      N("heavy.disturbance", label="heavy"), N("heavy.reachable_lo", label="heavy lo"),
-      N("heavy.reachable_hi", label="heavy hi"), N("heavy.target", "heavy.final_plan", label="heavy target")]),
-    (WRONG, r"the true robot's base attitude differs from the plan \({N}°\)", [N("main.final_diff")]),
-    (DEMO, r"so the real base ends at {N}° where the plan says {N}°",
-     [N("main.final_actual", label="actual"), N("main.final_plan", label="planned")]),
+    (WRONG, r"the paper's model plans a {N}° disturbance \({N}° actual\) and the exact plan {N}°, {N}° with the "
+            r"10 kg base\.",
+     [N("main_paper.plan_disturbance", label="paper planned"), N("main_paper.disturbance", label="paper actual"),
+      N("main.plan_disturbance", "main.disturbance", label="exact"), N("heavy.disturbance", label="heavy")]),
+    (WRONG, r"With that base 5° is out of reach \(exact model \[{N}°, {N}°\], paper's \[{N}°, {N}°\]; the demo uses {N}°\)",
+     [N("heavy.reachable_lo", label="exact lo"), N("heavy.reachable_hi", label="exact hi"),
+      N("heavy_paper.reachable_lo", label="paper lo"), N("heavy_paper.reachable_hi", label="paper hi"),
+      N("heavy.target", "heavy.final_plan", label="heavy target")]),
+    (WRONG, r"the base then ends at {N}° for a {N}° plan \({N}°, {N} % of the motion\), {N}° for {N}° with the heavy base",
+     [N("main_paper.final_actual", label="actual"), N("main_paper.final_plan", label="planned"),
+      N("main_paper.miss", label="miss"), N("main_paper.miss_percent", label="percent"),
+      N("heavy_paper.final_actual", label="heavy actual"), N("heavy_paper.final_plan", label="heavy planned")]),
+    (WRONG, r"misjudges what is reachable: \[{N}°, {N}°\] where the real robot reaches \[{N}°, {N}°\]",
+     [N("plan.reachable_lo", label="paper lo"), N("plan.reachable_hi", label="paper hi"),
+      N("exact.reachable_lo", "main.reachable_lo", label="exact lo"),
+      N("exact.reachable_hi", "main.reachable_hi", label="exact hi")]),
+    (WRONG, r"The real base then ends {N}° from 5° \({N}° from {N}° with the heavy base\)",
+     [N("main.abs_miss", fmt=NOISE, label="miss"), N("heavy.abs_miss", fmt=NOISE, label="heavy miss"),
+      N("heavy.target", label="heavy target")]),
+    (DEMO, r"the real base ends on its 5° target \(a miss of {N}°", [N("main.abs_miss", fmt=NOISE)]),
+    (DEMO, r"under its plan the real base ends at {N}° where the plan says {N}°",
+     [N("main_paper.final_actual", label="actual"), N("main_paper.final_plan", label="planned")]),
+    (SUMMARY, r"^Reachable final base attitudes with automatic b4 and split, exact model: \[{N}, {N}\] deg$",
+     [N("exact.reachable_lo", label="lo"), N("exact.reachable_hi", label="hi")]),
+    (SUMMARY, r"^Reachable final base attitudes with automatic b4 and split, paper's model: \[{N}, {N}\] deg$",
+     [N("plan.reachable_lo", label="lo"), N("plan.reachable_hi", label="hi")]),
+    (SUMMARY, r"^Base target: {N} deg", [N("main.target")]),
+    *((SUMMARY, rf"^  {arm}: b4 = {{N}} kg m\^2, share of base rotation = {{N}} deg$",
+       [N(f"exact.{arm}.b4_used", label="b4"), N(f"exact.{arm}.share_used", label="share")]) for arm in ARMS),
+    (SUMMARY, r"^  They differ by up to {N} V", [N("main.eq26_gap", fmt=".2g")]),
     *(joint_row(arm, i) for arm in ARMS for i in JOINTS),
-    case_row("main", r"Table 2 base \(Fig\. 8\)"),
-    case_row("heavy", r"10 kg, 1 kg m\^2 \(Fig\. 9\)"),
+    case_row("main", r"Table 2 base \(Fig\. 8\)", "exact", NOISE),
+    case_row("main_paper", r"Table 2 base \(Fig\. 8\)", "paper", ".2e"),
+    case_row("heavy", r"10 kg, 1 kg m\^2 \(Fig\. 9\)", "exact", NOISE),
+    case_row("heavy_paper", r"10 kg, 1 kg m\^2 \(Fig\. 9\)", "paper", ".2e"),
     (SUMMARY, r"^Momentum drift \(max \|change\|, Table 2 case\): system\.p\.x {N}, system\.p\.y {N}, system\.L\.z {N}$",
      [N("main.drift.system.p.x", fmt=NOISE, label="p.x"), N("main.drift.system.p.y", fmt=NOISE, label="p.y"),
       N("main.drift.system.L.z", fmt=NOISE, label="L.z")]),
-    (SUMMARY, r"^Validation \(Fig\. 2\): radius lambda \+ mu = {N} \+ {N} = {N} m, tip on it to {N} m$",
-     [N("validation.mission.lambda", "validation.balance.lambda", fmt=".4f", label="lambda"),
-      N("validation.mission.mu", "validation.balance.mu", fmt=".4f", label="mu"),
-      N("validation.mission.radius", "validation.balance.radius", fmt=".4f", label="radius"),
-      N("validation.mission.moving", "validation.balance.moving", fmt=NOISE, label="tip on it")]),
+    *((SUMMARY, rf"^  {arm}: radius lambda \+ mu = {{N}} \+ {{N}} = {{N}} m, swept {{N}} deg\n"
+                rf" max deviation {{N}} mm from the circle about the initial virtual ground \(drawn\),\n"
+                rf" {{N}} m about the virtual ground turning with the base$",
+       [N(f"validation.{arm}.lambda", fmt=".4f", label="lambda"), N(f"validation.{arm}.mu", fmt=".4f", label="mu"),
+        N(f"validation.{arm}.radius", fmt=".4f", label="radius"), N(f"validation.{arm}.sweep", label="sweep"),
+        N(f"validation.{arm}.fixed_mm", label="fixed centre"),
+        N(f"validation.{arm}.moving", fmt=NOISE, label="tip on it")]) for arm in ARMS),
     (DESIGN, r"continues bit-identically \(SpaceRobot {N} bytes, PolynomialPlanner {N} bytes\)",
      [N("state_size.robot", label="SpaceRobot"), N("state_size.planner", label="PolynomialPlanner")]),
 ]
@@ -254,17 +284,13 @@ class Model:
         self.slave.freeInstance()
 
 
-def planner_choices(model: Model) -> dict:
-    return {n: v for n, v in PLANNER_CHOICES.items() if n in model.vars}
-
-
 def initialize_planner(unzipdir, parameters, name="planner"):
     """(model or None if refused, messages logged during fmi2ExitInitializationMode, error messages)."""
     from fmpy.fmi1 import FMICallException
 
     model = Model(unzipdir, name, log=True)
     model.slave.setupExperiment(startTime=0.0, stopTime=T_MOTION)
-    model.set(planner_choices(model) | parameters)
+    model.set(parameters)
     model.slave.enterInitializationMode()
     conftest.LOG.clear()
     try:
@@ -287,7 +313,12 @@ SUMMARY_ARM = re.compile(
 SUMMARY_REACHABLE = re.compile(rf"reachable base\.theta_final: \[{F} rad \([^)]*\), {F} rad")
 
 
-def demo_target(lo: float, hi: float) -> float:
+def demo_target(ranges: dict) -> float:
+    """5 deg if every planning model reaches it, else the value nearest it inside their common
+    range by MARGIN_FRACTION of that range."""
+    lo, hi = max(r[0] for r in ranges.values()), min(r[1] for r in ranges.values())
+    if lo <= PAPER_BASE_TARGET <= hi:
+        return PAPER_BASE_TARGET
     margin = MARGIN_FRACTION * (hi - lo)
     return min(max(PAPER_BASE_TARGET, lo + margin), hi - margin)
 
@@ -298,11 +329,11 @@ def cosimulate(unzipped, planner_params, robot_params, computed, case) -> dict:
     robot's inputs from the planner's outputs of the same names, step both."""
     planner = Model(unzipped["PolynomialPlanner"], f"planner-{case}")
     robot = Model(unzipped["SpaceRobot"], f"robot-{case}")
-    for m, p in ((planner, planner_choices(planner) | planner_params), (robot, robot_params)):
+    for m, p in ((planner, planner_params), (robot, robot_params)):
         m.slave.setupExperiment(startTime=0.0, stopTime=T_MOTION)
         m.set(p)
     coupled = [n for n in planner.outputs if robot.vars.get(n) is not None and robot.vars[n].causality == "input"]
-    assert len(coupled) == 12, coupled
+    assert len(coupled) == 20, coupled
     src = np.array([planner.outputs.index(n) for n in coupled])
     dst = (ctypes.c_uint * len(coupled))(*[robot.vars[n].valueReference for n in coupled])
     buffer = (ctypes.c_double * len(coupled))()
@@ -334,9 +365,11 @@ def cosimulate(unzipped, planner_params, robot_params, computed, case) -> dict:
     parameters = {name: robot.get(name) for name, v in robot.vars.items() if v.causality == "parameter" and v.type == "Real"}
 
     plan, act = r["planner.base.theta_plan"], r["robot.base.theta"]
+    target = planner_params["base.theta_final"]
     computed |= {
         f"{case}.final_plan": plan[-1] / DEG, f"{case}.final_actual": act[-1] / DEG,
-        f"{case}.final_diff": (act[-1] - plan[-1]) / DEG,
+        f"{case}.miss": (act[-1] - target) / DEG, f"{case}.abs_miss": abs(act[-1] - target) / DEG,
+        f"{case}.miss_percent": 100 * abs(act[-1] - target) / abs(target),
         f"{case}.disturbance": (act.max() - act.min()) / DEG, f"{case}.plan_disturbance": (plan.max() - plan.min()) / DEG,
     }
     for name in ("system.p.x", "system.p.y", "system.L.z"):
@@ -347,7 +380,9 @@ def cosimulate(unzipped, planner_params, robot_params, computed, case) -> dict:
             key = f"{case}.{arm}[{i}]"
             L, R, K, Nr = (parameters[f"{arm}.motor.{p}[{i}]"] for p in ("L", "R", "K", "N"))
             current = r[f"robot.{arm}.current[{i}]"]
-            eq26 = L * np.gradient(current, r["time"]) + R * current + K * Nr * r[f"robot.{arm}.dq[{i}]"]
+            eq26 = L * backward_rate(current, r["time"]) + R * current + K * Nr * r[f"robot.{arm}.dq[{i}]"]
+            gap = float(np.abs(eq26 - r[f"robot.{arm}.voltage[{i}]"])[1:-1].max())
+            computed[f"{case}.eq26_gap"] = max(computed.get(f"{case}.eq26_gap", 0.0), gap)
             computed |= {
                 f"{key}.q_target": q_ref[-1] / DEG, f"{key}.q_final": q[-1] / DEG, f"{key}.error": (q[-1] - q_ref[-1]) / DEG,
                 f"{key}.max_track": np.abs(q - q_ref).max() / DEG,
@@ -365,6 +400,15 @@ def cosimulate(unzipped, planner_params, robot_params, computed, case) -> dict:
         m.slave.freeFMUstate(state)
         m.close()
     return sizes
+
+
+def backward_rate(x, t):
+    """dx/dt at each sample from it and the two before (the recorded voltage is the one at the
+    end of the step just taken); the first two samples by numpy's second-order edge formula."""
+    rate = np.gradient(x, t, edge_order=2)
+    h = t[1] - t[0]  # the demo's uniform grid
+    rate[2:] = (3 * x[2:] - 4 * x[1:-1] + x[:-2]) / (2 * h)
+    return rate
 
 
 def validate_fig2(unzipped, computed):
@@ -441,37 +485,52 @@ def readme_computed(tmp_path_factory):
     assert m, text
     c |= {"printed.reachable_lo": float(m.group(1)) / DEG, "printed.reachable_hi": float(m.group(2)) / DEG}
 
-    # the accepted plan: summary log and calculated parameters; the demo's target from them
-    model, messages, _ = initialize_planner(planner_fmu, planner_parameters(PAPER_BASE_TARGET), "plan")
-    assert model is not None, "the paper's configuration with automatic b4 was refused"
-    text = "\n".join(messages)
-    arms = {m.group(1): m for m in SUMMARY_ARM.finditer(text)}
-    assert set(arms) == set(ARMS), text
-    for arm, m in arms.items():
-        c |= {f"plan.{arm}.b4_any_share_lo": float(m.group(6)), f"plan.{arm}.b4_any_share_hi": float(m.group(7)),
-              f"plan.{arm}.b4_used": model.get(f"{arm}.b4_used")}
-    m = SUMMARY_REACHABLE.search(text)
-    assert m, text
-    lo, hi = model.get("base.theta_final_min"), model.get("base.theta_final_max")
-    c |= {"plan.log.reachable_lo": float(m.group(1)) / DEG, "plan.log.reachable_hi": float(m.group(2)) / DEG,
-          "plan.reachable_lo": lo / DEG, "plan.reachable_hi": hi / DEG,
-          "plan.balance.elbow_start": (model.get("balance.theta_start[2]") - model.get("balance.theta_start[1]")) / DEG}
-    model.close()
-    target = demo_target(lo, hi)
+    # the accepted plan in each model: summary log and calculated parameters; the demo's target
+    # is 5 deg when both models reach it
+    ranges = {}
+    for key, model_no in (("plan", PAPER_MODEL), ("exact", EXACT_MODEL)):
+        model, messages, _ = initialize_planner(planner_fmu, planner_parameters(PAPER_BASE_TARGET, model_no), key)
+        assert model is not None, f"the paper's configuration with automatic b4 was refused in model {model_no}"
+        text = "\n".join(messages)
+        arms = {m.group(1): m for m in SUMMARY_ARM.finditer(text)}
+        assert set(arms) == set(ARMS), text
+        for arm, m in arms.items():
+            c |= {f"{key}.{arm}.b4_any_share_lo": float(m.group(6)), f"{key}.{arm}.b4_any_share_hi": float(m.group(7)),
+                  f"{key}.{arm}.b4_used": model.get(f"{arm}.b4_used"),
+                  f"{key}.{arm}.share_used": model.get(f"{arm}.share_used") / DEG}
+        m = SUMMARY_REACHABLE.search(text)
+        assert m, text
+        lo, hi = model.get("base.theta_final_min"), model.get("base.theta_final_max")
+        ranges[model_no] = (lo, hi)
+        c |= {f"{key}.log.reachable_lo": float(m.group(1)) / DEG, f"{key}.log.reachable_hi": float(m.group(2)) / DEG,
+              f"{key}.reachable_lo": lo / DEG, f"{key}.reachable_hi": hi / DEG,
+              f"{key}.balance.elbow_start":
+                  (model.get("balance.theta_start[2]") - model.get("balance.theta_start[1]")) / DEG}
+        model.close()
+    target = demo_target(ranges)
     c["main.target"] = target / DEG
 
-    # the heavy base: 5 deg is out of reach; the demo reads the range from the refusal
-    model, _, errors = initialize_planner(planner_fmu, planner_parameters(PAPER_BASE_TARGET) | HEAVY_BASE, "heavy")
-    assert model is None, "5 deg was reachable with the heavy base"
-    m = REFUSAL_REACHABLE.search("\n".join(errors))
-    assert m, errors
-    h_lo, h_hi = float(m.group(1)), float(m.group(2))
-    heavy_target = demo_target(h_lo, h_hi)
-    c |= {"heavy.reachable_lo": h_lo / DEG, "heavy.reachable_hi": h_hi / DEG, "heavy.target": heavy_target / DEG}
+    # the heavy base: 5 deg is out of reach of both models; the demo reads the ranges from the refusals
+    heavy_ranges = {}
+    for model_no in (PAPER_MODEL, EXACT_MODEL):
+        params = planner_parameters(PAPER_BASE_TARGET, model_no) | HEAVY_BASE
+        model, _, errors = initialize_planner(planner_fmu, params, f"heavy-{model_no}")
+        assert model is None, f"5 deg was reachable with the heavy base in model {model_no}"
+        m = REFUSAL_REACHABLE.search("\n".join(errors))
+        assert m, errors
+        heavy_ranges[model_no] = (float(m.group(1)), float(m.group(2)))
+    heavy_target = demo_target(heavy_ranges)
+    c["heavy.target"] = heavy_target / DEG
 
-    sizes = cosimulate(unzipped, planner_parameters(target), robot_parameters(), c, "main")
-    c |= {"state_size.robot": sizes["robot"], "state_size.planner": sizes["planner"]}
-    cosimulate(unzipped, planner_parameters(heavy_target) | HEAVY_BASE, robot_parameters() | HEAVY_BASE, c, "heavy")
+    runs = (("main", target, {}, EXACT_MODEL, ranges), ("main_paper", target, {}, PAPER_MODEL, ranges),
+            ("heavy", heavy_target, HEAVY_BASE, EXACT_MODEL, heavy_ranges),
+            ("heavy_paper", heavy_target, HEAVY_BASE, PAPER_MODEL, heavy_ranges))
+    for case, case_target, base, model_no, case_ranges in runs:
+        lo, hi = case_ranges[model_no]
+        c |= {f"{case}.reachable_lo": lo / DEG, f"{case}.reachable_hi": hi / DEG}
+        sizes = cosimulate(unzipped, planner_parameters(case_target, model_no) | base, robot_parameters() | base, c, case)
+        if case == "main":
+            c |= {"state_size.robot": sizes["robot"], "state_size.planner": sizes["planner"]}
     validate_fig2(unzipped, c)
     return c
 
@@ -484,7 +543,7 @@ def test_readme_figure(readme_computed, number, where, sentence, printed, line):
     for key in number.keys:
         value = readme_computed[key]
         if number.fmt == NOISE:
-            assert value <= 10 * float(printed), (
+            assert abs(value) <= 10 * abs(float(printed)), (
                 f"README.md:{line} ({where}): {number.label or key} is printed as {printed}, "
                 f"a rounding-level figure, but {key} is {value:.3g} (> 10 x)")
             continue

@@ -38,56 +38,86 @@ def matrix(results):
     return results.view(np.float64).reshape(len(results), -1)
 
 
-def test_robot_reaches_every_target_tracks_the_plan_and_conserves_momentum(scenario):
-    r = scenario.main.results
-    theta0_plan = r["planner.base.theta_plan"][-1]
+def tracking_error(case) -> float:
+    """The servo's largest joint tracking error over the motion (rad)."""
+    return max(np.abs(case[f"robot.{arm}.q[{i}]"] - case[f"planner.{arm}.q_ref[{i}]"]).max()
+               for arm in ps.ARMS for i in ps.JOINTS)
+
+
+@pytest.mark.parametrize("name", ["main", "heavy", "main_paper", "heavy_paper"])
+def test_robot_reaches_every_target_tracks_the_plan_and_conserves_momentum(scenario, name):
+    case = getattr(scenario, name)
+    theta0_plan = case["planner.base.theta_plan"][-1]
     for arm in ps.ARMS:
         th1, th2 = (v * DEG for v in ps.THETA_FINAL[arm])
         # the planner's final relative references are the paper's absolute targets
         wanted = {1: th1 - theta0_plan, 2: th2 - th1}
         for i in ps.JOINTS:
-            q, q_ref = r[f"robot.{arm}.q[{i}]"], r[f"planner.{arm}.q_ref[{i}]"]
-            assert q_ref[-1] == pytest.approx(wanted[i], abs=1e-9)
-            assert abs(q[-1] - q_ref[-1]) < 0.01 * DEG, f"{arm}.q[{i}] misses its target"
-            assert np.abs(q - q_ref).max() < 0.05 * DEG, f"{arm}.q[{i}] tracking error"
+            q, q_ref = case[f"robot.{arm}.q[{i}]"], case[f"planner.{arm}.q_ref[{i}]"]
+            assert q_ref[-1] == pytest.approx(wanted[i], abs=1e-12)
+            # observed: at most 1.3e-11 rad at the end, 1.3e-10 rad during the motion
+            assert abs(q[-1] - q_ref[-1]) < 5e-11, f"{arm}.q[{i}] misses its target"
+            assert np.abs(q - q_ref).max() < 5e-10, f"{arm}.q[{i}] tracking error"
             # the motion really happened
             assert abs(q[-1] - q[0]) > 10 * DEG or i == 2
-    for name in ("system.p.x", "system.p.y", "system.L.z"):
-        assert np.abs(r[f"robot.{name}"]).max() < 1e-9, name
+    for n in ("system.p.x", "system.p.y", "system.L.z"):
+        assert np.abs(case[f"robot.{n}"]).max() < 1e-14, n
 
 
-def test_actual_base_attitude_differs_from_the_plan_and_the_difference_is_reported(scenario):
-    r = scenario.main.results
-    diff = r["robot.base.theta"][-1] - r["planner.base.theta_plan"][-1]
-    assert abs(diff) > 1e-4
-    assert f"{diff / DEG:10.3f}" in scenario.summary
-    # the chosen target is reachable and is what the plan ends at
-    lo, hi = scenario.main.reachable
-    assert lo < scenario.main.target < hi
-    assert r["planner.base.theta_plan"][-1] == pytest.approx(scenario.main.target, abs=1e-9)
+@pytest.mark.parametrize("name", ["main", "heavy"])
+def test_the_exact_plan_puts_the_real_base_on_the_target_and_follows_it(scenario, name):
+    """Planning model 2: the robot's base ends on the target (the issue asks 1e-3 deg; observed
+    6e-11 deg) and base.theta_plan follows the robot's base.theta during the whole motion
+    within the servo's tracking error (observed 1.6e-12 rad against a tracking error of
+    1.3e-10 rad)."""
+    case = getattr(scenario, name)
+    assert case.planning_model == ps.EXACT_MODEL
+    lo, hi = case.reachable
+    assert lo < case.target < hi
+    actual, plan = case["robot.base.theta"], case["planner.base.theta_plan"]
+    assert abs(actual[-1] - case.target) < 1e-9 * DEG
+    assert abs(plan[-1] - case.target) < 1e-12
+    assert np.abs(actual - plan).max() <= tracking_error(case)
+    assert np.abs(actual).max() > 1 * DEG  # the base does turn
+
+
+@pytest.mark.parametrize("name", ["main_paper", "heavy_paper"])
+def test_the_papers_model_misses_the_target_and_the_summary_reports_it(scenario, name):
+    """Planning model 1 on the same target: the plan ends on it, the real base does not (the
+    paper's model leaves out the mounts, the arms' coupling and the rotors)."""
+    case = getattr(scenario, name)
+    exact = getattr(scenario, name.removesuffix("_paper"))
+    assert case.planning_model == ps.PAPER_MODEL and case.target == exact.target
+    plan_end, actual_end = case["planner.base.theta_plan"][-1], case["robot.base.theta"][-1]
+    assert plan_end == pytest.approx(case.target, abs=1e-12)
+    miss = actual_end - case.target
+    assert abs(miss) > 0.05 * DEG
+    assert f"{miss / DEG:11.2e}" in scenario.summary
+    # the plan's base attitude is not the robot's: the paper's model is a different robot
+    assert np.abs(case["robot.base.theta"] - case["planner.base.theta_plan"]).max() > 100 * tracking_error(case)
 
 
 def test_the_planning_model_becomes_exact_without_offsets_balance_arm_and_rotors():
     """Shoulders at the base CM, a negligible balance arm and massless rotors make the robot the
-    planner's model. What is left is the servo's tracking error (about 4e-5 rad with the
-    default gains, which moves the base by about 4e-6 rad); stiffer gains shrink both, so the
-    remaining difference is the servo's, not the plan's."""
+    paper's planning model (model 1). What is left of the difference between the robot's base
+    and the plan (observed 2.5e-11 rad) is the 1e-9 kg balance arm's and the servo's tracking
+    error (6e-11 rad), against 1.4e-2 rad with the real robot."""
     overrides = {"mission.mount.x": 0.0, "balance.mount.x": 0.0}
-    overrides |= {"servo.kp": 2500.0, "servo.kd": 100.0, "servo.kc": 2000.0}
     for i in ps.JOINTS:
         overrides |= {f"balance.m[{i}]": 1e-9, f"balance.I[{i}]": 1e-9}
         for arm in ps.ARMS:
             overrides[f"{arm}.motor.J[{i}]"] = 0.0
-    case = ps.run_planned_case("reduced", FMU_DIR, robot_overrides=overrides, progress=False)
+    case = ps.run_planned_case("reduced", FMU_DIR, robot_overrides=overrides, progress=False,
+                               planning_model=ps.PAPER_MODEL)
     # the negligible balance arm reached both FMUs
     assert case.parameters["planner"]["balance.m[1]"] == 1e-9
     assert case.parameters["robot"]["balance.m[1]"] == 1e-9
     diff = case["robot.base.theta"] - case["planner.base.theta_plan"]
     assert np.abs(case["robot.base.theta"]).max() > 1e-2  # the base does turn
-    assert np.abs(diff).max() < 1e-6
+    assert np.abs(diff).max() < 1e-10
     # the servo really follows the plan closely here
     for i in ps.JOINTS:
-        assert np.abs(case[f"robot.mission.q[{i}]"] - case[f"planner.mission.q_ref[{i}]"]).max() < 1e-5
+        assert np.abs(case[f"robot.mission.q[{i}]"] - case[f"planner.mission.q_ref[{i}]"]).max() < 3e-10
 
 
 def test_heavy_base_reduces_the_total_base_disturbance(scenario):
@@ -182,16 +212,21 @@ def test_libcosim_gets_the_robot_start_state_it_would_skip(scenario, tmp_path):
     assert np.abs(matrix(theirs) - matrix(ours)).max() < 1e-9
 
 
-def test_robot_voltage_output_is_the_voltage_of_eq_26():
-    """The voltage output is the motor voltage at the communication point. In servo drive the
-    references are sampled, so the voltage jumps at every communication point and relaxes
-    within the step (current loop); eq. (26) rebuilt from the sampled current differs from the
-    instantaneous output by that ripple, which halves with the step: a sampling effect, not a
-    second voltage."""
-    gaps = []
-    for step in (0.002, 0.001):
-        case = ps.run_planned_case("ripple", FMU_DIR, stop_time=3.0, step=step, progress=False)
-        rebuilt = analysis.motor_voltage_eq26(case, FMU_DIR / "SpaceRobot.fmu", "mission", 1)
-        reported = case["robot.mission.voltage[1]"]
-        gaps.append(np.abs(rebuilt[1:-1] - reported[1:-1]).max())
-    assert 1.8 < gaps[0] / gaps[1] < 2.2, gaps
+def test_robot_voltage_output_is_the_voltage_of_eq_26(scenario):
+    """The voltage output agrees with eq. (26) rebuilt from the recorded current and joint rate,
+    V = L di/dt + R i + K N dq, to 1e-3 V at 1 ms steps (observed 1.3e-6 V): the servo feeds the
+    current's rate forward and extrapolates its references with their jerk and snap, so there is
+    no voltage jump at the communication points. Left out if recorded: the two samples after the
+    motion's end, whose difference stencil spans the instant where the quintic's jerk, and with
+    it di/dt, jumps (the start is differenced forward, from samples after it)."""
+    for case in (scenario.main, scenario.heavy):
+        t = case["time"]
+        t_end = case.parameters["planner"]["T"]
+        spans_a_jump = (t > t_end) & (t < t_end + 2.5 * ps.STEP)
+        for arm in ps.ARMS:
+            for i in ps.JOINTS:
+                rebuilt = analysis.motor_voltage_eq26(case, FMU_DIR / "SpaceRobot.fmu", arm, i)
+                reported = case[f"robot.{arm}.voltage[{i}]"]
+                gap = np.abs(rebuilt - reported)[~spans_a_jump]
+                assert gap.max() < 1e-5, f"{case.name} {arm}[{i}]: {gap.max():.3g} V"
+                assert np.abs(reported).max() > 0.1  # the motor really works

@@ -136,11 +136,11 @@ def test_zero_spread_gives_the_nominal_run_and_the_demos_attitude_error(tmp_path
     for name, value in nominal.items():
         if name not in ("sample", "error"):
             assert (df[name] == value).all(), name
-    # the demo's paper case (its table's "diff" column)
+    # the demo's paper case, bit for bit: the exact planner's plan against the real robot
     case = scenario.run_planned_case("demo", FMU_DIR, progress=False)
     demo_error = case["robot.base.theta"][-1] - case["planner.base.theta_plan"][-1]
     assert nominal["base.theta_error"] == demo_error
-    assert abs(demo_error) > 1e-4  # the paper's planning model misses: a real number is compared
+    assert 0 < abs(demo_error) < 1e-11  # the servo's residue, not a default value
 
 
 def test_reachability_at_the_papers_robot_is_the_planners_range(tmp_path):

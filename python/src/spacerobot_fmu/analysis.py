@@ -75,8 +75,11 @@ def disturbance(case: Case) -> float:
 
 def motor_voltage_eq26(case: Case, robot_fmu: Path, arm: str, joint: int) -> np.ndarray:
     """The voltage the motor must have seen, from eq. (26) and the recorded current and joint
-    rate: V = L di/dt + R i + K N dq (di/dt by central differences of the 1 ms samples). A
-    cross-check of the robot's <arm>.voltage[i] output."""
+    rate: V = L di/dt + R i + K N dq, a cross-check of the robot's <arm>.voltage[i] output.
+    di/dt is the second-order backward difference: the master reads the outputs at a
+    communication point before it passes the new references, so the recorded voltage is the
+    one at the end of the step just taken (the references' jerk jumps at the motion's ends,
+    and with it di/dt)."""
     vs = variable_names(robot_fmu)
     overrides = case.parameters["robot"]
 
@@ -86,7 +89,18 @@ def motor_voltage_eq26(case: Case, robot_fmu: Path, arm: str, joint: int) -> np.
     ind, res, k, n = (value(f"{arm}.motor.{p}[{joint}]") for p in ("L", "R", "K", "N"))
     i = case[f"robot.{arm}.current[{joint}]"]
     dq = case[f"robot.{arm}.dq[{joint}]"]
-    return ind * np.gradient(i, case["time"]) + res * i + k * n * dq
+    return ind * backward_rate(i, case["time"]) + res * i + k * n * dq
+
+
+def backward_rate(x: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """dx/dt from each sample and the two before it (the first two from the two after)."""
+    rate = np.gradient(x, t, edge_order=2)
+    h1, h2 = t[1:-1] - t[:-2], t[2:] - t[1:-1]
+    x0, x1, x2 = x[:-2], x[1:-1], x[2:]
+    # derivative at the last of three points of the parabola through them
+    rate[2:] = (h2 / (h1 * (h1 + h2)) * x0 - (h1 + h2) / (h1 * h2) * x1
+                + (h1 + 2 * h2) / (h2 * (h1 + h2)) * x2)
+    return rate
 
 
 def peak(case: Case, name: str) -> float:
@@ -104,8 +118,8 @@ def momentum_drift(case: Case) -> dict:
     }
 
 
-def summary_text(main: Case, heavy: Case, validation: Case | None, circles: dict, timings: dict,
-                 refusal: PlannerProbe | None = None) -> str:
+def summary_text(main: Case, heavy: Case, main_paper: Case, heavy_paper: Case, validation: Case | None,
+                 circles: dict, timings: dict, refusal: PlannerProbe | None = None) -> str:
     r = main.results
     lines = []
     add = lines.append
@@ -118,18 +132,18 @@ def summary_text(main: Case, heavy: Case, validation: Case | None, circles: dict
             add("The paper's printed plan (b4 = 20, base to 5 deg) is refused by the planner:")
             for line in first.splitlines():
                 lines.extend(textwrap.wrap(line, 100, initial_indent="  ", subsequent_indent="      "))
-    lo, hi = main.reachable or (float("nan"), float("nan"))
-    where = "inside the margin, used as is" if abs(main.target - PAPER_BASE_TARGET) < 1e-12 else (
-        f"nearest 5 deg keeping {MARGIN_FRACTION:.0%} of the range from the singular ends")
-    add(
-        f"Base target with automatic b4 and split: reachable final attitudes [{lo / DEG:.2f}, {hi / DEG:.2f}] deg; "
-        f"chosen {main.target / DEG:.2f} deg ({where})"
-    )
+    for case in (main, main_paper):
+        lo, hi = case.reachable or (float("nan"), float("nan"))
+        model = "exact model" if case.planning_model == 2 else "paper's model"
+        add(f"Reachable final base attitudes with automatic b4 and split, {model}: [{lo / DEG:.2f}, {hi / DEG:.2f}] deg")
+    where = "reached by both models, used as is" if abs(main.target - PAPER_BASE_TARGET) < 1e-12 else (
+        f"nearest 5 deg keeping {MARGIN_FRACTION:.0%} of the common range from the singular ends")
+    add(f"Base target: {main.target / DEG:.2f} deg ({where}); the plan below is the exact model's")
     for arm in ARMS:
         b4 = main.calculated.get(f"{arm}.b4_used")
         share = main.calculated.get(f"{arm}.share_used")
         if b4 is not None:
-            add(f"  {arm}: b4 = {b4:.4g} kg m^2, share of base rotation = {share / DEG:.2f} deg")
+            add(f"  {arm}: b4 = {b4:.6f} kg m^2, share of base rotation = {share / DEG:.2f} deg")
     add("")
     add(f"{'joint':<12s}{'q target':>11s}{'q final':>11s}{'error':>11s}{'max track':>11s}"
         f"{'th target':>11s}{'th final':>11s}{'|torque|':>11s}{'|current|':>11s}{'|voltage|':>11s}{'|V| eq.26':>11s}")
@@ -149,26 +163,30 @@ def summary_text(main: Case, heavy: Case, validation: Case | None, circles: dict
                 f"{np.abs(main.derived.get(f'{arm}.V_eq26[{i}]', np.nan)).max():11.4g}"
             )
     add("  |voltage|: the robot's voltage output at the communication points; |V| eq.26: L di/dt + R i + K N dq")
-    add("  from the recorded current and rate (central differences).")
+    add("  from the recorded current (backward differences) and rate.")
     mismatch = max(
         (float(np.abs(main.derived[f"{arm}.V_eq26[{i}]"][1:-1] - main[f"robot.{arm}.voltage[{i}]"][1:-1]).max()), arm, i)
         for arm in ARMS for i in JOINTS if f"{arm}.V_eq26[{i}]" in main.derived
     ) if main.derived else None
     if mismatch is not None:
         worst, arm, i = mismatch
-        add(f"  They differ by up to {worst:.3g} V ({arm}[{i}]): the servo's references are sampled, so its voltage")
-        add("  jumps at each communication point and relaxes within the step; the gap halves with the step size.")
+        add(f"  They differ by up to {worst:.3g} V ({arm}[{i}]): the servo feeds the current's rate forward and")
+        add("  extrapolates its references with their jerk and snap, so its voltage is continuous across communication points.")
     add("")
-    add(f"{'case':<28s}{'planned':>10s}{'actual':>10s}{'diff':>10s}{'disturb.':>10s}{'plan dist.':>11s}")
-    add(f"{'(final base attitude)':<28s}{'deg':>10s}{'deg':>10s}{'deg':>10s}{'deg':>10s}{'deg':>11s}")
-    for case, label in ((main, "Table 2 base (Fig. 8)"), (heavy, "10 kg, 1 kg m^2 (Fig. 9)")):
+    add(f"{'case':<26s}{'model':<7s}{'reachable':>16s}{'planned':>9s}{'actual':>9s}{'miss':>11s}"
+        f"{'disturb.':>10s}{'plan dist.':>11s}")
+    add(f"{'(final base attitude)':<33s}{'deg':>16s}{'deg':>9s}{'deg':>9s}{'deg':>11s}{'deg':>10s}{'deg':>11s}")
+    rows = ((main, "Table 2 base (Fig. 8)"), (main_paper, ""), (heavy, "10 kg, 1 kg m^2 (Fig. 9)"), (heavy_paper, ""))
+    for case, label in rows:
         plan = case["planner.base.theta_plan"]
         act = case["robot.base.theta"]
+        model = "exact" if case.planning_model == 2 else "paper"
+        lo, hi = case.reachable
         add(
-            f"{label:<28s}{plan[-1] / DEG:10.3f}{act[-1] / DEG:10.3f}{(act[-1] - plan[-1]) / DEG:10.3f}"
-            f"{disturbance(case) / DEG:10.3f}{(plan.max() - plan.min()) / DEG:11.3f}"
+            f"{label:<26s}{model:<7s}{f'[{lo / DEG:.2f}, {hi / DEG:.2f}]':>16s}{plan[-1] / DEG:9.3f}{act[-1] / DEG:9.3f}"
+            f"{(act[-1] - case.target) / DEG:11.2e}{disturbance(case) / DEG:10.3f}{(plan.max() - plan.min()) / DEG:11.3f}"
         )
-    add("  (the planning model ignores the shoulder offsets and the coupling between the arms)")
+    add("  exact: the full robot's zero-momentum map; paper: eq. (17), each arm alone at the base CM, no rotors")
     add("")
     drift = momentum_drift(main)
     add("Momentum drift (max |change|, Table 2 case): " + ", ".join(f"{k} {v:.2e}" for k, v in drift.items()))

@@ -1,6 +1,7 @@
 """`make demo`: the paper's scenario end to end (the planner's refusal of the printed plan, the
-paper case, the heavy base of Fig. 9, the validation case of Fig. 2), with plots, CSV, the
-summary table and the same system as an SSP for libcosim.
+paper case and the heavy base of Fig. 9, each planned with the exact model and with the paper's,
+the validation case of Fig. 2), with plots, CSV, the summary table and the same system as an SSP
+for libcosim.
 
     python -m spacerobot_fmu.demo [--out DIR] [--fmus DIR]
 
@@ -24,6 +25,7 @@ from .scenario import (
     DEG,
     HEAVY_BASE,
     JOINTS,
+    PAPER_MODEL,
     STEP,
     T_MOTION,
     Case,
@@ -37,8 +39,13 @@ from .scenario import (
 
 @dataclass
 class Scenario:
+    """The cases: the paper robot and the heavy base planned with the exact model (`main`,
+    `heavy`) and with the paper's (`main_paper`, `heavy_paper`), and the validation case."""
+
     main: Case
     heavy: Case
+    main_paper: Case
+    heavy_paper: Case
     validation: Case
     circles: dict
     summary: str
@@ -58,6 +65,11 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     refusal = paper_printed_example(fmu_paths(fmu_dir)["planner"])
     main_case = run_planned_case("paper case (Figs. 3-8)", fmu_dir, progress=progress)
     heavy = run_planned_case("heavy base (Fig. 9)", fmu_dir, robot_overrides=HEAVY_BASE, progress=progress)
+    # the same targets planned with the paper's simplified model
+    main_paper = run_planned_case("paper case, paper's model", fmu_dir, base_target=main_case.target,
+                                  planning_model=PAPER_MODEL, progress=progress)
+    heavy_paper = run_planned_case("heavy base, paper's model", fmu_dir, robot_overrides=HEAVY_BASE,
+                                   base_target=heavy.target, planning_model=PAPER_MODEL, progress=progress)
     validation = run_validation_case(fmu_dir, progress=progress)
     robot_fmu = fmu_paths(fmu_dir)["robot"]
     for arm in ARMS:
@@ -70,25 +82,24 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
         q1 = validation[f"robot.{arm}.q[1]"] + validation["robot.base.theta"]
         circles[arm] = (geo, fixed, moving, abs(q1[-1] - q1[0]) / DEG)
     files = [
-        write_csv(main_case.results, plots / CSV_FILES[0]),
-        write_csv(heavy.results, plots / CSV_FILES[1]),
-        write_csv(validation.results, plots / CSV_FILES[2]),
+        write_csv(case.results, plots / name)
+        for case, name in zip((main_case, heavy, main_paper, heavy_paper, validation), CSV_FILES)
     ]
-    files += write_plots(main_case, heavy, validation, circles, plots)
+    files += write_plots(main_case, heavy, main_paper, heavy_paper, validation, circles, plots)
     files.append(ssp.write_ssp(out_dir / "PaperScenario.ssp", fmu_paths(fmu_dir), parameters=main_case.parameters,
                                step_size=STEP, stop_time=T_MOTION, name="PaperScenario"))
     timings = {
         "10 s co-simulation (paper case)": main_case.wall_time,
         "whole demo (build excluded)": time.perf_counter() - t_all,
     }
-    text = summary_text(main_case, heavy, validation, circles, timings, refusal)
+    text = summary_text(main_case, heavy, main_paper, heavy_paper, validation, circles, timings, refusal)
     (out_dir / "summary.txt").write_text(text)
     files.append(out_dir / "summary.txt")
     if echo:
         print()
         print(text, end="")
         print(f"Wrote {len(files)} files to {out_dir} (plots and CSV in {plots})")
-    return Scenario(main_case, heavy, validation, circles, text, files, timings, refusal)
+    return Scenario(main_case, heavy, main_paper, heavy_paper, validation, circles, text, files, timings, refusal)
 
 
 def cli(argv=None) -> Scenario:

@@ -122,19 +122,23 @@ def plot_motor(case: Case, path: Path) -> Path:
     return _save(fig, path)
 
 
-def plot_base(case: Case, fig_no: int, title: str, path: Path) -> Path:
+def plot_base(exact: Case, paper: Case, fig_no: int, title: str, path: Path) -> Path:
+    """The base attitude: the real robot under the paper's plan, the exact plan, the real robot
+    under the exact plan (and the rates below)."""
     plt = _plt()
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
-    t = case["time"]
-    plan = case["planner.base.theta_plan"]
-    act = case["robot.base.theta"]
-    a1.plot(t, act / DEG, lw=2, label="actual (robot)")
-    a1.plot(t, plan / DEG, "k--", label="planned (planner model)")
-    a1.axhline(case.target / DEG, color="tab:green", lw=0.8, ls=":", label=f"target {case.target / DEG:.2f} deg")
+    t = exact["time"]
+    plan = exact["planner.base.theta_plan"]
+    a1.plot(t, paper["robot.base.theta"] / DEG, color="tab:orange", lw=2,
+            label="robot, paper's plan (planning_model 1)")
+    a1.plot(t, plan / DEG, "k--", label="exact plan (planning_model 2)")
+    a1.plot(t, exact["robot.base.theta"] / DEG, color="tab:blue", lw=1.2, label="robot, exact plan")
+    a1.axhline(exact.target / DEG, color="tab:green", lw=0.8, ls=":", label=f"target {exact.target / DEG:.2f} deg")
     a1.set_ylabel("base attitude [deg]")
     a1.set_title(f"Fig. {fig_no}: base disturbance and base rate, {title}")
-    a2.plot(t, case["robot.base.omega"] / DEG, lw=2, label="actual (robot)")
-    a2.plot(t, np.gradient(plan, t) / DEG, "k--", label="planned (d/dt of plan)")
+    a2.plot(t, paper["robot.base.omega"] / DEG, color="tab:orange", lw=2, label="robot, paper's plan")
+    a2.plot(t, np.gradient(plan, t) / DEG, "k--", label="exact plan (d/dt)")
+    a2.plot(t, exact["robot.base.omega"] / DEG, color="tab:blue", lw=1.2, label="robot, exact plan")
     a2.set_ylabel("base rate [deg/s]")
     a2.set_xlabel("time [s]")
     for a in (a1, a2):
@@ -154,10 +158,12 @@ PLOT_FILES = (
     "fig9_base_attitude_heavy_base.png",
     "motor_currents_voltages.png",
 )
-CSV_FILES = ("paper_case.csv", "heavy_base_case.csv", "validation_case.csv")
+CSV_FILES = ("paper_case.csv", "heavy_base_case.csv", "paper_case_planning_model_1.csv",
+             "heavy_base_case_planning_model_1.csv", "validation_case.csv")
 
 
-def write_plots(main: Case, heavy: Case, validation: Case, circles: dict, plots: Path) -> list[Path]:
+def write_plots(main: Case, heavy: Case, main_paper: Case, heavy_paper: Case, validation: Case,
+                circles: dict, plots: Path) -> list[Path]:
     plots.mkdir(parents=True, exist_ok=True)
     f = dict(zip([n.split(".")[0] for n in PLOT_FILES], [plots / n for n in PLOT_FILES]))
     return [
@@ -169,8 +175,8 @@ def write_plots(main: Case, heavy: Case, validation: Case, circles: dict, plots:
         plot_tip_velocity(main, "mission", 5, f["fig5_mission_tip_velocity"]),
         plot_tip_velocity(main, "balance", 6, f["fig6_balance_tip_velocity"]),
         plot_torques(main, f["fig7_torques"]),
-        plot_base(main, 8, "Table 2 base (4 kg, 0.4 kg m$^2$)", f["fig8_base_attitude"]),
-        plot_base(heavy, 9, "base 10 kg, 1 kg m$^2$", f["fig9_base_attitude_heavy_base"]),
+        plot_base(main, main_paper, 8, "Table 2 base (4 kg, 0.4 kg m$^2$)", f["fig8_base_attitude"]),
+        plot_base(heavy, heavy_paper, 9, "base 10 kg, 1 kg m$^2$", f["fig9_base_attitude_heavy_base"]),
         plot_motor(main, f["motor_currents_voltages"]),
     ]
 

@@ -3,16 +3,19 @@ the co-simulated cases.
 
 PolynomialPlanner.fmu plans the dual-arm motion (T = 10 s, the paper's start and final joint
 configurations) and SpaceRobot.fmu follows it in servo drive with the Table 1 motors; the planner's
-outputs <arm>.q_ref[i], dq_ref[i], ddq_ref[i] feed the robot's inputs of the same name
-(CoSimulation connects them by name), communication step 1 ms.
+outputs <arm>.q_ref[i], dq_ref[i], ddq_ref[i], dddq_ref[i] feed the robot's inputs of the same
+name (CoSimulation connects them by name), communication step 1 ms. Each case runs with both
+planning models: 2, exact (the default: the real robot's base ends on the target), and 1, the
+paper's simplified model (its base misses the target).
 
 The paper's printed plan (b4 = 20, base to 5 deg) violates constraint (23) and the planner
 refuses it; the demo shows that refusal. With b4 and the split between the arms chosen by the
 planner (the paper's rule), the planner reports the range of reachable final base attitudes
-(base.theta_final_min/max). The target used is the reachable value nearest the paper's 5 deg that
-keeps a margin of MARGIN_FRACTION of the range from either end (at the ends c of eq. (23) reaches
-+-1 somewhere on the path: the elbow stretches or folds, a singular configuration where the elbow
-rate turns abruptly); if 5 deg is inside that, 5 deg itself is used.
+(base.theta_final_min/max) in its planning model. The target used is the paper's 5 deg if both
+planning models reach it, else the value nearest 5 deg that both reach with a margin of
+MARGIN_FRACTION of the common range from either end (at the ends c of eq. (23) reaches +-1 somewhere
+on the path: the elbow stretches or folds, a singular configuration where the elbow rate turns
+abruptly).
 
 Also the validation case of Fig. 2 (SpaceRobot alone in voltage drive, heavy base, elbows
 locked straight, equal voltage steps on both shoulders) and the heavy-base case of Fig. 9.
@@ -75,8 +78,13 @@ def start_value(variables: dict, name: str) -> float:
 # ---- parameters ---------------------------------------------------------------------------------
 
 
-def planner_parameters(base_target: float = PAPER_BASE_TARGET) -> dict:
+#: planning_model values of PolynomialPlanner.fmu.
+PAPER_MODEL, EXACT_MODEL = 1, 2
+
+
+def planner_parameters(base_target: float = PAPER_BASE_TARGET, planning_model: int = EXACT_MODEL) -> dict:
     p = {
+        "planning_model": planning_model,
         "T": T_MOTION,
         "t_start": 0.0,
         "base.theta_start": 0.0,
@@ -180,7 +188,10 @@ def paper_printed_example(planner_fmu: Path) -> PlannerProbe:
 
 
 def choose_base_target(lo: float, hi: float, wanted: float = PAPER_BASE_TARGET) -> float:
-    """The reachable value nearest `wanted`, kept MARGIN_FRACTION of the range inside it."""
+    """`wanted` if reachable, else the reachable value nearest it kept MARGIN_FRACTION of the
+    range inside it."""
+    if lo <= wanted <= hi:
+        return wanted
     margin = MARGIN_FRACTION * (hi - lo)
     return min(max(wanted, lo + margin), hi - margin)
 
@@ -197,7 +208,7 @@ def record_list(variables: dict[str, dict]) -> list[str]:
         for i in JOINTS:
             for n in ("q", "dq", "theta", "torque", "current", "voltage"):
                 robot.append(f"{arm}.{n}[{i}]")
-            for n in ("q_ref", "dq_ref", "ddq_ref", "theta_ref"):
+            for n in ("q_ref", "dq_ref", "ddq_ref", "dddq_ref", "theta_ref"):
                 planner.append(f"{arm}.{n}[{i}]")
         robot += [f"{arm}.tip.{c}" for c in ("x", "y", "vx", "vy")]
         planner += [f"{arm}.theta0_share", f"{arm}.c"]
@@ -213,6 +224,7 @@ class Case:
     """One co-simulated case: its parameters, results and what the planner decided."""
 
     name: str
+    planning_model: int
     parameters: dict
     results: np.ndarray
     reachable: tuple[float, float] | None = None
@@ -244,18 +256,20 @@ def scenario_parameters(
     fmu_dir: str | Path,
     robot_overrides: dict | None = None,
     base_target: float | None = None,
+    planning_model: int = EXACT_MODEL,
 ) -> tuple[dict, tuple[float, float] | None, float]:
     """Per-instance parameters of the planned case. robot_overrides (robot description names,
-    e.g. base.m) go to both FMUs where they exist. base_target None: chosen from the planner's
-    reachable range."""
+    e.g. base.m) go to both FMUs where they exist. base_target None: chosen from what both
+    planning models reach (the range reported is this planning model's)."""
     paths = fmu_paths(fmu_dir)
     variables = {inst: variable_names(p) for inst, p in paths.items()}
     shared = shared_robot_overrides(robot_overrides or {}, variables)
-    planner = planner_parameters() | shared["planner"]
-    reachable = None
+    planner = planner_parameters(planning_model=planning_model) | shared["planner"]
+    reachable = reachable_base_range(paths["planner"], planner)
     if base_target is None:
-        reachable = reachable_base_range(paths["planner"], planner)
-        base_target = choose_base_target(*reachable)
+        ranges = [reachable_base_range(paths["planner"], planner | {"planning_model": m})
+                  for m in (PAPER_MODEL, EXACT_MODEL)]
+        base_target = choose_base_target(max(r[0] for r in ranges), min(r[1] for r in ranges))
     planner["base.theta_final"] = base_target
     params = {"planner": planner, "robot": robot_parameters() | shared["robot"]}
     return params, reachable, base_target
@@ -269,8 +283,9 @@ def run_planned_case(
     stop_time: float = T_MOTION,
     step: float = STEP,
     progress: bool = True,
+    planning_model: int = EXACT_MODEL,
 ) -> Case:
-    params, reachable, target = scenario_parameters(fmu_dir, robot_overrides, base_target)
+    params, reachable, target = scenario_parameters(fmu_dir, robot_overrides, base_target, planning_model)
     paths = fmu_paths(fmu_dir)
     variables = {inst: variable_names(p) for inst, p in paths.items()}
     t0 = time.perf_counter()
@@ -281,7 +296,7 @@ def run_planned_case(
                 calculated[n] = sim.get(("planner", n))
         sim.run(stop_time, step, progress=progress_printer(name) if progress else None)
         results = sim.results()
-    return Case(name, params, results, reachable, target, calculated, time.perf_counter() - t0)
+    return Case(name, planning_model, params, results, reachable, target, calculated, time.perf_counter() - t0)
 
 
 def validation_parameters(voltage: float = VALIDATION_VOLTAGE) -> dict:
@@ -303,6 +318,6 @@ def run_validation_case(fmu_dir, progress: bool = True) -> Case:
     with CoSimulation({"robot": robot_fmu}, parameters=params, record=record_list(variables)) as sim:
         sim.run(VALIDATION_TIME, VALIDATION_STEP, progress=progress_printer("validation (Fig. 2)") if progress else None)
         results = sim.results()
-    return Case("validation", params, results, wall_time=time.perf_counter() - t0)
+    return Case("validation", 0, params, results, wall_time=time.perf_counter() - t0)
 
 
