@@ -78,6 +78,10 @@
 
 mod algorithms;
 mod data;
+#[cfg(test)]
+mod energy_tests;
+#[cfg(test)]
+mod fig2_tests;
 mod integrator;
 mod model;
 mod momentum_map;

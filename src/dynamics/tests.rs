@@ -11,26 +11,26 @@ use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Unit, Vector3};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-const DEG: f64 = std::f64::consts::PI / 180.0;
+pub(super) const DEG: f64 = std::f64::consts::PI / 180.0;
 /// The paper's start configuration (DESIGN.md §1): mission (0°, 30°), balance (180°, -30°).
 const Q_PAPER: [f64; 4] = [0.0, 30.0 * DEG, 180.0 * DEG, -30.0 * DEG];
 
 /// A base pose in the plane: position `(x, y, 0)`, rotated by `theta` about z.
-fn base(x: f64, y: f64, theta: f64) -> BasePose {
+pub(super) fn base(x: f64, y: f64, theta: f64) -> BasePose {
     BasePose {
         position: [x, y, 0.0],
         rpy: [0.0, 0.0, theta],
     }
 }
 
-fn simulator(params: &Robot, drive: Drive) -> Simulator {
+pub(super) fn simulator(params: &Robot, drive: Drive) -> Simulator {
     Simulator::new(params, drive, ServoGains::default(), Tolerance::default()).unwrap()
 }
 
 /// Kinetic energy from body velocities computed the naive way (nalgebra rotations, geometric
 /// Jacobian columns `axis × (point - joint)`), independent of the spatial-vector code.
 /// `nu = [ω_base, v_base (base frame), dq]`.
-fn naive_kinetic_energy(p: &Robot, q: &[f64], nu: &[f64]) -> f64 {
+pub(super) fn naive_kinetic_energy(p: &Robot, q: &[f64], nu: &[f64]) -> f64 {
     let w0 = Vector3::new(nu[0], nu[1], nu[2]);
     let v0 = Vector3::new(nu[3], nu[4], nu[5]);
     let mut ke =
@@ -101,7 +101,7 @@ fn random_pose(rng: &mut StdRng, reach: f64) -> Pose {
 
 /// A random 3D robot: 1–3 arms of 1–4 links, random origins (with rotations), axes, CMs,
 /// full inertia tensors, masses and gear ratios.
-fn random_robot(rng: &mut StdRng) -> Robot {
+pub(super) fn random_robot(rng: &mut StdRng) -> Robot {
     let table1 = paper().arms[0].joints[0].motor.clone();
     let arms = (0..rng.random_range(1..=3))
         .map(|a| {
@@ -146,7 +146,7 @@ fn random_robot(rng: &mut StdRng) -> Robot {
     }
 }
 
-fn random_vec(rng: &mut StdRng, n: usize, range: f64) -> Vec<f64> {
+pub(super) fn random_vec(rng: &mut StdRng, n: usize, range: f64) -> Vec<f64> {
     (0..n).map(|_| rng.random_range(-range..range)).collect()
 }
 
@@ -278,7 +278,7 @@ fn planar_mass_matrix_has_the_structure_of_the_papers_eq_8() {
 /// Natural scales of the momenta: √(2 m_T E) and √(2 E tr I_cm) (with I_cm the system's
 /// rotational inertia about its CM), the magnitudes the momenta would have if all the kinetic
 /// energy were in translation or in rigid rotation.
-fn momentum_scales(sim: &mut Simulator, state: &State, energy: f64) -> (f64, f64) {
+pub(super) fn momentum_scales(sim: &mut Simulator, state: &State, energy: f64) -> (f64, f64) {
     let n = sim.n_joints();
     let q = &state.x[13..13 + n];
     let h = sim.mass_matrix(q);
@@ -414,89 +414,6 @@ fn default_robot_stays_in_its_plane() {
             assert!(v.abs() < 1e-12, "out of plane: {v:e}");
         }
     }
-}
-
-/// Paper Fig. 2 (virtual manipulator, Vafa & Dubowsky). Elbows locked straight, so arm A is
-/// one rigid link of length `L_A = a1 + a2` at absolute angle `θ_A`, mass `M_A`, first moment
-/// `M_A l_A = m1 l1 + m2 (a1 + l2)` about its shoulder. With zero momentum the system CM `r_cm`
-/// is fixed, and eliminating the base position from the CM definition gives, exactly,
-///   tip_A = r_cm + R(θ0) w_A + D_A u(θ_A) - (M_B l_B / m_T) u(θ_B),
-///   w_A = s_A (1 - M_A/m_T) - (M_B/m_T) s_B,   D_A = L_A - M_A l_A / m_T,
-/// with `u(θ) = (cos θ, sin θ)` and `s_A, s_B` the shoulder mounts. `D_A` is the sum of the
-/// arm's virtual (dynamic) link lengths `a1 - m1 l1/m_T` and `a2 - m2 (a1 + l2)/m_T`.
-/// The virtual ground `r_cm + R(θ0) w_A - (M_B l_B/m_T) u(θ_B)` moves with the base attitude and
-/// with the other arm, so the tip stays on the circle of radius `D_A` about this moving point
-/// exactly; about a fixed centre only approximately (heavy base: small θ0 change; the other
-/// arm's term is `M_B l_B/m_T ≈ 0.55 mm` here).
-#[test]
-fn fig2_tips_move_on_circles_of_the_virtual_link_lengths() {
-    let mut params = Robot {
-        base: Base {
-            mass: 400.0,
-            inertia: Inertia::diagonal(300.0, 300.0, 300.0),
-        },
-        ..paper()
-    };
-    for arm in &mut params.arms {
-        arm.joints[1].lock = true;
-    }
-    let mut sim = simulator(&params, Drive::Voltage);
-    let q0 = [0.0, 0.0, 180.0 * DEG, 0.0];
-    let mut state = sim
-        .initial_state(&base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
-        .unwrap();
-    let mut inputs = Inputs::zeros(4);
-    inputs.voltage.copy_from_slice(&[0.2, 0.0, 0.2, 0.0]);
-    let m_total = params.total_mass();
-    let arm_terms = |arm: &Arm| {
-        let (j1, j2) = (&arm.joints[0].link, &arm.joints[1].link);
-        let (a1, a2) = (arm.joints[1].origin.xyz[0], arm.tip[0]);
-        let mass = j1.mass + j2.mass;
-        let first_moment = j1.mass * j1.cm[0] + j2.mass * (a1 + j2.cm[0]);
-        (
-            mass,
-            first_moment,
-            a1 + a2,
-            arm.joints[0].origin.translation(),
-        )
-    };
-    let terms = [arm_terms(&params.arms[0]), arm_terms(&params.arms[1])];
-    let u = |t: f64| Vector3::new(t.cos(), t.sin(), 0.0);
-    let ground = |out: &Outputs, a: usize| {
-        let b = 1 - a;
-        let (ma, _, _, sa) = terms[a];
-        let (mb, fb, _, sb) = terms[b];
-        let w = sa * (1.0 - ma / m_total) - sb * (mb / m_total);
-        let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), out.base_theta);
-        out.cm + rot * w - u(out.joints[2 * b].theta) * (fb / m_total)
-    };
-    let radius = |a: usize| terms[a].2 - terms[a].1 / m_total;
-    let out0 = sim.outputs(&state, &inputs).unwrap().clone();
-    let fixed_centre = [ground(&out0, 0), ground(&out0, 1)];
-    let (mut worst_exact, mut worst_fixed, mut sweep) = (0.0f64, 0.0f64, 0.0f64);
-    for step in 0..200 {
-        sim.advance(&mut state, step as f64 * 0.05, 0.05, &inputs)
-            .unwrap();
-        let out = sim.outputs(&state, &inputs).unwrap();
-        for a in 0..2 {
-            let tip = out.tips[a].position;
-            worst_exact = worst_exact.max(((tip - ground(out, a)).norm() - radius(a)).abs());
-            worst_fixed = worst_fixed.max(((tip - fixed_centre[a]).norm() - radius(a)).abs());
-            assert_eq!(out.joints[2 * a + 1].q, 0.0, "locked elbow moved");
-        }
-        sweep = out.joints[0].q;
-    }
-    println!(
-        "radius {:.6} m; |dev| about the moving virtual ground {worst_exact:e} m, about the \
-         fixed initial one {worst_fixed:e} m; shoulder swept {:.1} deg",
-        radius(0),
-        sweep / DEG
-    );
-    assert!(sweep > 1.0, "the shoulder must actually turn");
-    assert!(
-        worst_exact < 1e-6,
-        "tip off its circle by {worst_exact:e} m"
-    );
 }
 
 /// A locked elbow is exactly a rigid link: compare with the robot whose two links are merged
