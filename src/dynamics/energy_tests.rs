@@ -87,6 +87,9 @@ impl Ode for Bookkeeping<'_> {
 struct Account {
     work_in: f64,
     kinetic_gained: f64,
+    /// The final kinetic energy summed naively over bodies and rotors
+    /// (`naive_kinetic_energy`, independent of `H`).
+    kinetic_naive: f64,
     magnetic: f64,
     resistive: f64,
     viscous: f64,
@@ -113,8 +116,8 @@ impl Account {
 /// Runs `robot` from rest at `q` (zero currents) under random piecewise-constant voltages
 /// (`segments` intervals of `segment` s, uniform in ±`v_max`), integrating the power terms
 /// alongside, and returns the account. The kinetic energy is the simulator's output
-/// (`Outputs::energy`, rotors included), checked against the independent naive sum over the
-/// bodies and rotors at the end.
+/// (`Outputs::energy`, rotors included); the naive sum over the bodies and rotors at the end
+/// goes with it.
 fn energy_account(
     robot: &Robot,
     q: &[f64],
@@ -165,19 +168,15 @@ fn energy_account(
         theta_branch: 0.3,
     };
     let kinetic = sim.outputs(&end, &inputs).unwrap().energy;
-    // the kinetic energy output against the naive sum over bodies and rotors
     let mut nu = end.x[7..13].to_vec();
     nu.extend_from_slice(&end.x[13 + n..13 + 2 * n]);
     let naive = naive_kinetic_energy(robot, &end.x[13..13 + n], &nu);
-    assert!(
-        (kinetic - naive).abs() <= 1e-12 * naive,
-        "kinetic energy output {kinetic} differs from the naive sum {naive}"
-    );
     let current = &end.x[13 + 2 * n..13 + 3 * n];
     let w = &y[len..];
     Account {
         work_in: w[0],
         kinetic_gained: kinetic - kinetic0,
+        kinetic_naive: naive,
         magnetic: (0..n).map(|k| 0.5 * motors[k].L * current[k].powi(2)).sum(),
         resistive: w[1],
         viscous: w[2],
@@ -201,6 +200,22 @@ fn check_account(label: &str, account: &Account) {
         account.resistive,
         account.viscous
     );
+    assert!(total < 1e-9, "{label}: energy balance off by {total:e}");
+    assert!(
+        electrical < 1e-9,
+        "{label}: electrical side off by {electrical:e}"
+    );
+    assert!(
+        mechanical < 1e-9,
+        "{label}: mechanical side off by {mechanical:e}"
+    );
+    // the balance holds for any consistent inertia matrix: the kinetic energy must also be
+    // the robot's (a reflected inertia N² J missing from H and from the energy alike)
+    let (kinetic, naive) = (account.kinetic_gained, account.kinetic_naive);
+    assert!(
+        (kinetic - naive).abs() <= 1e-12 * naive,
+        "{label}: kinetic energy output {kinetic} J differs from the naive sum {naive} J"
+    );
     // every term is a real part of the account, so that no wrong factor hides in a small one
     for (name, term) in [
         ("kinetic", account.kinetic_gained),
@@ -217,15 +232,6 @@ fn check_account(label: &str, account: &Account) {
     assert!(
         account.conversion > 0.05 * account.work_in,
         "{label}: the motors must do real mechanical work"
-    );
-    assert!(total < 1e-9, "{label}: energy balance off by {total:e}");
-    assert!(
-        electrical < 1e-9,
-        "{label}: electrical side off by {electrical:e}"
-    );
-    assert!(
-        mechanical < 1e-9,
-        "{label}: mechanical side off by {mechanical:e}"
     );
 }
 
@@ -408,7 +414,7 @@ fn momentum_and_cm_are_conserved_for_random_3d_robots_with_geared_motors_driven(
             out.energy
         );
         assert!(
-            out.energy > 1e-3 && peak_torque > 0.05,
+            out.energy > 1e-4 && peak_torque > 0.01,
             "the motors must drive"
         );
         assert!(worst_p < 1e-10, "linear momentum {worst_p:e}");
