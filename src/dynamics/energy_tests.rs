@@ -6,6 +6,12 @@
 //!   magnetic energy + resistive + viscous losses;
 //! - one geared joint against an independent closed-form solution of the same motor model;
 //! - momentum and CM conservation of random 3D robots with the motors on and geared.
+//!
+//! What each one can see: the balance catches a wrong factor in the back-EMF or the motor
+//! torque (the two sides of the electromechanical conversion disagree). It cannot see terms
+//! that do no work (a gyroscopic moment) or an inertia left out of `H` and of the energy alike
+//! (a consistent, wrong mechanical system): the naive kinetic energy, the closed-form geared
+//! joint (reflected inertia `N² J`) and the momentum tests (gyroscopic rotor moment) do.
 
 // Index loops over parallel per-joint arrays read closer to the equations than zipped iterators.
 #![allow(clippy::needless_range_loop)]
@@ -24,8 +30,8 @@ use crate::robot::tests::paper;
 use crate::robot::{Arm, Base, Inertia, Joint, Link, Motor, Pose, Robot};
 
 /// A geared motor with every constant non-trivial: `N` in [3, 50], the viscous constant near
-/// `K²/R` so that viscous and electrical damping are of the same size, `L/R` between 5 ms and
-/// 0.2 s.
+/// `K²/R` so that viscous and electrical damping are of the same size, `L/R` between 25 ms
+/// and 1 s.
 fn random_motor(rng: &mut StdRng) -> Motor {
     let (k, r): (f64, f64) = (rng.random_range(0.02..0.1), rng.random_range(0.5..2.0));
     Motor {
@@ -125,6 +131,7 @@ fn energy_account(
     segments: usize,
     segment: f64,
     v_max: f64,
+    tol: Tolerance,
 ) -> Account {
     let mut sim = simulator(robot, Drive::Voltage);
     let n = sim.n_joints();
@@ -138,7 +145,7 @@ fn energy_account(
     let motors = motors(robot);
     let mut y = state.x.clone();
     y.extend([0.0; POWERS]);
-    let mut integrator = DormandPrince::new(len + POWERS, Tolerance::default());
+    let mut integrator = DormandPrince::new(len + POWERS, tol);
     let mut h_guess = 1e-3;
     for s in 0..segments {
         for v in inputs.voltage.iter_mut() {
@@ -247,15 +254,36 @@ fn electrical_work_equals_kinetic_magnetic_and_dissipated_energy_with_geared_mot
         joint.motor = random_motor(&mut rng);
     }
     let q = [0.0, 0.5, std::f64::consts::PI, -0.5];
-    let account = energy_account(&robot, &q, &mut rng, 20, 0.2, 1.0);
+    let account = energy_account(
+        &robot,
+        &q,
+        &mut rng.clone(),
+        20,
+        0.2,
+        1.0,
+        Tolerance::default(),
+    );
     check_account("paper robot, geared", &account);
+    // what is left is the integration error: it goes with the tolerance (1e-8: 3e-9,
+    // 1e-10: 1e-11, 1e-12: 2e-14), so the balance itself is exact
+    let tight = Tolerance {
+        rtol: 1e-12,
+        atol: 1e-14,
+    };
+    let account = energy_account(&robot, &q, &mut rng, 20, 0.2, 1.0, tight);
+    let error = account.balance_error();
+    println!("paper robot, geared, rtol 1e-12: relative error {error:.2e}");
+    assert!(
+        error < 1e-12,
+        "energy balance at rtol 1e-12 off by {error:e}"
+    );
     for case in 0..3 {
         let mut robot = random_robot(&mut rng);
         for joint in robot.arms.iter_mut().flat_map(|a| a.joints.iter_mut()) {
             joint.motor = random_motor(&mut rng);
         }
         let q = random_vec(&mut rng, robot.n_joints(), 3.0);
-        let account = energy_account(&robot, &q, &mut rng, 20, 0.2, 1.0);
+        let account = energy_account(&robot, &q, &mut rng, 20, 0.2, 1.0, Tolerance::default());
         check_account(&format!("random 3D robot {case}"), &account);
     }
 }

@@ -21,7 +21,10 @@
 //! (`|R(a) - R(b)| w = 2 |sin((a - b)/2)| |w|`, the same for `u`): the deviation from the circle of
 //! radius `D_A` about the initial virtual ground is bounded by the base's rotation and the
 //! other arm's swing. The base's rotation is itself predicted from angular momentum (below),
-//! so the bound rests on the dynamics, not on the simulator's output alone.
+//! so the bound rests on the dynamics, not on the simulator's output alone. Tighter, with
+//! `δ_r = u(θ_A)·δ` and `δ_t² = |δ|² - δ_r²`: `|tip_A - c_A| - D_A ∈ [δ_r, δ_r + δ_t²/(2 (D_A + δ_r))]`
+//! (a bracket 2 µm wide here). The deviation stays a factor 4 below the simple bound because
+//! the radial part of the base term partly cancels the other arm's term.
 //!
 //! # The base rotation from angular momentum
 //! The case is point-symmetric about the base CM (mounts `±s0`, arm B at `θ_A + π`, equal
@@ -274,7 +277,8 @@ fn fig2_tips_stay_near_the_dynamic_radius_circle_about_the_initial_virtual_groun
          {worst_turn_err:e}"
     );
     for a in 0..2 {
-        // not trivially far below the bound: the bound is what the deviation is made of
+        // not trivially far below the bound: the bound is what the deviation is made of (the
+        // gap, 0.71 mm against 2.69 mm, is the cancellation the radial bracket resolves)
         assert!(
             worst_dev[a] > 0.2 * worst_bound[a],
             "arm {a}: deviation {:e} m, bound {:e} m",
