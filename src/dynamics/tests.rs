@@ -585,7 +585,7 @@ fn servo_tracks_a_quintic_rest_to_rest_motion() {
 /// it must follow the references by itself, so that any missing feedforward term (back-EMF,
 /// the rotor's viscous loss, the reference acceleration, the current's rate, the gears)
 /// shows. The references are a cubic motion from rest set once and held for 10 s, so the
-/// servo's extrapolation of them is exact.
+/// servo's extrapolation of them is exact (observed error 1.7e-14 rad).
 #[test]
 #[cfg_attr(debug_assertions, ignore = "10 s at 1 ms steps: run with --release")]
 fn feedforward_alone_tracks_the_exact_model() {
@@ -629,7 +629,7 @@ fn feedforward_alone_tracks_the_exact_model() {
     }
     let moved = jerk[0] * 1000.0 / 6.0;
     println!("feedforward only: max error {worst:.2e} rad over a {moved:.2} rad motion");
-    assert!(worst < 1e-6, "{worst:e}");
+    assert!(worst < 1e-13, "{worst:e}");
 }
 
 fn run_voltage_schedule(sim: &mut Simulator, state: &mut State, dt: f64, t_end: f64) {
