@@ -24,6 +24,8 @@ fn main() {
                 fields.push(format!("\"{n}.q_ref[{i}]\": {:?}", a.q_ref[j]));
                 fields.push(format!("\"{n}.dq_ref[{i}]\": {:?}", a.dq_ref[j]));
                 fields.push(format!("\"{n}.ddq_ref[{i}]\": {:?}", a.ddq_ref[j]));
+                fields.push(format!("\"{n}.dddq_ref[{i}]\": {:?}", a.dddq_ref[j]));
+                fields.push(format!("\"{n}.ddddq_ref[{i}]\": {:?}", a.ddddq_ref[j]));
                 fields.push(format!("\"{n}.theta_ref[{i}]\": {:?}", a.theta_ref[j]));
             }
             fields.push(format!("\"{n}.theta0_share\": {:?}", a.share));
