@@ -23,7 +23,7 @@ README's "What make demo shows" describes them).
 
 Figures left out: wall times and benchmarks (machine-dependent), the paper's own claims (60 deg,
 10 deg), and "the difference falls below 1e-10 rad" (asserted by test_scenario.py with its own run).
-Noise-level figures (momentum drift, tip on the moving circle) are compared as upper bounds:
+Noise-level figures (momentum drift, the exact plan's miss) are compared as upper bounds:
 the computed value must not exceed ten times the printed one.
 """
 
@@ -137,12 +137,17 @@ FIGURES = [
       N("printed.reachable_hi", "plan.reachable_hi", "plan.log.reachable_hi", label="hi"),
       N("main.target", label="target")]),
     (WRONG, r"wrong elbow sign for the balance arm\W* \(its θ2 - θ1 is {N}°\)", [N("plan.balance.elbow_start")]),
-    (WRONG, r"has radius equal to the sum of the arm's virtual link lengths \({N} m\)",
-     [N("validation.mission.radius", "validation.balance.radius")]),
-    (WRONG, r"about it the tip stays on the circle to {N} m; about a fixed centre it deviates {N} mm over a {N}° sweep",
-     [N("validation.mission.moving", "validation.balance.moving", fmt=NOISE, label="moving centre"),
-      N("validation.mission.fixed_mm", "validation.balance.fixed_mm", label="fixed centre"),
-      N("validation.mission.sweep", "validation.balance.sweep", label="sweep")]),
+    (WRONG, r"has radius equal to the sum of the arm's virtual link lengths, a1 \+ a2 - \(m1 l1 \+ m2 \(a1 \+ l2\)\)/m_T "
+            r"= {N} m \({N} mm shorter than a1 \+ a2\)",
+     [N("validation.mission.radius", "validation.balance.radius", label="radius"),
+      N("validation.mission.shortening_mm", "validation.balance.shortening_mm", label="shortening")]),
+    (WRONG, r"About the initial virtual ground the tip deviates up to {N} mm from that circle over a {N}° sweep, "
+            r"against a bound of {N} mm",
+     [N("validation.mission.fixed_mm", "validation.balance.fixed_mm", label="deviation"),
+      N("validation.mission.sweep", "validation.balance.sweep", label="sweep"),
+      N("validation.mission.bound_mm", "validation.balance.bound_mm", label="bound")]),
+    (WRONG, r"the circle of radius a1 \+ a2 about the initial shoulder \({N} mm over the same sweep\)",
+     [N("validation.mission.shoulder_mm", "validation.balance.shoulder_mm")]),
     (WRONG, r"the paper's model plans a {N}° disturbance \({N}° actual\) and the exact plan {N}°, {N}° with the "
             r"10 kg base\.",
      [N("main_paper.plan_disturbance", label="paper planned"), N("main_paper.disturbance", label="paper actual"),
@@ -181,13 +186,15 @@ FIGURES = [
     (SUMMARY, r"^Momentum drift \(max \|change\|, Table 2 case\): system\.p\.x {N}, system\.p\.y {N}, system\.L\.z {N}$",
      [N("main.drift.system.p.x", fmt=NOISE, label="p.x"), N("main.drift.system.p.y", fmt=NOISE, label="p.y"),
       N("main.drift.system.L.z", fmt=NOISE, label="L.z")]),
-    *((SUMMARY, rf"^  {arm}: radius lambda \+ mu = {{N}} \+ {{N}} = {{N}} m, swept {{N}} deg\n"
-                rf" max deviation {{N}} mm from the circle about the initial virtual ground \(drawn\),\n"
-                rf" {{N}} m about the virtual ground turning with the base$",
-       [N(f"validation.{arm}.lambda", fmt=".4f", label="lambda"), N(f"validation.{arm}.mu", fmt=".4f", label="mu"),
-        N(f"validation.{arm}.radius", fmt=".4f", label="radius"), N(f"validation.{arm}.sweep", label="sweep"),
-        N(f"validation.{arm}.fixed_mm", label="fixed centre"),
-        N(f"validation.{arm}.moving", fmt=NOISE, label="tip on it")]) for arm in ARMS),
+    *((SUMMARY, rf"^  {arm}: radius {{N}} \+ {{N}} = {{N}} m \(virtual links; a1 \+ a2 - {{N}} mm\), swept {{N}} deg\n"
+                rf" max deviation {{N}} mm from it about the initial virtual ground \(drawn\),\n"
+                rf" bound {{N}} mm from the base's rotation and the other arm's swing$",
+       [N(f"validation.{arm}.link1", fmt=".5f", label="link 1"), N(f"validation.{arm}.link2", fmt=".5f", label="link 2"),
+        N(f"validation.{arm}.radius", f"validation.{arm}.links_sum", fmt=".5f", label="radius"),
+        N(f"validation.{arm}.shortening_mm", fmt=".2f", label="shortening"),
+        N(f"validation.{arm}.sweep", label="sweep"),
+        N(f"validation.{arm}.fixed_mm", fmt=".3f", label="deviation"),
+        N(f"validation.{arm}.bound_mm", fmt=".3f", label="bound")]) for arm in ARMS),
     (DESIGN, r"continues bit-identically \(SpaceRobot {N} bytes, PolynomialPlanner {N} bytes\)",
      [N("state_size.robot", label="SpaceRobot"), N("state_size.planner", label="PolynomialPlanner")]),
 ]
@@ -413,7 +420,9 @@ def backward_rate(x, t):
 
 def validate_fig2(unzipped, computed):
     """The Fig. 2 case of the demo: elbows locked straight, equal voltage steps on both shoulders,
-    heavy base; the tip circle about the virtual ground (virtual-manipulator lengths)."""
+    heavy base; the tip against the circle of radius D = a1 + a2 - M l/m_T (the sum of the
+    virtual link lengths) about the initial virtual ground, and the bound on its deviation from
+    the base's rotation and the other arm's swing (src/dynamics/fig2_tests.rs derives both)."""
     robot = Model(unzipped["SpaceRobot"], "validation")
     robot.slave.setupExperiment(startTime=0.0)
     params = {"drive": 1, "base.theta": 0.0} | VALIDATION_BASE
@@ -435,22 +444,41 @@ def validate_fig2(unzipped, computed):
     r = {name: rows[:, j] for j, name in enumerate(robot.outputs)}
     value = robot.get
     m_total = value("base.m") + sum(value(f"{a}.m[{i}]") for a in ARMS for i in JOINTS)
+    rigid = {}  # each arm, elbow locked straight, as one link: a1 + a2, mass, first moment, mount
     for arm in ARMS:
         m1, m2, a1, a2, l1, l2 = (value(f"{arm}.{p}[{i}]") for p in ("m", "a", "l") for i in JOINTS)
-        mass_lc = m1 * l1 + m2 * (a1 + l2)
-        lam, mu = a1 + a2 - mass_lc / m_total, mass_lc / m_total
-        radius = lam + mu
-        s = np.array([value(f"{arm}.mount.x"), value(f"{arm}.mount.y")])
-        th = r["base.theta"]
+        rigid[arm] = (a1 + a2, m1 + m2, m1 * l1 + m2 * (a1 + l2),
+                      np.array([value(f"{arm}.mount.x"), value(f"{arm}.mount.y")]),
+                      (a1 - m1 * l1 / m_total, a2 - m2 * (a1 + l2) / m_total))
+    th0 = r["base.theta"]
+    cm = np.stack([r["system.cm.x"], r["system.cm.y"]], axis=1)
+    for arm, other in zip(ARMS, reversed(ARMS)):
+        length, mass, moment, mount, links = rigid[arm]
+        _, mass_b, moment_b, mount_b, _ = rigid[other]
+        # tip = g + D u(theta_arm), g = r_cm + R(theta0) w - k u(theta_other): the virtual
+        # manipulator; the radius D, and the tip about the fixed initial virtual ground g(0)
+        radius = length - moment / m_total
+        w = mount * (1 - mass / m_total) - mount_b * mass_b / m_total
+        k = moment_b / m_total
+        th_a, th_b = r[f"{arm}.theta[1]"], r[f"{other}.theta[1]"]
+        centre = (cm[0] + np.array([math.cos(th0[0]) * w[0] - math.sin(th0[0]) * w[1],
+                                    math.sin(th0[0]) * w[0] + math.cos(th0[0]) * w[1]])
+                  - k * np.array([math.cos(th_b[0]), math.sin(th_b[0])]))
         tip = np.stack([r[f"{arm}.tip.x"], r[f"{arm}.tip.y"]], axis=1)
-        ground = np.stack([r["base.x"] + np.cos(th) * s[0] - np.sin(th) * s[1],
-                           r["base.y"] + np.sin(th) * s[0] + np.cos(th) * s[1]], axis=1)
-        q1 = r[f"{arm}.q[1]"] + th
+        bound = (2 * np.linalg.norm(w) * np.abs(np.sin((th0 - th0[0]) / 2))
+                 + 2 * k * np.abs(np.sin((th_b - th_b[0]) / 2)) + np.linalg.norm(cm - cm[0], axis=1))
+        # the README's remark: by the point symmetry also the circle of radius a1 + a2 about the
+        # initial shoulder, within the base-rotation term
+        shoulder = np.array([r["base.x"][0] + math.cos(th0[0]) * mount[0] - math.sin(th0[0]) * mount[1],
+                             r["base.y"][0] + math.sin(th0[0]) * mount[0] + math.cos(th0[0]) * mount[1]])
         computed |= {
-            f"validation.{arm}.lambda": lam, f"validation.{arm}.mu": mu, f"validation.{arm}.radius": radius,
-            f"validation.{arm}.fixed_mm": 1e3 * np.abs(np.linalg.norm(tip - ground[0], axis=1) - radius).max(),
-            f"validation.{arm}.moving": np.abs(np.linalg.norm(tip - ground, axis=1) - radius).max(),
-            f"validation.{arm}.sweep": abs(q1[-1] - q1[0]) / DEG,
+            f"validation.{arm}.link1": links[0], f"validation.{arm}.link2": links[1],
+            f"validation.{arm}.radius": radius, f"validation.{arm}.links_sum": links[0] + links[1],
+            f"validation.{arm}.shortening_mm": 1e3 * (length - radius),
+            f"validation.{arm}.fixed_mm": 1e3 * np.abs(np.linalg.norm(tip - centre, axis=1) - radius).max(),
+            f"validation.{arm}.bound_mm": 1e3 * bound.max(),
+            f"validation.{arm}.shoulder_mm": 1e3 * np.abs(np.linalg.norm(tip - shoulder, axis=1) - length).max(),
+            f"validation.{arm}.sweep": abs(th_a[-1] - th_a[0]) / DEG,
         }
     robot.close()
 

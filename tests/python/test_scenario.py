@@ -127,11 +127,67 @@ def test_heavy_base_reduces_the_total_base_disturbance(scenario):
 
 
 def test_validation_tips_move_on_the_analytic_circles(scenario):
-    for arm, (geometry, fixed, moving, sweep) in scenario.circles.items():
+    """Fig. 2 (derivation: src/dynamics/fig2_tests.rs, analysis.circle_geometry), recomputed here
+    from the FMU's parameters and the recorded run. Each elbow locked straight makes an arm one
+    rigid link (length L = a1 + a2, mass M, first moment M l about the shoulder); then
+    tip_A = g_A + D_A u(theta_A) with D_A = L_A - M_A l_A / mT and the virtual ground
+    g_A = r_cm + R(theta0) w_A - k_B u(theta_B). The radius is D_A, not L_A; about the fixed
+    centre g_A(0) the tip deviates from that circle by at most |g_A - g_A(0)|, bounded by the
+    base's rotation and the other arm's swing."""
+    case = scenario.validation
+    variables = ps.variable_names(ps.fmu_paths(FMU_DIR)["robot"])
+
+    def value(name):
+        return case.parameters["robot"].get(name, ps.start_value(variables, name))
+
+    m_total = value("base.m") + sum(value(f"{a}.m[{i}]") for a in ps.ARMS for i in ps.JOINTS)
+    rigid = {}
+    for arm in ps.ARMS:
+        (m1, m2), (a1, a2), (l1, l2) = ([value(f"{arm}.{p}[{i}]") for i in ps.JOINTS] for p in "mal")
+        rigid[arm] = dict(length=a1 + a2, mass=m1 + m2, moment=m1 * l1 + m2 * (a1 + l2),
+                          mount=np.array([value(f"{arm}.mount.x"), value(f"{arm}.mount.y")]))
+
+    def rotated(v, th):
+        return np.stack([np.cos(th) * v[0] - np.sin(th) * v[1], np.sin(th) * v[0] + np.cos(th) * v[1]], axis=1)
+
+    def unit(th):
+        return np.stack([np.cos(th), np.sin(th)], axis=1)
+
+    th0 = case["robot.base.theta"]
+    cm = np.stack([case["robot.system.cm.x"], case["robot.system.cm.y"]], axis=1)
+    for arm, other in zip(ps.ARMS, reversed(ps.ARMS)):
+        geometry, fit = scenario.circles[arm]
+        a, b = rigid[arm], rigid[other]
+        radius = a["length"] - a["moment"] / m_total
+        assert geometry["radius"] == pytest.approx(radius, abs=1e-15)
+        assert a["length"] - geometry["radius"] == pytest.approx(a["moment"] / m_total, abs=1e-15)
+
+        w = a["mount"] * (1 - a["mass"] / m_total) - b["mount"] * b["mass"] / m_total
+        k = b["moment"] / m_total
+        th_a, th_b = case[f"robot.{arm}.theta[1]"], case[f"robot.{other}.theta[1]"]
+        tip = np.stack([case[f"robot.{arm}.tip.x"], case[f"robot.{arm}.tip.y"]], axis=1)
+        ground = cm + rotated(w, th0) - k * unit(th_b)
+        # kinematic consistency of the terms above (exact by forward kinematics for any motion:
+        # a check of this test's algebra and of the FMU's parameters, not of the dynamics)
+        assert np.abs(np.linalg.norm(tip - ground, axis=1) - radius).max() < 1e-12
+        centre = ground[0]
+        assert fit["centre"] == pytest.approx(centre, abs=1e-15)
+
+        distance = np.linalg.norm(tip - centre, axis=1)
+        deviation = np.abs(distance - radius)
+        bound = (2 * np.linalg.norm(w) * np.abs(np.sin((th0 - th0[0]) / 2))
+                 + 2 * k * np.abs(np.sin((th_b - th_b[0]) / 2)) + np.linalg.norm(cm - cm[0], axis=1))
+        assert np.all(deviation <= bound + 1e-12), f"{arm}: off the circle beyond the bound"
+        # not vacuous: the centre stays fixed while the virtual ground moves, so the deviation is
+        # of the bound's size (the bound is what it is made of; observed 0.89 of it), far above rounding
+        assert deviation.max() > 0.2 * bound.max(), f"{arm}: deviation {deviation.max()} m, bound {bound.max()} m"
+        # the bound resolves the radius: a1 + a2 about the same centre leaves it
+        assert np.any(np.abs(distance - a["length"]) > bound), f"{arm}: a1 + a2 fits as well as D"
+        assert fit["deviation"] == pytest.approx(deviation.max(), rel=1e-12)
+        assert fit["bound"] == pytest.approx(bound.max(), rel=1e-12)
+        sweep = abs(th_a[-1] - th_a[0]) / DEG
+        assert fit["sweep"] == pytest.approx(sweep, rel=1e-12)
         assert sweep > 90, f"{arm} swept only {sweep:.0f} deg"
-        assert moving < 1e-6, f"{arm}: {moving} m off the circle about the moving virtual ground"
-        assert fixed < 0.02
-        assert geometry["radius"] == pytest.approx(0.7, abs=1e-12)
 
 
 def test_libcosim_runs_the_ssp_and_equals_the_fmpy_master(scenario, tmp_path):

@@ -26,46 +26,72 @@ from .scenario import (
 
 
 def circle_geometry(robot_fmu: Path, overrides: dict, arm: str) -> dict:
-    """The analytic tip circle of the validation case (elbow locked straight, the two arms
-    point-symmetric about the base CM so the system CM stays at the base CM).
-
-    With the system CM at the origin, tip = r0 + R(theta0) s + sum of link vectors, and
-    r0 = -(1/mT) sum_k m_k (position of body k's CM relative to the base CM). For a straight arm
-    at angle psi and the other arm at psi + pi this collapses to
-        tip = R(theta0) s_arm + (lambda + mu) e(psi),
-        lambda = L - M Lc / mT   (own arm's virtual link),  mu = M Lc / mT  (the other arm's),
-    with M = m1 + m2, M Lc = m1 l1 + m2 (a1 + l2), L = a1 + a2: a circle of radius
-    lambda + mu = L about the virtual ground R(theta0) s_arm (the shoulder, because the CM is
-    the base CM), which turns only with the (small) base rotation."""
+    """The tip circle of the validation case (Fig. 2; the virtual manipulator of Vafa & Dubowsky,
+    derived in src/dynamics/fig2_tests.rs). With the elbows locked straight each arm is one
+    rigid link: length L = a1 + a2, mass M = m1 + m2, first moment M l = m1 l1 + m2 (a1 + l2)
+    about its shoulder. With zero momentum and massless rotors the system CM r_cm stays put, and
+    eliminating the base position from the CM definition gives, for any motion,
+        tip_A = g_A + D_A u(theta_A),   g_A = r_cm + R(theta0) w_A - k_B u(theta_B),
+        D_A = L_A - M_A l_A / mT = (a1 - m1 l1 / mT) + (a2 - m2 (a1 + l2) / mT),
+        w_A = s_A (1 - M_A / mT) - s_B M_B / mT,   k_B = M_B l_B / mT,
+    with u(t) = (cos t, sin t), s the shoulder mounts and theta_A, theta_B the arms' absolute
+    angles. D_A, the sum of the arm's two virtual (dynamic) link lengths, is the paper's radius;
+    the virtual ground g_A moves with the base attitude theta0 and the other arm, so the path is
+    a circle about a fixed point only approximately (circle_deviation)."""
     vs = variable_names(robot_fmu)
 
     def value(name):
         return overrides.get(name, start_value(vs, name))
 
-    m1, m2 = value(f"{arm}.m[1]"), value(f"{arm}.m[2]")
-    a1, a2 = value(f"{arm}.a[1]"), value(f"{arm}.a[2]")
-    l1, l2 = value(f"{arm}.l[1]"), value(f"{arm}.l[2]")
     m_total = value("base.m") + sum(value(f"{a}.m[{i}]") for a in ARMS for i in JOINTS)
-    mass = m1 + m2
-    mass_lc = m1 * l1 + m2 * (a1 + l2)
-    lam = a1 + a2 - mass_lc / m_total
-    mu = mass_lc / m_total
-    mount = np.array([value(f"{arm}.mount.x"), value(f"{arm}.mount.y")])
-    return {"lambda": lam, "mu": mu, "radius": lam + mu, "mount": mount, "M": mass, "mT": m_total}
+
+    def rigid_arm(name):
+        m1, m2 = value(f"{name}.m[1]"), value(f"{name}.m[2]")
+        a1, a2 = value(f"{name}.a[1]"), value(f"{name}.a[2]")
+        l1, l2 = value(f"{name}.l[1]"), value(f"{name}.l[2]")
+        mount = np.array([value(f"{name}.mount.x"), value(f"{name}.mount.y")])
+        links = (a1 - m1 * l1 / m_total, a2 - m2 * (a1 + l2) / m_total)
+        return a1 + a2, m1 + m2, m1 * l1 + m2 * (a1 + l2), mount, links
+
+    other = next(a for a in ARMS if a != arm)
+    length, mass, _, mount, links = rigid_arm(arm)
+    _, mass_b, moment_b, mount_b, _ = rigid_arm(other)
+    return {
+        "links": links, "radius": links[0] + links[1], "length": length, "other": other,
+        "w": mount * (1 - mass / m_total) - mount_b * mass_b / m_total, "k_other": moment_b / m_total,
+    }
 
 
-def circle_deviation(case: Case, geometry: dict, arm: str) -> tuple[float, float]:
-    """Max |distance from centre - radius|: about the initial virtual ground (the fixed circle
-    drawn) and about the virtual ground moving with the base (the derivation's exact claim)."""
+def _rotate(v: np.ndarray, th: np.ndarray) -> np.ndarray:
+    """R(th) v for each th: (n, 2)."""
+    c, s = np.cos(th), np.sin(th)
+    return np.stack([c * v[0] - s * v[1], s * v[0] + c * v[1]], axis=1)
+
+
+def _unit(th: np.ndarray) -> np.ndarray:
+    return np.stack([np.cos(th), np.sin(th)], axis=1)
+
+
+def circle_deviation(case: Case, geometry: dict, arm: str) -> dict:
+    """The tip against the circle of radius D_A about the fixed centre c_A = g_A(0), the initial
+    virtual ground (circle_geometry). tip - c_A = D_A u(theta_A) + delta with
+    delta = (R(theta0) - R(theta0(0))) w_A - k_B (u(theta_B) - u(theta_B(0))) + (r_cm - r_cm(0)),
+    so at each sample | |tip - c_A| - D_A | <= |delta|
+        <= 2 |w_A| |sin(dtheta0 / 2)| + 2 k_B |sin(dtheta_B / 2)| + |dr_cm|,
+    the bound from the base's rotation and the other arm's swing since the start. Returns the
+    centre, the largest deviation and the largest bound along the run, and the arm's sweep."""
+    th0 = case["robot.base.theta"]
+    th_a = case[f"robot.{arm}.theta[1]"]
+    th_b = case[f"robot.{geometry['other']}.theta[1]"]
+    cm = np.stack([case["robot.system.cm.x"], case["robot.system.cm.y"]], axis=1)
     tip = np.stack([case[f"robot.{arm}.tip.x"], case[f"robot.{arm}.tip.y"]], axis=1)
-    base = np.stack([case["robot.base.x"], case["robot.base.y"]], axis=1)
-    th = case["robot.base.theta"]
-    s = geometry["mount"]
-    ground = base + np.stack([np.cos(th) * s[0] - np.sin(th) * s[1], np.sin(th) * s[0] + np.cos(th) * s[1]], axis=1)
-    r = geometry["radius"]
-    fixed = np.abs(np.linalg.norm(tip - ground[0], axis=1) - r).max()
-    moving = np.abs(np.linalg.norm(tip - ground, axis=1) - r).max()
-    return float(fixed), float(moving)
+    w, k = geometry["w"], geometry["k_other"]
+    centre = cm[0] + _rotate(w, th0[:1])[0] - k * _unit(th_b[:1])[0]
+    deviation = np.abs(np.linalg.norm(tip - centre, axis=1) - geometry["radius"])
+    bound = (2 * np.linalg.norm(w) * np.abs(np.sin((th0 - th0[0]) / 2))
+             + 2 * k * np.abs(np.sin((th_b - th_b[0]) / 2)) + np.linalg.norm(cm - cm[0], axis=1))
+    return {"centre": centre, "deviation": float(deviation.max()), "bound": float(bound.max()),
+            "sweep": abs(th_a[-1] - th_a[0]) / DEG}
 
 
 def disturbance(case: Case) -> float:
@@ -193,10 +219,12 @@ def summary_text(main: Case, heavy: Case, main_paper: Case, heavy_paper: Case, v
     if validation is not None and circles:
         add("")
         add(f"Validation (Fig. 2): base 400 kg / 300 kg m^2, elbows locked, {VALIDATION_VOLTAGE} V on both shoulders, {VALIDATION_TIME:g} s")
-        for arm, (geo, dev_fixed, dev_moving, sweep) in circles.items():
-            add(f"  {arm}: radius lambda + mu = {geo['lambda']:.4f} + {geo['mu']:.4f} = {geo['radius']:.4f} m, swept {sweep:.0f} deg")
-            add(f"    max deviation {dev_fixed * 1e3:.3f} mm from the circle about the initial virtual ground (drawn),")
-            add(f"    {dev_moving:.1e} m about the virtual ground turning with the base")
+        for arm, (geo, fit) in circles.items():
+            links = " + ".join(f"{x:.5f}" for x in geo["links"])
+            add(f"  {arm}: radius {links} = {geo['radius']:.5f} m (virtual links; a1 + a2 - "
+                f"{(geo['length'] - geo['radius']) * 1e3:.2f} mm), swept {fit['sweep']:.0f} deg")
+            add(f"    max deviation {fit['deviation'] * 1e3:.3f} mm from it about the initial virtual ground (drawn),")
+            add(f"    bound {fit['bound'] * 1e3:.3f} mm from the base's rotation and the other arm's swing")
     if timings:
         add("")
         add("Wall time: " + ", ".join(f"{k} {v:.1f} s" for k, v in timings.items()))

@@ -22,7 +22,6 @@ from .paths import default_fmu_dir, default_out_dir, require
 from .plots import CSV_FILES, write_csv, write_plots
 from .scenario import (
     ARMS,
-    DEG,
     HEAVY_BASE,
     JOINTS,
     PAPER_MODEL,
@@ -78,9 +77,7 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     circles = {}
     for arm in ARMS:
         geo = circle_geometry(robot_fmu, validation.parameters["robot"], arm)
-        fixed, moving = circle_deviation(validation, geo, arm)
-        q1 = validation[f"robot.{arm}.q[1]"] + validation["robot.base.theta"]
-        circles[arm] = (geo, fixed, moving, abs(q1[-1] - q1[0]) / DEG)
+        circles[arm] = (geo, circle_deviation(validation, geo, arm))
     files = [
         write_csv(case.results, plots / name)
         for case, name in zip((main_case, heavy, main_paper, heavy_paper, validation), CSV_FILES)

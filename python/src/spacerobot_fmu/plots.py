@@ -32,14 +32,14 @@ def plot_tip_circles(case: Case, circles: dict, path: Path) -> Path:
     colors = {"mission": "tab:blue", "balance": "tab:red"}
     phi = np.linspace(0, 2 * np.pi, 721)
     for arm in ARMS:
-        geo = circles[arm][0]
-        c = geo["mount"]
+        geo, fit = circles[arm]
+        c = fit["centre"]
         x, y = case[f"robot.{arm}.tip.x"], case[f"robot.{arm}.tip.y"]
         ax.plot(x, y, color=colors[arm], lw=3.5, alpha=0.6, label=f"{arm} tip (simulated)")
         ax.plot(x[0], y[0], "o", color=colors[arm], ms=6, label=f"{arm} tip start")
         ax.plot(c[0] + geo["radius"] * np.cos(phi), c[1] + geo["radius"] * np.sin(phi), "--", color="k", lw=0.9,
-                label=f"{arm} analytic circle, r = \u03bb + \u03bc = {geo['radius']:.3f} m")
-        ax.plot(*c, "x", color=colors[arm], ms=9, mew=2, label=f"{arm} virtual ground")
+                label=f"{arm}: r = sum of virtual links = {geo['radius']:.5f} m (tip within {fit['deviation'] * 1e3:.2f} mm)")
+        ax.plot(*c, "x", color=colors[arm], ms=9, mew=2, label=f"{arm} initial virtual ground")
     ax.set_aspect("equal")
     ax.set_xlabel("X_tip [m]")
     ax.set_ylabel("Y_tip [m]")
