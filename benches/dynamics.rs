@@ -11,7 +11,9 @@
 //! - `fmi2GetDerivatives/paper/{voltage,servo}`: Model Exchange, one right-hand side through
 //!   the C ABI as an importer's solver asks for it (`fmi2SetContinuousStates` of a new state,
 //!   then `fmi2GetDerivatives`);
-//! - `fmi3DoStep_1ms/paper/...`: one 1 ms `fmi3DoStep`, as `fmi2DoStep_1ms/paper/...`.
+//! - `fmi3DoStep_1ms/paper/...`: one 1 ms `fmi3DoStep`, as `fmi2DoStep_1ms/paper/...`;
+//! - `planner/{plan,sample}/{paper,exact}`: planning at initialization and one sample of the
+//!   references, in each planning model.
 //!
 //! Running simulations start from a warm state (100 steps in, the step-size guess adapted) and
 //! are rewound to it every 100 steps (outside the timing) so that every sample sees the same
@@ -634,11 +636,42 @@ fn fmu_fmi3_do_step(c: &mut Criterion) {
     }
 }
 
+/// The planner: planning at initialization (the root finding of model 2 included) and one
+/// sample of the references (what its fmi2DoStep and outputs cost).
+fn planner(c: &mut Criterion) {
+    use spacerobot_fmu::models::polynomial_planner::default_spec;
+    use spacerobot_fmu::planner::{PlanningModel, plan};
+    let desc = paper();
+    let spec = default_spec(&desc).unwrap();
+    for (name, model) in [
+        ("paper", PlanningModel::Paper),
+        ("exact", PlanningModel::Exact),
+    ] {
+        let spec = spacerobot_fmu::planner::PlanSpec {
+            model,
+            ..spec.clone()
+        };
+        c.bench_function(&format!("planner/plan/{name}"), |b| {
+            b.iter(|| black_box(plan(&desc.robot, &spec).unwrap()))
+        });
+        let plan = plan(&desc.robot, &spec).unwrap();
+        let mut sample = plan.new_sample();
+        let mut t = 0.0;
+        c.bench_function(&format!("planner/sample/{name}"), |b| {
+            b.iter(|| {
+                t = (t + 1e-3) % 10.0;
+                plan.sample_into(black_box(t), &mut sample);
+                black_box(sample.base_theta_plan)
+            })
+        });
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = shipped_robots, fmu_do_step, scaling, fmu_model_exchange, fmu_fmi3_do_step
+    targets = shipped_robots, fmu_do_step, scaling, planner, fmu_model_exchange, fmu_fmi3_do_step
 }
 criterion_main!(benches);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{c3389852-1580-5c1d-9516-ce21e66971cc}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{8ef69762-1ca4-5958-84e4-624c852e9503}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -27,6 +27,10 @@
     <Unit name="rad/s3">
       <BaseUnit s="-3" rad="1"/>
       <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s4">
+      <BaseUnit s="-4" rad="1"/>
+      <DisplayUnit name="deg/s4" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -1199,583 +1203,613 @@
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="base.quaternion.w" valueReference="267" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[1]" valueReference="267" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="base.quaternion.x" valueReference="268" description="base attitude quaternion, x" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[2]" valueReference="268" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="base.quaternion.y" valueReference="269" description="base attitude quaternion, y" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[3]" valueReference="269" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="base.quaternion.z" valueReference="270" description="base attitude quaternion, z" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="grapple.ddddq_ref[4]" valueReference="270" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="base.omega.x" valueReference="271" description="base angular velocity (inertial) x" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.ddddq_ref[1]" valueReference="271" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="base.omega.y" valueReference="272" description="base angular velocity (inertial) y" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.ddddq_ref[2]" valueReference="272" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="base.omega.z" valueReference="273" description="base angular velocity (inertial) z" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="tool.ddddq_ref[3]" valueReference="273" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="system.cm.x" valueReference="274" description="system CM x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.ddddq_ref[1]" valueReference="274" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="system.cm.y" valueReference="275" description="system CM y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.ddddq_ref[2]" valueReference="275" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="system.cm.z" valueReference="276" description="system CM z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.ddddq_ref[3]" valueReference="276" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="system.p.x" valueReference="277" description="linear momentum x" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.w" valueReference="277" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="system.p.y" valueReference="278" description="linear momentum y" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.x" valueReference="278" description="base attitude quaternion, x" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="system.p.z" valueReference="279" description="linear momentum z" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="base.quaternion.y" valueReference="279" description="base attitude quaternion, y" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="system.L.x" valueReference="280" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.quaternion.z" valueReference="280" description="base attitude quaternion, z" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="system.L.y" valueReference="281" description="angular momentum about the system CM, y" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.omega.x" valueReference="281" description="base angular velocity (inertial) x" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="system.L.z" valueReference="282" description="angular momentum about the system CM, z" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="base.omega.y" valueReference="282" description="base angular velocity (inertial) y" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="system.energy" valueReference="283" description="kinetic energy, rotors included" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="base.omega.z" valueReference="283" description="base angular velocity (inertial) z" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="grapple.current[1]" valueReference="284" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.x" valueReference="284" description="system CM x" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="grapple.current[2]" valueReference="285" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.y" valueReference="285" description="system CM y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="grapple.current[3]" valueReference="286" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.cm.z" valueReference="286" description="system CM z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="grapple.current[4]" valueReference="287" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.x" valueReference="287" description="linear momentum x" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="tool.current[1]" valueReference="288" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.y" valueReference="288" description="linear momentum y" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="tool.current[2]" valueReference="289" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.p.z" valueReference="289" description="linear momentum z" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="tool.current[3]" valueReference="290" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.x" valueReference="290" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="boom.current[1]" valueReference="291" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.y" valueReference="291" description="angular momentum about the system CM, y" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="boom.current[2]" valueReference="292" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.L.z" valueReference="292" description="angular momentum about the system CM, z" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="boom.current[3]" valueReference="293" description="armature current" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.energy" valueReference="293" description="kinetic energy, rotors included" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="grapple.torque[1]" valueReference="294" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[1]" valueReference="294" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="grapple.torque[2]" valueReference="295" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[2]" valueReference="295" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="grapple.torque[3]" valueReference="296" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[3]" valueReference="296" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="grapple.torque[4]" valueReference="297" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="grapple.current[4]" valueReference="297" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="tool.torque[1]" valueReference="298" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[1]" valueReference="298" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="tool.torque[2]" valueReference="299" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[2]" valueReference="299" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="tool.torque[3]" valueReference="300" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tool.current[3]" valueReference="300" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="boom.torque[1]" valueReference="301" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[1]" valueReference="301" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="boom.torque[2]" valueReference="302" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[2]" valueReference="302" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="boom.torque[3]" valueReference="303" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[3]" valueReference="303" description="armature current" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="grapple.voltage[1]" valueReference="304" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[1]" valueReference="304" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="grapple.voltage[2]" valueReference="305" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[2]" valueReference="305" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="grapple.voltage[3]" valueReference="306" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[3]" valueReference="306" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="grapple.voltage[4]" valueReference="307" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="grapple.torque[4]" valueReference="307" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="tool.voltage[1]" valueReference="308" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[1]" valueReference="308" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="tool.voltage[2]" valueReference="309" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[2]" valueReference="309" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="tool.voltage[3]" valueReference="310" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="tool.torque[3]" valueReference="310" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="boom.voltage[1]" valueReference="311" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[1]" valueReference="311" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="boom.voltage[2]" valueReference="312" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[2]" valueReference="312" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="boom.voltage[3]" valueReference="313" description="voltage applied to the motor" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[3]" valueReference="313" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="grapple.tip.x" valueReference="314" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[1]" valueReference="314" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="grapple.tip.y" valueReference="315" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[2]" valueReference="315" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="grapple.tip.z" valueReference="316" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.voltage[3]" valueReference="316" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="grapple.tip.vx" valueReference="317" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.voltage[4]" valueReference="317" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="grapple.tip.vy" valueReference="318" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.voltage[1]" valueReference="318" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="grapple.tip.vz" valueReference="319" description="tip velocity z" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.voltage[2]" valueReference="319" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="tool.tip.x" valueReference="320" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="tool.voltage[3]" valueReference="320" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="tool.tip.y" valueReference="321" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.voltage[1]" valueReference="321" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="tool.tip.z" valueReference="322" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.voltage[2]" valueReference="322" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="tool.tip.vx" valueReference="323" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="boom.voltage[3]" valueReference="323" description="voltage applied to the motor" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="tool.tip.vy" valueReference="324" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.tip.x" valueReference="324" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="tool.tip.vz" valueReference="325" description="tip velocity z" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.tip.y" valueReference="325" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="boom.tip.x" valueReference="326" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.z" valueReference="326" description="tip z" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="boom.tip.y" valueReference="327" description="tip y" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.tip.vx" valueReference="327" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="boom.tip.z" valueReference="328" description="tip z" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.tip.vy" valueReference="328" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="boom.tip.vx" valueReference="329" description="tip velocity x" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.vz" valueReference="329" description="tip velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="boom.tip.vy" valueReference="330" description="tip velocity y" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.tip.x" valueReference="330" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="boom.tip.vz" valueReference="331" description="tip velocity z" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.tip.y" valueReference="331" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="base.attitude.w" valueReference="332" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tool.tip.z" valueReference="332" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="base.attitude.x" valueReference="333" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tool.tip.vx" valueReference="333" description="tip velocity x" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="base.attitude.y" valueReference="334" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tool.tip.vy" valueReference="334" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="base.attitude.z" valueReference="335" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tool.tip.vz" valueReference="335" description="tip velocity z" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="base.body.omega.x" valueReference="336" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="boom.tip.x" valueReference="336" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="base.body.omega.y" valueReference="337" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="boom.tip.y" valueReference="337" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="base.body.omega.z" valueReference="338" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="boom.tip.z" valueReference="338" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="base.body.v.x" valueReference="339" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="boom.tip.vx" valueReference="339" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="base.body.v.y" valueReference="340" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="boom.tip.vy" valueReference="340" description="tip velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="base.body.v.z" valueReference="341" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="boom.tip.vz" valueReference="341" description="tip velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="der(base.x)" valueReference="342" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="203" unit="m/s"/>
+    <ScalarVariable name="base.attitude.w" valueReference="342" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="der(base.y)" valueReference="343" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="204" unit="m/s"/>
+    <ScalarVariable name="base.attitude.x" valueReference="343" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="der(base.z)" valueReference="344" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="205" unit="m/s"/>
+    <ScalarVariable name="base.attitude.y" valueReference="344" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="der(base.attitude.w)" valueReference="345" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="344" unit="1/s"/>
+    <ScalarVariable name="base.attitude.z" valueReference="345" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="der(base.attitude.x)" valueReference="346" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="345" unit="1/s"/>
+    <ScalarVariable name="base.body.omega.x" valueReference="346" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="der(base.attitude.y)" valueReference="347" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="346" unit="1/s"/>
+    <ScalarVariable name="base.body.omega.y" valueReference="347" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="der(base.attitude.z)" valueReference="348" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="347" unit="1/s"/>
+    <ScalarVariable name="base.body.omega.z" valueReference="348" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="der(base.body.omega.x)" valueReference="349" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="348" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="base.body.v.x" valueReference="349" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="der(base.body.omega.y)" valueReference="350" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="349" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="base.body.v.y" valueReference="350" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="der(base.body.omega.z)" valueReference="351" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="350" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="base.body.v.z" valueReference="351" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="der(base.body.v.x)" valueReference="352" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="351" unit="m/s2"/>
+    <ScalarVariable name="der(base.x)" valueReference="352" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="203" unit="m/s"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="der(base.body.v.y)" valueReference="353" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="352" unit="m/s2"/>
+    <ScalarVariable name="der(base.y)" valueReference="353" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="204" unit="m/s"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="der(base.body.v.z)" valueReference="354" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="353" unit="m/s2"/>
+    <ScalarVariable name="der(base.z)" valueReference="354" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="205" unit="m/s"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="der(grapple.q[1])" valueReference="355" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="209" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.attitude.w)" valueReference="355" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="354" unit="1/s"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="der(grapple.q[2])" valueReference="356" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="210" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.attitude.x)" valueReference="356" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="355" unit="1/s"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="der(grapple.q[3])" valueReference="357" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="211" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.attitude.y)" valueReference="357" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="356" unit="1/s"/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="der(grapple.q[4])" valueReference="358" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="212" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.attitude.z)" valueReference="358" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="357" unit="1/s"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="der(tool.q[1])" valueReference="359" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="213" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.omega.x)" valueReference="359" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="358" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="der(tool.q[2])" valueReference="360" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="214" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.omega.y)" valueReference="360" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="359" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="der(tool.q[3])" valueReference="361" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="215" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.omega.z)" valueReference="361" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="360" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="der(boom.q[1])" valueReference="362" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="216" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.x)" valueReference="362" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="361" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="der(boom.q[2])" valueReference="363" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="217" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.y)" valueReference="363" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="362" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="der(boom.q[3])" valueReference="364" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="218" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.z)" valueReference="364" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="363" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="der(grapple.dq[1])" valueReference="365" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="219" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(grapple.q[1])" valueReference="365" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="209" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="der(grapple.dq[2])" valueReference="366" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="220" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(grapple.q[2])" valueReference="366" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="210" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="der(grapple.dq[3])" valueReference="367" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="221" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(grapple.q[3])" valueReference="367" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="211" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="der(grapple.dq[4])" valueReference="368" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="222" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(grapple.q[4])" valueReference="368" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="212" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="der(tool.dq[1])" valueReference="369" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="223" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(tool.q[1])" valueReference="369" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="213" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="der(tool.dq[2])" valueReference="370" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="224" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(tool.q[2])" valueReference="370" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="214" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="der(tool.dq[3])" valueReference="371" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="225" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(tool.q[3])" valueReference="371" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="215" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="der(boom.dq[1])" valueReference="372" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="226" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(boom.q[1])" valueReference="372" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="216" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="der(boom.dq[2])" valueReference="373" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="227" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(boom.q[2])" valueReference="373" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="217" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="der(boom.dq[3])" valueReference="374" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="228" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(boom.q[3])" valueReference="374" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="218" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="der(grapple.current[1])" valueReference="375" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="296" unit="A/s"/>
+    <ScalarVariable name="der(grapple.dq[1])" valueReference="375" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="219" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="der(grapple.current[2])" valueReference="376" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="297" unit="A/s"/>
+    <ScalarVariable name="der(grapple.dq[2])" valueReference="376" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="220" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="der(grapple.current[3])" valueReference="377" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="298" unit="A/s"/>
+    <ScalarVariable name="der(grapple.dq[3])" valueReference="377" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="221" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="der(grapple.current[4])" valueReference="378" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="299" unit="A/s"/>
+    <ScalarVariable name="der(grapple.dq[4])" valueReference="378" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="222" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="der(tool.current[1])" valueReference="379" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="300" unit="A/s"/>
+    <ScalarVariable name="der(tool.dq[1])" valueReference="379" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="223" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="der(tool.current[2])" valueReference="380" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="301" unit="A/s"/>
+    <ScalarVariable name="der(tool.dq[2])" valueReference="380" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="224" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="der(tool.current[3])" valueReference="381" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="302" unit="A/s"/>
+    <ScalarVariable name="der(tool.dq[3])" valueReference="381" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="225" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="der(boom.current[1])" valueReference="382" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="303" unit="A/s"/>
+    <ScalarVariable name="der(boom.dq[1])" valueReference="382" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="226" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="der(boom.current[2])" valueReference="383" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="304" unit="A/s"/>
+    <ScalarVariable name="der(boom.dq[2])" valueReference="383" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="227" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="der(boom.current[3])" valueReference="384" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="305" unit="A/s"/>
+    <ScalarVariable name="der(boom.dq[3])" valueReference="384" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="228" unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 397 -->
+    <ScalarVariable name="der(grapple.current[1])" valueReference="385" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="306" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 398 -->
+    <ScalarVariable name="der(grapple.current[2])" valueReference="386" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="307" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 399 -->
+    <ScalarVariable name="der(grapple.current[3])" valueReference="387" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="308" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 400 -->
+    <ScalarVariable name="der(grapple.current[4])" valueReference="388" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="309" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 401 -->
+    <ScalarVariable name="der(tool.current[1])" valueReference="389" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="310" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 402 -->
+    <ScalarVariable name="der(tool.current[2])" valueReference="390" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="311" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 403 -->
+    <ScalarVariable name="der(tool.current[3])" valueReference="391" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="312" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 404 -->
+    <ScalarVariable name="der(boom.current[1])" valueReference="392" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="313" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 405 -->
+    <ScalarVariable name="der(boom.current[2])" valueReference="393" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="314" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 406 -->
+    <ScalarVariable name="der(boom.current[3])" valueReference="394" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="315" unit="A/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="203" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="204" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="205" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="206" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="207" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="208" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="209" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="210" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="211" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="212" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="213" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="214" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="215" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="216" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="217" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="218" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="219" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="220" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="221" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="222" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="223" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="224" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="225" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="226" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="227" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="228" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="279" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="280" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="281" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="282" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="283" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="284" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="285" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="286" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="287" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="288" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="289" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="290" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="291" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="292" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="293" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="294" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="295" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="296" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="297" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="298" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="299" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="300" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="301" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="302" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="303" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="304" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="305" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="306" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="307" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="308" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="309" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="310" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="311" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="312" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="313" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="314" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="315" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
-      <Unknown index="320"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="323"/>
-      <Unknown index="324"/>
-      <Unknown index="325"/>
-      <Unknown index="326" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="327" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="328" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="329" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="330" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="331" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="332" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="333" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="334" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="335" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="336" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="337" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="338" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="339" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="340" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="341" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="342" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-      <Unknown index="343" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
+      <Unknown index="203" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="204" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="205" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="206" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="207" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="208" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="209" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="210" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="211" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="212" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="213" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="214" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="215" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="216" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="217" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="218" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="219" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="220" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="221" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="222" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="223" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="224" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="225" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="226" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="227" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="228" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="289" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="290" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="291" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="292" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="293" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="294" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="295" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="296" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="297" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="298" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="299" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="300" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="301" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="302" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="303" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="304" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="305" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="306" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="307" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="308" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="309" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="310" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="311" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="312" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="313" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="314" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="315" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="316" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="317" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="318" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="319" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="320" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="321" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="322" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="323" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="324" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="325" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="337" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="338" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="339" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="340" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="341" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="342" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="343" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="344" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="345" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="346" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="347" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="348" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="349" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="350" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="351" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="352" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="353" dependencies="203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="354"/>
-      <Unknown index="355"/>
-      <Unknown index="356"/>
-      <Unknown index="357"/>
-      <Unknown index="358"/>
-      <Unknown index="359"/>
-      <Unknown index="360"/>
-      <Unknown index="361"/>
-      <Unknown index="362"/>
-      <Unknown index="363"/>
       <Unknown index="364"/>
       <Unknown index="365"/>
       <Unknown index="366"/>
@@ -1809,18 +1843,18 @@
       <Unknown index="394"/>
       <Unknown index="395"/>
       <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
       <Unknown index="289"/>
       <Unknown index="290"/>
       <Unknown index="291"/>
@@ -1929,6 +1963,16 @@
       <Unknown index="394"/>
       <Unknown index="395"/>
       <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{c3389852-1580-5c1d-9516-ce21e66971cc}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{8ef69762-1ca4-5958-84e4-624c852e9503}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -27,6 +27,10 @@
     <Unit name="rad/s3">
       <BaseUnit s="-3" rad="1"/>
       <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s4">
+      <BaseUnit s="-4" rad="1"/>
+      <DisplayUnit name="deg/s4" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -101,6 +105,7 @@
     <Float64Type name="rad/s" unit="rad/s" displayUnit="deg/s"/>
     <Float64Type name="rad/s2" unit="rad/s2" displayUnit="deg/s2"/>
     <Float64Type name="rad/s3" unit="rad/s3" displayUnit="deg/s3"/>
+    <Float64Type name="rad/s4" unit="rad/s4" displayUnit="deg/s4"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, bad arguments, refused values"/>
@@ -390,227 +395,227 @@
     <Float64 name="boom.dddq_ref[1]" valueReference="276" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
     <Float64 name="boom.dddq_ref[2]" valueReference="277" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
     <Float64 name="boom.dddq_ref[3]" valueReference="278" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="base.quaternion.w" valueReference="279" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.quaternion.x" valueReference="280" description="base attitude quaternion, x" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.quaternion.y" valueReference="281" description="base attitude quaternion, y" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.quaternion.z" valueReference="282" description="base attitude quaternion, z" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.omega.x" valueReference="283" description="base angular velocity (inertial) x" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="base.omega.y" valueReference="284" description="base angular velocity (inertial) y" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="base.omega.z" valueReference="285" description="base angular velocity (inertial) z" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="system.cm.x" valueReference="286" description="system CM x" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.cm.y" valueReference="287" description="system CM y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.cm.z" valueReference="288" description="system CM z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.p.x" valueReference="289" description="linear momentum x" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.p.y" valueReference="290" description="linear momentum y" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.p.z" valueReference="291" description="linear momentum z" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.L.x" valueReference="292" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous" declaredType="kg.m2/s"/>
-    <Float64 name="system.L.y" valueReference="293" description="angular momentum about the system CM, y" causality="output" variability="continuous" declaredType="kg.m2/s"/>
-    <Float64 name="system.L.z" valueReference="294" description="angular momentum about the system CM, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
-    <Float64 name="system.energy" valueReference="295" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
-    <Float64 name="grapple.current[1]" valueReference="296" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[2]" valueReference="297" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[3]" valueReference="298" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[4]" valueReference="299" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[1]" valueReference="300" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[2]" valueReference="301" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[3]" valueReference="302" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[1]" valueReference="303" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[2]" valueReference="304" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[3]" valueReference="305" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.torque[1]" valueReference="306" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[2]" valueReference="307" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[3]" valueReference="308" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[4]" valueReference="309" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[1]" valueReference="310" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[2]" valueReference="311" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[3]" valueReference="312" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[1]" valueReference="313" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[2]" valueReference="314" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[3]" valueReference="315" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.voltage[1]" valueReference="316" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[2]" valueReference="317" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[3]" valueReference="318" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[4]" valueReference="319" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[1]" valueReference="320" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[2]" valueReference="321" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[3]" valueReference="322" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[1]" valueReference="323" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[2]" valueReference="324" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[3]" valueReference="325" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.tip.x" valueReference="326" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="grapple.tip.y" valueReference="327" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="grapple.tip.z" valueReference="328" description="tip z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="grapple.tip.vx" valueReference="329" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="grapple.tip.vy" valueReference="330" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="grapple.tip.vz" valueReference="331" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="tool.tip.x" valueReference="332" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="tool.tip.y" valueReference="333" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="tool.tip.z" valueReference="334" description="tip z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="tool.tip.vx" valueReference="335" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="tool.tip.vy" valueReference="336" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="tool.tip.vz" valueReference="337" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="boom.tip.x" valueReference="338" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="boom.tip.y" valueReference="339" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="boom.tip.z" valueReference="340" description="tip z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="boom.tip.vx" valueReference="341" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="boom.tip.vy" valueReference="342" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="boom.tip.vz" valueReference="343" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="base.attitude.w" valueReference="344" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.x" valueReference="345" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.y" valueReference="346" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.z" valueReference="347" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.body.omega.x" valueReference="348" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.omega.y" valueReference="349" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.omega.z" valueReference="350" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.v.x" valueReference="351" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="base.body.v.y" valueReference="352" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="base.body.v.z" valueReference="353" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="der(base.x)" valueReference="354" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="203"/>
-    <Float64 name="der(base.y)" valueReference="355" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="204"/>
-    <Float64 name="der(base.z)" valueReference="356" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="205"/>
-    <Float64 name="der(base.attitude.w)" valueReference="357" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="344"/>
-    <Float64 name="der(base.attitude.x)" valueReference="358" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="345"/>
-    <Float64 name="der(base.attitude.y)" valueReference="359" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="346"/>
-    <Float64 name="der(base.attitude.z)" valueReference="360" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="347"/>
-    <Float64 name="der(base.body.omega.x)" valueReference="361" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="348"/>
-    <Float64 name="der(base.body.omega.y)" valueReference="362" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="349"/>
-    <Float64 name="der(base.body.omega.z)" valueReference="363" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="350"/>
-    <Float64 name="der(base.body.v.x)" valueReference="364" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="351"/>
-    <Float64 name="der(base.body.v.y)" valueReference="365" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="352"/>
-    <Float64 name="der(base.body.v.z)" valueReference="366" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="353"/>
-    <Float64 name="der(grapple.q[1])" valueReference="367" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="209"/>
-    <Float64 name="der(grapple.q[2])" valueReference="368" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="210"/>
-    <Float64 name="der(grapple.q[3])" valueReference="369" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="211"/>
-    <Float64 name="der(grapple.q[4])" valueReference="370" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="212"/>
-    <Float64 name="der(tool.q[1])" valueReference="371" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="213"/>
-    <Float64 name="der(tool.q[2])" valueReference="372" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="214"/>
-    <Float64 name="der(tool.q[3])" valueReference="373" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="215"/>
-    <Float64 name="der(boom.q[1])" valueReference="374" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="216"/>
-    <Float64 name="der(boom.q[2])" valueReference="375" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="217"/>
-    <Float64 name="der(boom.q[3])" valueReference="376" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="218"/>
-    <Float64 name="der(grapple.dq[1])" valueReference="377" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="219"/>
-    <Float64 name="der(grapple.dq[2])" valueReference="378" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="220"/>
-    <Float64 name="der(grapple.dq[3])" valueReference="379" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="221"/>
-    <Float64 name="der(grapple.dq[4])" valueReference="380" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="222"/>
-    <Float64 name="der(tool.dq[1])" valueReference="381" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="223"/>
-    <Float64 name="der(tool.dq[2])" valueReference="382" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="224"/>
-    <Float64 name="der(tool.dq[3])" valueReference="383" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="225"/>
-    <Float64 name="der(boom.dq[1])" valueReference="384" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="226"/>
-    <Float64 name="der(boom.dq[2])" valueReference="385" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="227"/>
-    <Float64 name="der(boom.dq[3])" valueReference="386" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="228"/>
-    <Float64 name="der(grapple.current[1])" valueReference="387" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="296"/>
-    <Float64 name="der(grapple.current[2])" valueReference="388" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="297"/>
-    <Float64 name="der(grapple.current[3])" valueReference="389" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="298"/>
-    <Float64 name="der(grapple.current[4])" valueReference="390" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="299"/>
-    <Float64 name="der(tool.current[1])" valueReference="391" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="300"/>
-    <Float64 name="der(tool.current[2])" valueReference="392" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="301"/>
-    <Float64 name="der(tool.current[3])" valueReference="393" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="302"/>
-    <Float64 name="der(boom.current[1])" valueReference="394" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="303"/>
-    <Float64 name="der(boom.current[2])" valueReference="395" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="304"/>
-    <Float64 name="der(boom.current[3])" valueReference="396" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="305"/>
+    <Float64 name="grapple.ddddq_ref[1]" valueReference="279" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[2]" valueReference="280" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[3]" valueReference="281" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[4]" valueReference="282" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[1]" valueReference="283" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[2]" valueReference="284" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[3]" valueReference="285" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[1]" valueReference="286" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[2]" valueReference="287" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[3]" valueReference="288" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="base.quaternion.w" valueReference="289" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.quaternion.x" valueReference="290" description="base attitude quaternion, x" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.quaternion.y" valueReference="291" description="base attitude quaternion, y" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.quaternion.z" valueReference="292" description="base attitude quaternion, z" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.omega.x" valueReference="293" description="base angular velocity (inertial) x" causality="output" variability="continuous" declaredType="rad/s"/>
+    <Float64 name="base.omega.y" valueReference="294" description="base angular velocity (inertial) y" causality="output" variability="continuous" declaredType="rad/s"/>
+    <Float64 name="base.omega.z" valueReference="295" description="base angular velocity (inertial) z" causality="output" variability="continuous" declaredType="rad/s"/>
+    <Float64 name="system.cm.x" valueReference="296" description="system CM x" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.cm.y" valueReference="297" description="system CM y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.cm.z" valueReference="298" description="system CM z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.p.x" valueReference="299" description="linear momentum x" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.p.y" valueReference="300" description="linear momentum y" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.p.z" valueReference="301" description="linear momentum z" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.L.x" valueReference="302" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous" declaredType="kg.m2/s"/>
+    <Float64 name="system.L.y" valueReference="303" description="angular momentum about the system CM, y" causality="output" variability="continuous" declaredType="kg.m2/s"/>
+    <Float64 name="system.L.z" valueReference="304" description="angular momentum about the system CM, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
+    <Float64 name="system.energy" valueReference="305" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
+    <Float64 name="grapple.current[1]" valueReference="306" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[2]" valueReference="307" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[3]" valueReference="308" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[4]" valueReference="309" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[1]" valueReference="310" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[2]" valueReference="311" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[3]" valueReference="312" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[1]" valueReference="313" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[2]" valueReference="314" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[3]" valueReference="315" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.torque[1]" valueReference="316" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[2]" valueReference="317" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[3]" valueReference="318" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[4]" valueReference="319" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[1]" valueReference="320" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[2]" valueReference="321" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[3]" valueReference="322" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[1]" valueReference="323" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[2]" valueReference="324" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[3]" valueReference="325" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.voltage[1]" valueReference="326" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[2]" valueReference="327" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[3]" valueReference="328" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[4]" valueReference="329" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[1]" valueReference="330" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[2]" valueReference="331" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[3]" valueReference="332" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[1]" valueReference="333" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[2]" valueReference="334" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[3]" valueReference="335" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.tip.x" valueReference="336" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="grapple.tip.y" valueReference="337" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="grapple.tip.z" valueReference="338" description="tip z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="grapple.tip.vx" valueReference="339" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="grapple.tip.vy" valueReference="340" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="grapple.tip.vz" valueReference="341" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="tool.tip.x" valueReference="342" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="tool.tip.y" valueReference="343" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="tool.tip.z" valueReference="344" description="tip z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="tool.tip.vx" valueReference="345" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="tool.tip.vy" valueReference="346" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="tool.tip.vz" valueReference="347" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="boom.tip.x" valueReference="348" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="boom.tip.y" valueReference="349" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="boom.tip.z" valueReference="350" description="tip z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="boom.tip.vx" valueReference="351" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="boom.tip.vy" valueReference="352" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="boom.tip.vz" valueReference="353" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="base.attitude.w" valueReference="354" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.x" valueReference="355" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.y" valueReference="356" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.z" valueReference="357" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.body.omega.x" valueReference="358" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.omega.y" valueReference="359" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.omega.z" valueReference="360" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.v.x" valueReference="361" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="base.body.v.y" valueReference="362" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="base.body.v.z" valueReference="363" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="der(base.x)" valueReference="364" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="203"/>
+    <Float64 name="der(base.y)" valueReference="365" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="204"/>
+    <Float64 name="der(base.z)" valueReference="366" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="205"/>
+    <Float64 name="der(base.attitude.w)" valueReference="367" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="354"/>
+    <Float64 name="der(base.attitude.x)" valueReference="368" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="355"/>
+    <Float64 name="der(base.attitude.y)" valueReference="369" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="356"/>
+    <Float64 name="der(base.attitude.z)" valueReference="370" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="357"/>
+    <Float64 name="der(base.body.omega.x)" valueReference="371" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="358"/>
+    <Float64 name="der(base.body.omega.y)" valueReference="372" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="359"/>
+    <Float64 name="der(base.body.omega.z)" valueReference="373" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="360"/>
+    <Float64 name="der(base.body.v.x)" valueReference="374" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="361"/>
+    <Float64 name="der(base.body.v.y)" valueReference="375" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="362"/>
+    <Float64 name="der(base.body.v.z)" valueReference="376" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="363"/>
+    <Float64 name="der(grapple.q[1])" valueReference="377" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="209"/>
+    <Float64 name="der(grapple.q[2])" valueReference="378" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="210"/>
+    <Float64 name="der(grapple.q[3])" valueReference="379" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="211"/>
+    <Float64 name="der(grapple.q[4])" valueReference="380" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="212"/>
+    <Float64 name="der(tool.q[1])" valueReference="381" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="213"/>
+    <Float64 name="der(tool.q[2])" valueReference="382" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="214"/>
+    <Float64 name="der(tool.q[3])" valueReference="383" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="215"/>
+    <Float64 name="der(boom.q[1])" valueReference="384" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="216"/>
+    <Float64 name="der(boom.q[2])" valueReference="385" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="217"/>
+    <Float64 name="der(boom.q[3])" valueReference="386" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="218"/>
+    <Float64 name="der(grapple.dq[1])" valueReference="387" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="219"/>
+    <Float64 name="der(grapple.dq[2])" valueReference="388" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="220"/>
+    <Float64 name="der(grapple.dq[3])" valueReference="389" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="221"/>
+    <Float64 name="der(grapple.dq[4])" valueReference="390" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="222"/>
+    <Float64 name="der(tool.dq[1])" valueReference="391" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="223"/>
+    <Float64 name="der(tool.dq[2])" valueReference="392" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="224"/>
+    <Float64 name="der(tool.dq[3])" valueReference="393" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="225"/>
+    <Float64 name="der(boom.dq[1])" valueReference="394" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="226"/>
+    <Float64 name="der(boom.dq[2])" valueReference="395" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="227"/>
+    <Float64 name="der(boom.dq[3])" valueReference="396" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="228"/>
+    <Float64 name="der(grapple.current[1])" valueReference="397" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="306"/>
+    <Float64 name="der(grapple.current[2])" valueReference="398" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="307"/>
+    <Float64 name="der(grapple.current[3])" valueReference="399" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="308"/>
+    <Float64 name="der(grapple.current[4])" valueReference="400" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="309"/>
+    <Float64 name="der(tool.current[1])" valueReference="401" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="310"/>
+    <Float64 name="der(tool.current[2])" valueReference="402" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="311"/>
+    <Float64 name="der(tool.current[3])" valueReference="403" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="312"/>
+    <Float64 name="der(boom.current[1])" valueReference="404" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="313"/>
+    <Float64 name="der(boom.current[2])" valueReference="405" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="314"/>
+    <Float64 name="der(boom.current[3])" valueReference="406" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="315"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="203" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="204" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="205" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="206" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="207" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="208" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="209" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="210" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="211" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="212" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="213" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="214" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="215" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="216" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="217" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="218" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="219" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="220" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="221" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="222" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="223" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="224" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="225" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="226" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="227" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="228" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="279" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="280" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="281" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="282" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="283" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="284" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="285" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="286" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="287" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="288" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="289" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="290" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="291" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="292" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="293" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="294" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="295" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="296" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="297" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="298" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="299" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="300" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="301" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="302" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="303" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="304" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="305" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="306" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="307" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="308" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="309" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="310" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="311" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="312" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="313" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="314" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="315" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="316"/>
-    <Output valueReference="317"/>
-    <Output valueReference="318"/>
-    <Output valueReference="319"/>
-    <Output valueReference="320"/>
-    <Output valueReference="321"/>
-    <Output valueReference="322"/>
-    <Output valueReference="323"/>
-    <Output valueReference="324"/>
-    <Output valueReference="325"/>
-    <Output valueReference="326" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="327" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="328" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="329" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="330" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="331" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="332" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="333" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="334" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="335" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="336" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="337" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="338" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="339" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="340" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="341" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="342" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <Output valueReference="343" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 296 297 298 299 300 301 302 303 304 305 344 345 346 347 348 349 350 351 352 353"/>
-    <ContinuousStateDerivative valueReference="354"/>
-    <ContinuousStateDerivative valueReference="355"/>
-    <ContinuousStateDerivative valueReference="356"/>
-    <ContinuousStateDerivative valueReference="357"/>
-    <ContinuousStateDerivative valueReference="358"/>
-    <ContinuousStateDerivative valueReference="359"/>
-    <ContinuousStateDerivative valueReference="360"/>
-    <ContinuousStateDerivative valueReference="361"/>
-    <ContinuousStateDerivative valueReference="362"/>
-    <ContinuousStateDerivative valueReference="363"/>
+    <Output valueReference="203" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="204" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="205" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="206" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="207" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="208" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="209" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="210" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="211" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="212" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="213" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="214" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="215" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="216" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="217" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="218" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="219" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="220" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="221" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="222" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="223" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="224" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="225" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="226" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="227" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="228" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="289" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="290" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="291" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="292" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="293" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="294" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="295" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="296" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="297" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="298" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="299" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="300" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="301" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="302" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="303" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="304" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="305" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="306" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="307" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="308" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="309" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="310" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="311" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="312" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="313" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="314" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="315" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="316" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="317" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="318" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="319" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="320" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="321" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="322" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="323" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="324" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="325" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="326"/>
+    <Output valueReference="327"/>
+    <Output valueReference="328"/>
+    <Output valueReference="329"/>
+    <Output valueReference="330"/>
+    <Output valueReference="331"/>
+    <Output valueReference="332"/>
+    <Output valueReference="333"/>
+    <Output valueReference="334"/>
+    <Output valueReference="335"/>
+    <Output valueReference="336" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="337" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="338" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="339" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="340" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="341" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="342" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="343" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="344" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="345" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="346" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="347" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="348" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="349" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="350" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="351" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="352" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="353" dependencies="0 203 204 205 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 354 355 356 357 358 359 360 361 362 363"/>
     <ContinuousStateDerivative valueReference="364"/>
     <ContinuousStateDerivative valueReference="365"/>
     <ContinuousStateDerivative valueReference="366"/>
@@ -644,16 +649,16 @@
     <ContinuousStateDerivative valueReference="394"/>
     <ContinuousStateDerivative valueReference="395"/>
     <ContinuousStateDerivative valueReference="396"/>
-    <InitialUnknown valueReference="279"/>
-    <InitialUnknown valueReference="280"/>
-    <InitialUnknown valueReference="281"/>
-    <InitialUnknown valueReference="282"/>
-    <InitialUnknown valueReference="283"/>
-    <InitialUnknown valueReference="284"/>
-    <InitialUnknown valueReference="285"/>
-    <InitialUnknown valueReference="286"/>
-    <InitialUnknown valueReference="287"/>
-    <InitialUnknown valueReference="288"/>
+    <ContinuousStateDerivative valueReference="397"/>
+    <ContinuousStateDerivative valueReference="398"/>
+    <ContinuousStateDerivative valueReference="399"/>
+    <ContinuousStateDerivative valueReference="400"/>
+    <ContinuousStateDerivative valueReference="401"/>
+    <ContinuousStateDerivative valueReference="402"/>
+    <ContinuousStateDerivative valueReference="403"/>
+    <ContinuousStateDerivative valueReference="404"/>
+    <ContinuousStateDerivative valueReference="405"/>
+    <ContinuousStateDerivative valueReference="406"/>
     <InitialUnknown valueReference="289"/>
     <InitialUnknown valueReference="290"/>
     <InitialUnknown valueReference="291"/>
@@ -762,5 +767,15 @@
     <InitialUnknown valueReference="394"/>
     <InitialUnknown valueReference="395"/>
     <InitialUnknown valueReference="396"/>
+    <InitialUnknown valueReference="397"/>
+    <InitialUnknown valueReference="398"/>
+    <InitialUnknown valueReference="399"/>
+    <InitialUnknown valueReference="400"/>
+    <InitialUnknown valueReference="401"/>
+    <InitialUnknown valueReference="402"/>
+    <InitialUnknown valueReference="403"/>
+    <InitialUnknown valueReference="404"/>
+    <InitialUnknown valueReference="405"/>
+    <InitialUnknown valueReference="406"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{f4681df6-e42f-5c16-ae77-96e9d6d346e7}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{a13153ff-8b1c-57e8-896a-2d9e38a08df8}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -27,6 +27,10 @@
     <Unit name="rad/s3">
       <BaseUnit s="-3" rad="1"/>
       <DisplayUnit name="deg/s3" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s4">
+      <BaseUnit s="-4" rad="1"/>
+      <DisplayUnit name="deg/s4" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -101,6 +105,7 @@
     <Float64Type name="rad/s" unit="rad/s" displayUnit="deg/s"/>
     <Float64Type name="rad/s2" unit="rad/s2" displayUnit="deg/s2"/>
     <Float64Type name="rad/s3" unit="rad/s3" displayUnit="deg/s3"/>
+    <Float64Type name="rad/s4" unit="rad/s4" displayUnit="deg/s4"/>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, bad arguments, refused values"/>
@@ -202,122 +207,122 @@
     <Float64 name="mission.dddq_ref[2]" valueReference="88" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
     <Float64 name="balance.dddq_ref[1]" valueReference="89" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
     <Float64 name="balance.dddq_ref[2]" valueReference="90" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="base.z" valueReference="91" description="base CM z (inertial)" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="base.omega" valueReference="92" description="base angular rate about z" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="system.cm.x" valueReference="93" description="system CM x" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.cm.y" valueReference="94" description="system CM y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.p.x" valueReference="95" description="linear momentum x" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.p.y" valueReference="96" description="linear momentum y" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.L.z" valueReference="97" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
-    <Float64 name="system.energy" valueReference="98" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
-    <Float64 name="mission.theta[1]" valueReference="99" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="mission.theta[2]" valueReference="100" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="balance.theta[1]" valueReference="101" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="balance.theta[2]" valueReference="102" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="mission.current[1]" valueReference="103" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="mission.current[2]" valueReference="104" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="balance.current[1]" valueReference="105" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="balance.current[2]" valueReference="106" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="mission.torque[1]" valueReference="107" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="mission.torque[2]" valueReference="108" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="balance.torque[1]" valueReference="109" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="balance.torque[2]" valueReference="110" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="mission.voltage[1]" valueReference="111" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="mission.voltage[2]" valueReference="112" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="balance.voltage[1]" valueReference="113" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="balance.voltage[2]" valueReference="114" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="mission.tip.x" valueReference="115" description="tip (distal end of the last link) x" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="mission.tip.y" valueReference="116" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="mission.tip.vx" valueReference="117" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="mission.tip.vy" valueReference="118" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="balance.tip.x" valueReference="119" description="tip (distal end of the last link) x" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="balance.tip.y" valueReference="120" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="balance.tip.vx" valueReference="121" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="balance.tip.vy" valueReference="122" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="base.attitude.w" valueReference="123" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.x" valueReference="124" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.y" valueReference="125" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.z" valueReference="126" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.body.omega.x" valueReference="127" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.omega.y" valueReference="128" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.omega.z" valueReference="129" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.v.x" valueReference="130" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="base.body.v.y" valueReference="131" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="base.body.v.z" valueReference="132" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="der(base.x)" valueReference="133" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="60"/>
-    <Float64 name="der(base.y)" valueReference="134" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="61"/>
-    <Float64 name="der(base.z)" valueReference="135" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="91"/>
-    <Float64 name="der(base.attitude.w)" valueReference="136" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="123"/>
-    <Float64 name="der(base.attitude.x)" valueReference="137" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="124"/>
-    <Float64 name="der(base.attitude.y)" valueReference="138" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="125"/>
-    <Float64 name="der(base.attitude.z)" valueReference="139" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="126"/>
-    <Float64 name="der(base.body.omega.x)" valueReference="140" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="127"/>
-    <Float64 name="der(base.body.omega.y)" valueReference="141" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="128"/>
-    <Float64 name="der(base.body.omega.z)" valueReference="142" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="129"/>
-    <Float64 name="der(base.body.v.x)" valueReference="143" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="130"/>
-    <Float64 name="der(base.body.v.y)" valueReference="144" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="131"/>
-    <Float64 name="der(base.body.v.z)" valueReference="145" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="132"/>
-    <Float64 name="der(mission.q[1])" valueReference="146" description="time derivative of mission.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="63"/>
-    <Float64 name="der(mission.q[2])" valueReference="147" description="time derivative of mission.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="64"/>
-    <Float64 name="der(balance.q[1])" valueReference="148" description="time derivative of balance.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="65"/>
-    <Float64 name="der(balance.q[2])" valueReference="149" description="time derivative of balance.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="66"/>
-    <Float64 name="der(mission.dq[1])" valueReference="150" description="time derivative of mission.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="67"/>
-    <Float64 name="der(mission.dq[2])" valueReference="151" description="time derivative of mission.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="68"/>
-    <Float64 name="der(balance.dq[1])" valueReference="152" description="time derivative of balance.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="69"/>
-    <Float64 name="der(balance.dq[2])" valueReference="153" description="time derivative of balance.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="70"/>
-    <Float64 name="der(mission.current[1])" valueReference="154" description="time derivative of mission.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="103"/>
-    <Float64 name="der(mission.current[2])" valueReference="155" description="time derivative of mission.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="104"/>
-    <Float64 name="der(balance.current[1])" valueReference="156" description="time derivative of balance.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="105"/>
-    <Float64 name="der(balance.current[2])" valueReference="157" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="106"/>
+    <Float64 name="mission.ddddq_ref[1]" valueReference="91" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="mission.ddddq_ref[2]" valueReference="92" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="balance.ddddq_ref[1]" valueReference="93" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="balance.ddddq_ref[2]" valueReference="94" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="base.z" valueReference="95" description="base CM z (inertial)" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="base.omega" valueReference="96" description="base angular rate about z" causality="output" variability="continuous" declaredType="rad/s"/>
+    <Float64 name="system.cm.x" valueReference="97" description="system CM x" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.cm.y" valueReference="98" description="system CM y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.p.x" valueReference="99" description="linear momentum x" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.p.y" valueReference="100" description="linear momentum y" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.L.z" valueReference="101" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
+    <Float64 name="system.energy" valueReference="102" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
+    <Float64 name="mission.theta[1]" valueReference="103" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="mission.theta[2]" valueReference="104" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="balance.theta[1]" valueReference="105" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="balance.theta[2]" valueReference="106" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="mission.current[1]" valueReference="107" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="mission.current[2]" valueReference="108" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="balance.current[1]" valueReference="109" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="balance.current[2]" valueReference="110" description="armature current" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="mission.torque[1]" valueReference="111" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="mission.torque[2]" valueReference="112" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="balance.torque[1]" valueReference="113" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="balance.torque[2]" valueReference="114" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="mission.voltage[1]" valueReference="115" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="mission.voltage[2]" valueReference="116" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="balance.voltage[1]" valueReference="117" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="balance.voltage[2]" valueReference="118" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="mission.tip.x" valueReference="119" description="tip (distal end of the last link) x" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="mission.tip.y" valueReference="120" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="mission.tip.vx" valueReference="121" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="mission.tip.vy" valueReference="122" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="balance.tip.x" valueReference="123" description="tip (distal end of the last link) x" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="balance.tip.y" valueReference="124" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="balance.tip.vx" valueReference="125" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="balance.tip.vy" valueReference="126" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="base.attitude.w" valueReference="127" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.x" valueReference="128" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.y" valueReference="129" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.z" valueReference="130" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.body.omega.x" valueReference="131" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.omega.y" valueReference="132" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.omega.z" valueReference="133" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.v.x" valueReference="134" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="base.body.v.y" valueReference="135" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="base.body.v.z" valueReference="136" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="der(base.x)" valueReference="137" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="60"/>
+    <Float64 name="der(base.y)" valueReference="138" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="61"/>
+    <Float64 name="der(base.z)" valueReference="139" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="95"/>
+    <Float64 name="der(base.attitude.w)" valueReference="140" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="127"/>
+    <Float64 name="der(base.attitude.x)" valueReference="141" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="128"/>
+    <Float64 name="der(base.attitude.y)" valueReference="142" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="129"/>
+    <Float64 name="der(base.attitude.z)" valueReference="143" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="130"/>
+    <Float64 name="der(base.body.omega.x)" valueReference="144" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="131"/>
+    <Float64 name="der(base.body.omega.y)" valueReference="145" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="132"/>
+    <Float64 name="der(base.body.omega.z)" valueReference="146" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="133"/>
+    <Float64 name="der(base.body.v.x)" valueReference="147" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="134"/>
+    <Float64 name="der(base.body.v.y)" valueReference="148" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="135"/>
+    <Float64 name="der(base.body.v.z)" valueReference="149" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="136"/>
+    <Float64 name="der(mission.q[1])" valueReference="150" description="time derivative of mission.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="63"/>
+    <Float64 name="der(mission.q[2])" valueReference="151" description="time derivative of mission.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="64"/>
+    <Float64 name="der(balance.q[1])" valueReference="152" description="time derivative of balance.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="65"/>
+    <Float64 name="der(balance.q[2])" valueReference="153" description="time derivative of balance.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="66"/>
+    <Float64 name="der(mission.dq[1])" valueReference="154" description="time derivative of mission.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="67"/>
+    <Float64 name="der(mission.dq[2])" valueReference="155" description="time derivative of mission.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="68"/>
+    <Float64 name="der(balance.dq[1])" valueReference="156" description="time derivative of balance.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="69"/>
+    <Float64 name="der(balance.dq[2])" valueReference="157" description="time derivative of balance.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="70"/>
+    <Float64 name="der(mission.current[1])" valueReference="158" description="time derivative of mission.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="107"/>
+    <Float64 name="der(mission.current[2])" valueReference="159" description="time derivative of mission.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="108"/>
+    <Float64 name="der(balance.current[1])" valueReference="160" description="time derivative of balance.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="109"/>
+    <Float64 name="der(balance.current[2])" valueReference="161" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="110"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="60" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="61" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="62" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="63" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="64" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="65" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="66" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="67" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="68" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="69" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="70" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="91" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="92" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="93" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="94" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="95" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="96" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="97" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="98" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="99" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="100" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="101" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="102" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="103" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="104" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="105" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="106" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="107" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="108" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="109" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="110" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="111"/>
-    <Output valueReference="112"/>
-    <Output valueReference="113"/>
-    <Output valueReference="114"/>
-    <Output valueReference="115" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="116" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="117" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="118" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="119" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="120" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="121" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <Output valueReference="122" dependencies="0 60 61 63 64 65 66 67 68 69 70 91 103 104 105 106 123 124 125 126 127 128 129 130 131 132"/>
-    <ContinuousStateDerivative valueReference="133"/>
-    <ContinuousStateDerivative valueReference="134"/>
-    <ContinuousStateDerivative valueReference="135"/>
-    <ContinuousStateDerivative valueReference="136"/>
+    <Output valueReference="60" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="61" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="62" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="63" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="64" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="65" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="66" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="67" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="68" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="69" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="70" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="95" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="96" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="97" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="98" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="99" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="100" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="101" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="102" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="103" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="104" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="105" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="106" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="107" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="108" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="109" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="110" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="111" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="112" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="113" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="114" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="115"/>
+    <Output valueReference="116"/>
+    <Output valueReference="117"/>
+    <Output valueReference="118"/>
+    <Output valueReference="119" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="120" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="121" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="122" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="123" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="124" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="125" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="126" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
     <ContinuousStateDerivative valueReference="137"/>
     <ContinuousStateDerivative valueReference="138"/>
     <ContinuousStateDerivative valueReference="139"/>
@@ -339,10 +344,10 @@
     <ContinuousStateDerivative valueReference="155"/>
     <ContinuousStateDerivative valueReference="156"/>
     <ContinuousStateDerivative valueReference="157"/>
-    <InitialUnknown valueReference="91"/>
-    <InitialUnknown valueReference="92"/>
-    <InitialUnknown valueReference="93"/>
-    <InitialUnknown valueReference="94"/>
+    <ContinuousStateDerivative valueReference="158"/>
+    <ContinuousStateDerivative valueReference="159"/>
+    <ContinuousStateDerivative valueReference="160"/>
+    <ContinuousStateDerivative valueReference="161"/>
     <InitialUnknown valueReference="95"/>
     <InitialUnknown valueReference="96"/>
     <InitialUnknown valueReference="97"/>
@@ -406,5 +411,9 @@
     <InitialUnknown valueReference="155"/>
     <InitialUnknown valueReference="156"/>
     <InitialUnknown valueReference="157"/>
+    <InitialUnknown valueReference="158"/>
+    <InitialUnknown valueReference="159"/>
+    <InitialUnknown valueReference="160"/>
+    <InitialUnknown valueReference="161"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -21,7 +21,6 @@ ARMS, JOINTS = ("mission", "balance"), (1, 2)
 T_MOTION = 10.0
 STEP = 1e-3
 N_STEPS = 10_000
-COUPLED = [f"{arm}.{kind}[{i}]" for kind in ("q_ref", "dq_ref", "ddq_ref") for arm in ARMS for i in JOINTS]
 VOLTAGES = [f"{arm}.V[{i}]" for arm in ARMS for i in JOINTS]
 APPLIED = [f"{arm}.voltage[{i}]" for arm in ARMS for i in JOINTS]
 ANGLES = ["base.theta"] + [f"{arm}.q[{i}]" for arm in ARMS for i in JOINTS]
@@ -173,6 +172,15 @@ class Instance:
         self.fmu.freeInstance()
 
 
+def coupled(planner: "Instance", robot: "Instance") -> list:
+    """The planner's outputs that are robot inputs of the same name: what the demo's master
+    connects (the references and their derivatives)."""
+    inputs = {v.name for v in robot.md.modelVariables if v.causality == "input"}
+    names = [v.name for v in planner.md.modelVariables if v.causality == "output" and v.name in inputs]
+    assert {f"{arm}.q_ref[{i}]" for arm in ARMS for i in JOINTS} <= set(names), names
+    return names
+
+
 def time_at(k: int) -> float:
     """Communication point k, as examples' master computes it (integer nanoseconds)."""
     return k * round(STEP * 1e9) / 1e9
@@ -187,8 +195,8 @@ def paper_scenario(version: int):
     robot = Instance("SpaceRobot", version, "CS")
     for m, parameters in ((planner, PLANNER_PARAMETERS), (robot, SERVO)):
         m.enter_initialization(parameters, stop_time=T_MOTION)
-    get = planner.reader(COUPLED)
-    put = robot.writer(COUPLED)
+    names = coupled(planner, robot)
+    get, put = planner.reader(names), robot.writer(names)
     put(get())
     for m in (planner, robot):
         m.exit_initialization()

@@ -34,7 +34,8 @@ class Scenario:
     def __init__(self, tag: str):
         self.planner = fv.Instance("PolynomialPlanner", 3, "CS", f"planner-{tag}")
         self.robot = fv.Instance("SpaceRobot", 3, "CS", f"robot-{tag}")
-        self.get, self.put = self.planner.reader(fv.COUPLED), self.robot.writer(fv.COUPLED)
+        names = fv.coupled(self.planner, self.robot)
+        self.get, self.put = self.planner.reader(names), self.robot.writer(names)
         outputs = [[v.name for v in m.md.modelVariables if v.causality == "output"] for m in (self.planner, self.robot)]
         self.read = [self.planner.reader(outputs[0]), self.robot.reader(outputs[1])]
 

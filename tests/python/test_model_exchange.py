@@ -7,7 +7,7 @@ Model Exchange loop gets them as input events (an input table with a step at eac
 FMPy stops CVODE there, enters Event Mode and restarts the solver; an input that changes
 without an event would be seen late, since CVODE integrates past its output points). Joint
 angles and base attitude agree to 1e-6 rad over 10 s with the voltages held 20 ms; with 1 ms
-holds the 10 000 CVODE restarts cost accuracy (about 6e-6 rad, asserted below 1e-5). The
+holds the 10 000 CVODE restarts cost accuracy (about 5e-6 rad, asserted below 1e-5). The
 Co-Simulation integrator is exact to ~1e-13 here (one Dormand-Prince step per millisecond on
 these slow dynamics), so the differences are CVODE's. Momentum stays zero to the solver's
 tolerance. Plus the Oscillator against its closed form, the planner's closed-form outputs
