@@ -7,7 +7,7 @@ Model Exchange loop gets them as input events (an input table with a step at eac
 FMPy stops CVODE there, enters Event Mode and restarts the solver; an input that changes
 without an event would be seen late, since CVODE integrates past its output points). Joint
 angles and base attitude agree to 1e-6 rad over 10 s with the voltages held 20 ms; with 1 ms
-holds the 10 000 CVODE restarts cost accuracy (about 5e-6 rad, asserted below 1e-5). The
+holds the 10 000 CVODE restarts cost accuracy at rtol 1e-10 (about 5e-6 rad; 5e-8 rad at 1e-12). The
 Co-Simulation integrator is exact to ~1e-13 here (one Dormand-Prince step per millisecond on
 these slow dynamics), so the differences are CVODE's. Momentum stays zero to the solver's
 tolerance. Plus the Oscillator against its closed form, the planner's closed-form outputs
@@ -55,10 +55,10 @@ def co_simulation(version: int, every: int, names):
     return np.array(rows)
 
 
-def model_exchange(version: int, every: int, names):
+def model_exchange(version: int, every: int, names, rtol: float = RTOL):
     result = simulate_fmu(
         str(fv.fmu_path("SpaceRobot", version)), fmi_type="ModelExchange", solver="CVode",
-        relative_tolerance=RTOL, stop_time=fv.T_MOTION, output_interval=fv.STEP,
+        relative_tolerance=rtol, stop_time=fv.T_MOTION, output_interval=fv.STEP,
         start_values=fv.VOLTAGE_DRIVE, input=held_table(every), output=names, record_events=False)
     times, first = np.unique(result["time"], return_index=True)
     assert len(times) == fv.N_STEPS + 1
@@ -97,10 +97,17 @@ def test_robot_under_cvode_agrees_with_co_simulation_to_1e_6_rad(reference, vers
 
 
 def test_one_millisecond_holds_cost_cvode_restarts(reference):
-    me = model_exchange(2, 1, NAMES[:N_ANGLES])
-    angles = np.abs(me - reference[1][:, :N_ANGLES]).max()
-    print(f"\nvoltages held 1 ms (10 000 input events): max angle difference {angles:.2e} rad")
-    assert angles < 1e-5
+    """The paper scenario's own 1 ms voltages: at rtol 1e-10 CVODE's 10 000 restarts leave
+    4.9e-6 rad; at 1e-12 the difference drops a hundredfold (4.8e-8 rad), so it is CVODE's
+    tolerance, not the model: Model Exchange follows the real inputs to 1e-7 rad."""
+    differences = {}
+    for rtol in (RTOL, 1e-12):
+        me = model_exchange(2, 1, NAMES[:N_ANGLES], rtol)
+        differences[rtol] = np.abs(me - reference[1][:, :N_ANGLES]).max()
+    print("\nvoltages held 1 ms (10 000 input events): max angle difference "
+          + ", ".join(f"{d:.2e} rad at rtol {r:g}" for r, d in differences.items()))
+    assert differences[RTOL] < 1e-5
+    assert differences[1e-12] < 1e-7
 
 
 @pytest.mark.parametrize("version", [2, 3])
