@@ -20,69 +20,76 @@ use super::solve::{InertiaSolver, cholesky_in_place, inertia_lower, inertia_matr
 use super::spatial::{Force, Inertia, Motion, axis_rotation};
 
 impl CmInertia {
-    /// `I ω` for an inertia already in base coordinates.
+    /// `I ω` about the CM in base coordinates; `world` is the tensor [`kinematics`] rotated
+    /// into the base frame (read only for full tensors).
     #[inline]
-    fn apply(&self, w: &Vector3<f64>) -> Vector3<f64> {
+    fn apply(&self, world: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
         match self {
             CmInertia::Isotropic(i) => w * *i,
-            CmInertia::Full(m) => m * w,
+            CmInertia::Full(_) => world * w,
         }
     }
 }
 
-/// Poses of all bodies, joint twists and body inertias, all in base coordinates.
+/// `frame · R_axis(angle)` for a coordinate axis, given `(sin, cos)` of the angle: the two
+/// other columns rotate into each other.
+#[inline]
+fn turn_about_coordinate_axis(
+    frame: &Matrix3<f64>,
+    axis: usize,
+    (sn, cs): (f64, f64),
+) -> Matrix3<f64> {
+    let (x, y, z) = (frame.column(0), frame.column(1), frame.column(2));
+    match axis {
+        0 => Matrix3::from_columns(&[x.into_owned(), y * cs + z * sn, z * cs - y * sn]),
+        1 => Matrix3::from_columns(&[x * cs - z * sn, y.into_owned(), z * cs + x * sn]),
+        _ => Matrix3::from_columns(&[x * cs + y * sn, y * cs - x * sn, z.into_owned()]),
+    }
+}
+
+/// Poses of all bodies, joint twists and body inertias (into `comp`, which [`crba`]
+/// accumulates), all in base coordinates.
 pub(crate) fn kinematics(model: &MultibodyModel, data: &mut MultibodyData, q: &[f64]) {
     let q = &q[..model.n];
-    for (k, (joint, &qk)) in model.joints.iter().zip(q).enumerate() {
-        let parent = &data.bodies[joint.parent];
+    let (bodies, cols) = (&mut data.bodies[..model.n + 1], &mut data.cols[..model.n]);
+    for (k, ((joint, &qk), col)) in model.joints.iter().zip(q).zip(cols).enumerate() {
+        let parent = &bodies[joint.parent];
         let pos = parent.pos + parent.rot * joint.offset;
         let frame = match &joint.origin_rotation {
             Some(r) => parent.rot * r,
             None => parent.rot,
         };
         let (rot, axis) = match joint.coordinate_axis {
-            Some(i) => {
-                // frame R_i(q): the two columns other than i rotate into each other
-                let (j, k) = ((i + 1) % 3, (i + 2) % 3);
-                let (sn, cs) = qk.sin_cos();
-                let (cj, ck) = (frame.column(j).into_owned(), frame.column(k).into_owned());
-                let mut rot = frame;
-                rot.set_column(j, &(cj * cs + ck * sn));
-                rot.set_column(k, &(ck * cs - cj * sn));
-                (rot, frame.column(i).into_owned())
-            }
+            Some(i) => (
+                turn_about_coordinate_axis(&frame, i, qk.sin_cos()),
+                frame.column(i).into_owned(),
+            ),
             None => (
                 frame * axis_rotation(&joint.axis_outer, &joint.axis_skew, qk),
                 frame * joint.axis,
             ),
         };
         let cm = pos + rot * joint.cm;
-        data.cols[k].s = Motion::revolute(axis, pos);
-        let body = &mut data.bodies[k + 1];
+        col.s = Motion::revolute(axis, pos);
+        let body = &mut bodies[k + 1];
         body.rot = rot;
         body.pos = pos;
         body.cm = cm;
-        match joint.inertia {
-            CmInertia::Isotropic(i) => {
-                body.inertia = Inertia::isotropic(joint.mass, cm, i);
-                body.cm_inertia = CmInertia::Isotropic(i);
-            }
+        body.comp = match joint.inertia {
+            CmInertia::Isotropic(i) => Inertia::isotropic(joint.mass, cm, i),
             CmInertia::Full(ic) => {
-                let world = rot * ic * rot.transpose();
-                body.inertia = Inertia::from_cm(joint.mass, cm, world);
-                body.cm_inertia = CmInertia::Full(world);
+                body.cm_inertia = rot * ic * rot.transpose();
+                Inertia::from_cm(joint.mass, cm, body.cm_inertia)
             }
-        }
+        };
     }
 }
 
 /// CRBA: the compact `H` (base block in the base body's composite inertia, the base columns
-/// and diagonal in `cols`, the arm blocks in `block_h`); needs [`kinematics`].
-/// [`dense_mass_matrix`] expands it into the dense `h`.
+/// and diagonal in `cols`, the arm blocks in `block_h`); needs [`kinematics`] just before (it
+/// accumulates the body inertias in place). [`dense_mass_matrix`] expands it into the dense `h`.
 pub(crate) fn crba(model: &MultibodyModel, data: &mut MultibodyData) {
-    for body in data.bodies.iter_mut() {
-        body.comp = body.inertia;
-    }
+    data.bodies[0].comp = model.base;
     // Children have higher indices than their parents: one backward sweep accumulates.
     for k in (0..model.n).rev() {
         let joint = &model.joints[k];
@@ -151,7 +158,7 @@ pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &M
     let base = &mut data.bodies[0];
     base.vel = *v0;
     base.acc = Motion::default();
-    base.force = v0.cross_force(&base.inertia.apply(v0));
+    base.force = v0.cross_force(&model.base.apply(v0));
     for (k, (joint, &rate)) in model.joints.iter().zip(dq).enumerate() {
         let s = data.cols[k].s;
         let parent = &data.bodies[joint.parent];
@@ -165,9 +172,9 @@ pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &M
         // I a + v ×* (I v) with I = (m, c, I_cm): fewer flops than the 6×6 form
         let (m, c) = (joint.mass, body.cm);
         let p = (v.lin + v.ang.cross(&c)) * m;
-        let l = c.cross(&p) + body.cm_inertia.apply(&v.ang);
+        let l = c.cross(&p) + joint.inertia.apply(&body.cm_inertia, &v.ang);
         let f_lin = (a.lin + a.ang.cross(&c)) * m;
-        let f_ang = c.cross(&f_lin) + body.cm_inertia.apply(&a.ang);
+        let f_ang = c.cross(&f_lin) + joint.inertia.apply(&body.cm_inertia, &a.ang);
         body.force = Force {
             ang: f_ang + v.ang.cross(&l) + v.lin.cross(&p),
             lin: f_lin + v.ang.cross(&p),
@@ -399,6 +406,7 @@ pub(crate) fn quadratic_form(
 
 /// First moment `Σ m c` of all bodies about the base CM (base coordinates; needs
 /// [`kinematics`]).
-pub(crate) fn first_moment(data: &MultibodyData) -> Vector3<f64> {
-    data.bodies.iter().map(|b| b.inertia.h).sum()
+pub(crate) fn first_moment(model: &MultibodyModel, data: &MultibodyData) -> Vector3<f64> {
+    let links = model.joints.iter().zip(&data.bodies[1..]);
+    links.map(|(joint, body)| body.cm * joint.mass).sum()
 }

@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::model::{CmInertia, MultibodyModel};
+use super::model::MultibodyModel;
 use super::spatial::{Force, Inertia, Motion};
 
 /// Per-body quantities, all in base coordinates about the base CM (body 0 is the base).
@@ -11,11 +11,12 @@ use super::spatial::{Force, Inertia, Motion};
 pub(crate) struct BodyData {
     pub rot: Matrix3<f64>,
     pub pos: Vector3<f64>,
-    pub inertia: Inertia,
-    /// CM and inertia about it (RNEA's cheaper form of `inertia`).
+    /// CM, and the inertia about it for a body with a full inertia tensor (isotropic ones
+    /// need no rotation: RNEA reads them from the model).
     pub cm: Vector3<f64>,
-    pub cm_inertia: CmInertia,
-    /// Composite inertia of the subtree, rotors on it included (CRBA).
+    pub cm_inertia: Matrix3<f64>,
+    /// The body's spatial inertia from `kinematics`, which `crba` turns into the composite
+    /// inertia of the subtree, rotors on it included.
     pub comp: Inertia,
     pub vel: Motion,
     pub acc: Motion,
@@ -27,9 +28,8 @@ impl Default for BodyData {
         BodyData {
             rot: Matrix3::identity(),
             pos: Vector3::zeros(),
-            inertia: Inertia::default(),
             cm: Vector3::zeros(),
-            cm_inertia: CmInertia::Isotropic(0.0),
+            cm_inertia: Matrix3::zeros(),
             comp: Inertia::default(),
             vel: Motion::default(),
             acc: Motion::default(),
@@ -73,11 +73,9 @@ pub(crate) struct MultibodyData {
 impl MultibodyData {
     pub fn new(model: &MultibodyModel) -> Self {
         let (n, dim) = (model.n, model.dim);
-        let mut bodies = vec![BodyData::default(); n + 1];
-        bodies[0].inertia = Inertia::from_cm(model.base_mass, Vector3::zeros(), model.base_inertia);
         let n_free = model.free_joints.len();
         MultibodyData {
-            bodies,
+            bodies: vec![BodyData::default(); n + 1],
             cols: vec![JointColumn::default(); n],
             h: vec![0.0; dim * dim],
             c: vec![0.0; dim],

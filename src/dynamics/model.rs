@@ -7,7 +7,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::spatial::skew;
+use super::spatial::{Inertia, skew};
 use crate::robot::Robot;
 
 /// A body's inertia about its CM in its own frame; isotropic tensors (the paper's links) skip
@@ -53,8 +53,8 @@ pub(crate) struct MultibodyModel {
     pub n: usize,
     /// Number of generalized velocities, `6 + n`.
     pub dim: usize,
-    pub base_mass: f64,
-    pub base_inertia: Matrix3<f64>,
+    /// The base's spatial inertia about its CM.
+    pub base: Inertia,
     pub joints: Vec<JointModel>,
     /// Per arm: body carrying the tip and the tip point in that body's frame.
     pub tips: Vec<(usize, Vector3<f64>)>,
@@ -124,8 +124,11 @@ impl MultibodyModel {
         MultibodyModel {
             n,
             dim: 6 + n,
-            base_mass: robot.base.mass,
-            base_inertia: robot.base.inertia.matrix(),
+            base: Inertia::from_cm(
+                robot.base.mass,
+                Vector3::zeros(),
+                robot.base.inertia.matrix(),
+            ),
             joints,
             tips,
             free_joints,
@@ -136,6 +139,6 @@ impl MultibodyModel {
 
     /// Total mass of the bodies (rotors are massless).
     pub fn total_mass(&self) -> f64 {
-        self.base_mass + self.joints.iter().map(|j| j.mass).sum::<f64>()
+        self.base.m + self.joints.iter().map(|j| j.mass).sum::<f64>()
     }
 }

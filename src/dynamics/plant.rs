@@ -205,7 +205,7 @@ impl Plant {
             tip.position = r0 + rot * p;
             tip.velocity = rot * b.vel.point_velocity(&p);
         }
-        let c = first_moment(data) / model.total_mass();
+        let c = first_moment(model, data) / model.total_mass();
         out.cm = r0 + rot * c;
         let mut nu_buf = [0.0; 6];
         nu_buf.copy_from_slice(&x[Layout::OMEGA..Layout::VEL + 3]);
