@@ -110,14 +110,12 @@ impl Plant {
         inputs: &Inputs,
         dx: &mut [f64],
     ) -> Result<(), String> {
-        let lay = self.layout;
-        let n = lay.n;
-        let q = &x[lay.q()..lay.q() + n];
-        let dq = &x[lay.dq()..lay.dq() + n];
-        let current = &x[lay.current()..lay.current() + n];
-        let omega = Vector3::new(x[Layout::OMEGA], x[Layout::OMEGA + 1], x[Layout::OMEGA + 2]);
-        let vel = Vector3::new(x[Layout::VEL], x[Layout::VEL + 1], x[Layout::VEL + 2]);
+        let n = self.layout.n;
+        // the per-joint parts, each exactly `n` long (no bounds checks in the loops below)
+        let (q, dq, current) = joint_parts(x, n);
         let (model, data) = (&self.model, &mut self.data);
+        let (motors, tau_motor) = (&self.motors[..n], &mut self.tau[..n]);
+        let [omega, vel] = base_twist(x);
         kinematics(model, data, q);
         crba(model, data);
         rnea_bias(model, data, &Motion::new(omega, vel), dq);
@@ -126,7 +124,7 @@ impl Plant {
             Drive::Servo => self.servo.voltages(
                 model,
                 data,
-                &self.motors,
+                motors,
                 q,
                 dq,
                 current,
@@ -136,18 +134,20 @@ impl Plant {
             )?,
         }
         for k in 0..n {
-            let m = &self.motors[k];
-            self.tau[k] = m.gear * (m.k * current[k] - m.b * m.gear * dq[k]);
+            let m = &motors[k];
+            tau_motor[k] = m.gear * (m.k * current[k] - m.b * m.gear * dq[k]);
         }
-        forward_dynamics(model, data, &self.tau)?;
+        forward_dynamics(model, data, tau_motor)?;
         base_pose_rates(x, dx);
-        dx[Layout::OMEGA..Layout::VEL + 3].copy_from_slice(&data.nu_dot[..6]);
+        let (nu_base, q_dd) = data.nu_dot.split_at(6);
+        dx[Layout::OMEGA..Layout::VEL + 3].copy_from_slice(nu_base);
+        let (dx_q, dx_dq, dx_current) = joint_parts_mut(dx, n);
+        let (joints, voltage, q_dd) = (&model.joints[..n], &self.voltage[..n], &q_dd[..n]);
         for k in 0..n {
-            let (j, m) = (&model.joints[k], &self.motors[k]);
-            dx[lay.q() + k] = if j.locked { 0.0 } else { dq[k] };
-            dx[lay.dq() + k] = data.nu_dot[6 + k];
-            dx[lay.current() + k] =
-                (self.voltage[k] - m.r * current[k] - m.k * m.gear * dq[k]) / m.l;
+            let m = &motors[k];
+            dx_q[k] = if joints[k].locked { 0.0 } else { dq[k] };
+            dx_dq[k] = q_dd[k];
+            dx_current[k] = (voltage[k] - m.r * current[k] - m.k * m.gear * dq[k]) / m.l;
         }
         Ok(())
     }
@@ -217,11 +217,33 @@ impl Plant {
     }
 }
 
+/// `q`, `dq` and `current` of a state with `n` joints.
+fn joint_parts(x: &[f64], n: usize) -> (&[f64], &[f64], &[f64]) {
+    let (q, rest) = x[13..13 + 3 * n].split_at(n);
+    let (dq, current) = rest.split_at(n);
+    (q, dq, current)
+}
+
+fn joint_parts_mut(x: &mut [f64], n: usize) -> (&mut [f64], &mut [f64], &mut [f64]) {
+    let (q, rest) = x[13..13 + 3 * n].split_at_mut(n);
+    let (dq, current) = rest.split_at_mut(n);
+    (q, dq, current)
+}
+
+/// `[ω, v]` of the base, in the base frame.
+fn base_twist(x: &[f64]) -> [Vector3<f64>; 2] {
+    let nu = &x[Layout::OMEGA..Layout::VEL + 3];
+    [
+        Vector3::new(nu[0], nu[1], nu[2]),
+        Vector3::new(nu[3], nu[4], nu[5]),
+    ]
+}
+
 /// The rates of the base position and quaternion (`dx[0..7]`), the only part of the
 /// right-hand side that depends on the quaternion (and nothing depends on the position).
 pub(crate) fn base_pose_rates(x: &[f64], dx: &mut [f64]) {
-    let omega = Vector3::new(x[Layout::OMEGA], x[Layout::OMEGA + 1], x[Layout::OMEGA + 2]);
-    let vel = Vector3::new(x[Layout::VEL], x[Layout::VEL + 1], x[Layout::VEL + 2]);
+    let [omega, vel] = base_twist(x);
+    let (x, dx) = (&x[..7], &mut dx[..7]);
     let rot = quat_matrix([x[3], x[4], x[5], x[6]]);
     let dr = rot * vel;
     dx[Layout::POS..Layout::POS + 3].copy_from_slice(dr.as_slice());
