@@ -5,8 +5,13 @@
 //!   simulation, with the inputs held (`held`: the first stage is reused) or new every step;
 //! - `fmi2DoStep_1ms/{paper,example3d}/...`: one 1 ms `fmi2DoStep` of a robot FMU called through the
 //!   exported `extern "C"` functions (with fmi-sys's variadic C logger installed), voltage
-//!   drive with held or changing voltages, and the servo tracking a moving reference (the
-//!   `fmi2SetReal` of the new inputs is timed with the step);
+//!   drive with held or changing voltages, and the servo tracking a moving reference (every
+//!   reference input the demo's planner feeds, `q_ref` to `ddddq_ref`; the `fmi2SetReal` of
+//!   the new inputs is timed with the step);
+//! - `run_10s/paper/planner_servo`: the paper's 10 s scenario through the C ABI, the planner
+//!   FMU feeding the robot FMU in servo drive each 1 ms as the demo couples them, and
+//!   `run_10s/example3d/servo`: 10 s of the 3D servicer following a moving reference (one
+//!   sample is a whole run, 10 samples);
 //! - `rhs/arms_x_links/AxL`: the RHS for 2–4 arms of 2–7 links (how the cost grows);
 //! - `fmi2GetDerivatives/paper/{voltage,servo}`: Model Exchange, one right-hand side through
 //!   the C ABI as an importer's solver asks for it (`fmi2SetContinuousStates` of a new state,
@@ -19,13 +24,14 @@
 //! are rewound to it every 100 steps (outside the timing) so that every sample sees the same
 //! kind of motion.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
 use spacerobot_fmu::dynamics::{BasePose, Drive, Inputs, ServoGains, Simulator, State, Tolerance};
+use spacerobot_fmu::fmi::ModelDescription;
 use spacerobot_fmu::fmi::ModelFactory;
 use spacerobot_fmu::fmi::fmi2::types::{
     Status, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2String,
 };
-use spacerobot_fmu::models::{self as dll, space_robot};
+use spacerobot_fmu::models::{self as dll, polynomial_planner, space_robot};
 use spacerobot_fmu::robot::description::{RESOURCE_FILE, RobotDescription, load, shipped};
 use spacerobot_fmu::robot::{Arm, Robot};
 use std::ffi::CString;
@@ -86,11 +92,34 @@ fn moving_state(sim: &mut Simulator) -> (State, Inputs) {
     (state, inputs)
 }
 
-/// Servo references: a slow sinusoid about the start angles.
-fn reference(k: usize, t: f64) -> (f64, f64, f64) {
+/// The servo's reference inputs, in this order, each per joint (all that the demo's planner
+/// feeds the robot).
+const REFERENCES: [&str; 5] = ["q_ref", "dq_ref", "ddq_ref", "dddq_ref", "ddddq_ref"];
+
+/// Servo references of joint `k` at `t` (the [`REFERENCES`]): a slow sinusoid about the
+/// start angles.
+fn reference(k: usize, t: f64) -> [f64; 5] {
     let (w, a) = (2.0, 0.1);
     let (s, c) = (w * t + k as f64).sin_cos();
-    (Q0[k] + a * s, a * w * c, -a * w * w * s)
+    let aw = [a, a * w, a * w * w, a * w * w * w, a * w * w * w * w];
+    [
+        Q0[k] + aw[0] * s,
+        aw[1] * c,
+        -aw[2] * s,
+        -aw[3] * c,
+        aw[4] * s,
+    ]
+}
+
+/// [`reference`] of every joint into `values`, laid out as the value references that
+/// [`CFmu::references`] lists.
+fn fill_references(t: f64, values: &mut [f64]) {
+    let n = values.len() / REFERENCES.len();
+    for k in 0..n {
+        for (i, r) in reference(k % 4, t).into_iter().enumerate() {
+            values[i * n + k] = r;
+        }
+    }
 }
 
 /// Voltages that change at every communication step (a controller in the loop).
@@ -149,8 +178,13 @@ fn shipped_robots(c: &mut Criterion) {
                             if new_inputs {
                                 for k in 0..inputs.voltage.len() {
                                     inputs.voltage[k] = voltage(k, step);
-                                    (inputs.q_ref[k], inputs.dq_ref[k], inputs.ddq_ref[k]) =
-                                        reference(k, t);
+                                    [
+                                        inputs.q_ref[k],
+                                        inputs.dq_ref[k],
+                                        inputs.ddq_ref[k],
+                                        inputs.dddq_ref[k],
+                                        inputs.ddddq_ref[k],
+                                    ] = reference(k, t);
                                 }
                             }
                             sim.advance(&mut state, t, 1e-3, &inputs).unwrap();
@@ -306,6 +340,11 @@ impl CFmu {
             .collect()
     }
 
+    /// The value references of every [`REFERENCES`] input, each for every joint.
+    fn references(&self) -> Vec<u32> {
+        REFERENCES.iter().flat_map(|var| self.vrs(var)).collect()
+    }
+
     fn rewind(&self) {
         unsafe { assert_eq!(dll::fmi2SetFMUstate(self.c, self.start), Status::OK) };
     }
@@ -404,24 +443,195 @@ fn fmu_do_step(c: &mut Criterion) {
         drop(voltage_fmu);
 
         let servo_fmu = CFmu::new(&desc, true);
-        let n = servo_fmu.joints.len();
-        let vrs: Vec<u32> = ["q_ref", "dq_ref", "ddq_ref"]
-            .iter()
-            .flat_map(|var| servo_fmu.vrs(var))
-            .collect();
         bench_do_step(
             c,
             &format!("fmi2DoStep_1ms/{robot}/servo/new_inputs"),
             &servo_fmu,
-            &vrs,
-            |_, t, values| {
-                for k in 0..n {
-                    let (q, dq, ddq) = reference(k % 4, t);
-                    (values[k], values[n + k], values[2 * n + k]) = (q, dq, ddq);
-                }
-            },
+            &servo_fmu.references(),
+            |_, t, values| fill_references(t, values),
         );
     }
+}
+
+/// A Co-Simulation instance of the model `description` made through the exported C
+/// functions, its resources in `resources`, set up for a run from 0 and not yet initialized.
+fn instantiate(
+    description: &ModelDescription,
+    resources: &tempdir::Dir,
+    functions: &fmi2CallbackFunctions,
+) -> fmi2Component {
+    let guid = CString::new(spacerobot_fmu::fmi::guid(description)).unwrap();
+    let location = CString::new(format!("file://{}", resources.0.display())).unwrap();
+    unsafe {
+        let c = dll::fmi2Instantiate(
+            c"bench-run".as_ptr(),
+            1,
+            guid.as_ptr(),
+            location.as_ptr(),
+            functions,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(dll::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::OK);
+        c
+    }
+}
+
+/// `fmi2SetReal` of `values` to `vrs`.
+fn set_reals(c: fmi2Component, vrs: &[u32], values: &[f64]) {
+    let status = unsafe { dll::fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+    assert_eq!(status, Status::OK);
+}
+
+/// 10 s runs through the C ABI at a 1 ms communication step, one sample a whole run from
+/// initialization (instantiation and initialization not timed), as a master does them:
+/// - `run_10s/paper/planner_servo`: the paper's scenario as the demo couples it, the
+///   PolynomialPlanner FMU's references of every joint (the [`REFERENCES`]) fed each step into
+///   the SpaceRobot FMU in servo drive (`fmi2GetReal` of the planner, `fmi2SetReal` of the
+///   robot, `fmi2DoStep` of both), both from the description's defaults;
+/// - `run_10s/example3d/servo`: the 3D servicer in servo drive following [`reference`] (new
+///   each step), from the reference's start.
+fn run_10s(c: &mut Criterion) {
+    const STEPS: usize = 10_000;
+    let functions = fmi2CallbackFunctions {
+        logger: Some(callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    let mut group = c.benchmark_group("run_10s");
+    // one iteration a sample: criterion's minimum of 10 samples, no warm-up beyond one run
+    group
+        .sampling_mode(SamplingMode::Flat)
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(1))
+        .measurement_time(Duration::from_secs(8));
+    let vrs_of = |md: &ModelDescription, n: usize, arms: &[String]| -> Vec<u32> {
+        let vr: std::collections::HashMap<&str, u32> = md
+            .variables
+            .iter()
+            .map(|v| (v.name.as_str(), v.vr))
+            .collect();
+        REFERENCES
+            .iter()
+            .flat_map(|var| (0..n).map(move |k| (var, k)))
+            .map(|(var, k)| vr[arms[k].replacen("{}", var, 1).as_str()])
+            .collect()
+    };
+    let joint_names = |desc: &RobotDescription| -> Vec<String> {
+        desc.robot
+            .joint_indices()
+            .map(|(a, j)| format!("{}.{{}}[{}]", desc.robot.arms[a].name, j + 1))
+            .collect()
+    };
+
+    let desc = paper();
+    let resources = tempdir::Dir::new("run-paper");
+    std::fs::write(resources.0.join(RESOURCE_FILE), desc.to_resource()).unwrap();
+    let robot_md = space_robot::factory(&desc).description().clone();
+    let planner_md = polynomial_planner::factory(&desc)
+        .unwrap()
+        .description()
+        .clone();
+    let names = joint_names(&desc);
+    let n = names.len();
+    let (outputs, inputs) = (vrs_of(&planner_md, n, &names), vrs_of(&robot_md, n, &names));
+    let drive = robot_md
+        .variables
+        .iter()
+        .find(|v| v.name == "drive")
+        .unwrap()
+        .vr;
+    let mut values = vec![0.0; outputs.len()];
+    group.bench_function("paper/planner_servo", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                let planner = instantiate(&planner_md, &resources, &functions);
+                let robot = instantiate(&robot_md, &resources, &functions);
+                let exchange = |values: &mut [f64]| unsafe {
+                    let status =
+                        dll::fmi2GetReal(planner, outputs.as_ptr(), n * 5, values.as_mut_ptr());
+                    assert_eq!(status, Status::OK);
+                    set_reals(robot, &inputs, values);
+                };
+                unsafe {
+                    assert_eq!(dll::fmi2SetInteger(robot, &drive, 1, &2), Status::OK);
+                    for c in [planner, robot] {
+                        assert_eq!(dll::fmi2EnterInitializationMode(c), Status::OK);
+                    }
+                    exchange(&mut values);
+                    for c in [planner, robot] {
+                        assert_eq!(dll::fmi2ExitInitializationMode(c), Status::OK);
+                    }
+                    let t0 = Instant::now();
+                    for step in 0..STEPS {
+                        let t = step as f64 * 1e-3;
+                        exchange(&mut values);
+                        for c in [planner, robot] {
+                            assert_eq!(dll::fmi2DoStep(c, t, 1e-3, 1), Status::OK);
+                        }
+                    }
+                    total += t0.elapsed();
+                    dll::fmi2FreeInstance(planner);
+                    dll::fmi2FreeInstance(robot);
+                }
+            }
+            total
+        })
+    });
+
+    let desc = load(&shipped("example3d.toml")).unwrap();
+    let resources = tempdir::Dir::new("run-example3d");
+    std::fs::write(resources.0.join(RESOURCE_FILE), desc.to_resource()).unwrap();
+    let robot_md = space_robot::factory(&desc).description().clone();
+    let names = joint_names(&desc);
+    let n = names.len();
+    let inputs = vrs_of(&robot_md, n, &names);
+    let vr = |name: String| {
+        robot_md
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap()
+            .vr
+    };
+    let start: Vec<u32> = ["q", "dq"]
+        .iter()
+        .flat_map(|var| names.iter().map(move |p| p.replacen("{}", var, 1)))
+        .map(vr)
+        .collect();
+    let drive = vr("drive".into());
+    let mut values = vec![0.0; inputs.len()];
+    group.bench_function("example3d/servo", |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                let robot = instantiate(&robot_md, &resources, &functions);
+                fill_references(0.0, &mut values);
+                unsafe {
+                    assert_eq!(dll::fmi2SetInteger(robot, &drive, 1, &2), Status::OK);
+                    set_reals(robot, &start, &values[..2 * n]);
+                    set_reals(robot, &inputs, &values);
+                    assert_eq!(dll::fmi2EnterInitializationMode(robot), Status::OK);
+                    assert_eq!(dll::fmi2ExitInitializationMode(robot), Status::OK);
+                    let t0 = Instant::now();
+                    for step in 0..STEPS {
+                        let t = step as f64 * 1e-3;
+                        fill_references(t, &mut values);
+                        set_reals(robot, &inputs, &values);
+                        assert_eq!(dll::fmi2DoStep(robot, t, 1e-3, 1), Status::OK);
+                    }
+                    total += t0.elapsed();
+                    dll::fmi2FreeInstance(robot);
+                }
+            }
+            total
+        })
+    });
+    group.finish();
 }
 
 /// The paper robot as an FMI 2.0 Model Exchange instance in Continuous-Time Mode at the
@@ -585,7 +795,7 @@ fn fmu_fmi3_do_step(c: &mut Criterion) {
         }
         unsafe { assert_eq!(dll::fmi3GetFMUState(inst, &mut start), fmi3Status::OK) };
         let n = cs.joints.len();
-        let refs: Vec<u32> = ["q_ref", "dq_ref", "ddq_ref"]
+        let refs: Vec<u32> = REFERENCES
             .iter()
             .flat_map(|var| (0..n).map(move |k| (var, k)))
             .map(|(var, k)| vr3[&cs.name(var, k)])
@@ -607,10 +817,7 @@ fn fmu_fmi3_do_step(c: &mut Criterion) {
                     for s in 0..chunk {
                         let t = 0.1 + s as f64 * 1e-3;
                         if servo {
-                            for k in 0..n {
-                                let (q, dq, ddq) = reference(k % 4, t);
-                                (values[k], values[n + k], values[2 * n + k]) = (q, dq, ddq);
-                            }
+                            fill_references(t, &mut values);
                             unsafe {
                                 dll::fmi3SetFloat64(
                                     inst,
@@ -672,6 +879,6 @@ criterion_group! {
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = shipped_robots, fmu_do_step, scaling, planner, fmu_model_exchange, fmu_fmi3_do_step
+    targets = shipped_robots, fmu_do_step, run_10s, scaling, planner, fmu_model_exchange, fmu_fmi3_do_step
 }
 criterion_main!(benches);
