@@ -19,18 +19,6 @@ use super::model::{CmInertia, MultibodyModel};
 use super::solve::{InertiaSolver, cholesky_in_place, inertia_lower, inertia_matrix, ldl6, solve6};
 use super::spatial::{Force, Inertia, Motion, axis_rotation};
 
-impl CmInertia {
-    /// `I ω` about the CM in base coordinates; `world` is the tensor [`kinematics`] rotated
-    /// into the base frame (read only for full tensors).
-    #[inline]
-    fn apply(&self, world: &Matrix3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
-        match self {
-            CmInertia::Isotropic(i) => w * *i,
-            CmInertia::Full(_) => world * w,
-        }
-    }
-}
-
 /// `frame · R_axis(angle)` for a coordinate axis, given `(sin, cos)` of the angle: the two
 /// other columns rotate into each other.
 #[inline]
@@ -169,15 +157,22 @@ pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &M
         let body = &mut data.bodies[k + 1];
         body.vel = v;
         body.acc = a;
-        // I a + v ×* (I v) with I = (m, c, I_cm): fewer flops than the 6×6 form
-        let (m, c) = (joint.mass, body.cm);
-        let p = (v.lin + v.ang.cross(&c)) * m;
-        let l = c.cross(&p) + joint.inertia.apply(&body.cm_inertia, &v.ang);
-        let f_lin = (a.lin + a.ang.cross(&c)) * m;
-        let f_ang = c.cross(&f_lin) + joint.inertia.apply(&body.cm_inertia, &a.ang);
+        // I a + v ×* (I v) as Newton–Euler about the CM (fewest cross products): with the CM's
+        // velocity v_c = v + ω × c, the force m (a + α × c + ω × v_c) acts at c, plus the
+        // moment I_c α + ω × (I_c ω) (zero gyroscopic part for an isotropic I_c)
+        let (w, c) = (v.ang, body.cm);
+        let v_c = v.lin + w.cross(&c);
+        let force = (a.lin + a.ang.cross(&c) + w.cross(&v_c)) * joint.mass;
+        let moment = match joint.inertia {
+            CmInertia::Isotropic(i) => a.ang * i,
+            CmInertia::Full(_) => {
+                let ic = &body.cm_inertia;
+                ic * a.ang + w.cross(&(ic * w))
+            }
+        };
         body.force = Force {
-            ang: f_ang + v.ang.cross(&l) + v.lin.cross(&p),
-            lin: f_lin + v.ang.cross(&p),
+            ang: c.cross(&force) + moment,
+            lin: force,
         };
         // the rotor (massless, so only its angular part matters) spins on the parent
         data.c[6 + k] = if joint.rotor_j != 0.0 {

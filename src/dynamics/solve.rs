@@ -176,37 +176,34 @@ fn solve6_backward<const I: usize>(l: &[[f64; 6]; 6], b: &mut [f64; 6]) {
     b[I] = s;
 }
 
-/// Lower Cholesky factor in place (row-major `m × m`, the lower triangle is read and
-/// written), with its inverse diagonal.
+/// Lower Cholesky factor in place (row-major, the lower triangle is read and written), with
+/// its inverse diagonal.
 pub(crate) fn cholesky_in_place(
     a: &mut [f64],
     m: usize,
     inv_diag: &mut [f64],
 ) -> Result<(), String> {
-    let (a, inv_diag) = (&mut a[..m * m], &mut inv_diag[..m]);
     for j in 0..m {
-        // row j is final up to its diagonal once the rows above it are
-        let (upper, lower) = a.split_at_mut((j + 1) * m);
-        let row_j = &mut upper[j * m..j * m + j + 1];
-        let (done, diag) = row_j.split_at_mut(j);
-        let d = minus_dot(diag[0], done, done).sqrt();
-        diag[0] = d;
+        let mut d = a[j * m + j];
+        for k in 0..j {
+            d -= a[j * m + k] * a[j * m + k];
+        }
+        let d = d.sqrt();
+        a[j * m + j] = d;
         let inv = 1.0 / d;
         inv_diag[j] = inv;
-        for row_i in lower.chunks_exact_mut(m) {
-            let (done_i, rest) = row_i.split_at_mut(j);
-            rest[0] = minus_dot(rest[0], done_i, done) * inv;
+        for i in j + 1..m {
+            let mut s = a[i * m + j];
+            for k in 0..j {
+                s -= a[i * m + k] * a[j * m + k];
+            }
+            a[i * m + j] = s * inv;
         }
     }
     // checked once, as in `ldl6`: a bad pivot leaves a NaN, infinite or zero inverse
-    if inv_diag.iter().all(|v| v.is_finite() && *v > 0.0) {
+    if inv_diag[..m].iter().all(|v| v.is_finite() && *v > 0.0) {
         Ok(())
     } else {
         Err("generalized inertia matrix is not positive definite".to_string())
     }
-}
-
-/// `s - a · b`, subtracting term by term.
-fn minus_dot(s: f64, a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).fold(s, |s, (x, y)| s - x * y)
 }
