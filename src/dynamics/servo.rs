@@ -226,11 +226,10 @@ impl Servo {
         // cubic Lagrange interpolation on the nodes, and its derivative
         let x = tau / SEGMENT - index as f64;
         let (weights, slopes) = lagrange(x);
-        let segment = &self.segments[slot];
-        for k in 0..model.n {
-            let values = &segment.torque[4 * k..4 * k + 4];
-            self.ff_torque[k] = (0..4).map(|i| weights[i] * values[i]).sum();
-            self.ff_rate[k] = (0..4).map(|i| slopes[i] * values[i]).sum::<f64>() / SEGMENT;
+        let nodes = self.segments[slot].torque.chunks_exact(4);
+        for ((values, torque), rate) in nodes.zip(&mut self.ff_torque).zip(&mut self.ff_rate) {
+            *torque = (0..4).map(|i| weights[i] * values[i]).sum();
+            *rate = (0..4).map(|i| slopes[i] * values[i]).sum::<f64>() / SEGMENT;
         }
         Ok(())
     }
@@ -252,29 +251,35 @@ impl Servo {
     ) -> Result<(), String> {
         self.feedforward(model, inputs, age)?;
         let g = self.gains;
-        for (k, joint) in model.joints.iter().enumerate() {
-            self.qdd_fb[k] = if joint.locked {
+        // every per-joint slice exactly `n` long: no bounds checks in the loops
+        let n = model.n;
+        let (joints, motors, q, dq) = (&model.joints[..n], &motors[..n], &q[..n], &dq[..n]);
+        let (current, voltage) = (&current[..n], &mut voltage[..n]);
+        let (qdd_fb, ddq_ref) = (&mut self.qdd_fb[..n], &mut self.ddq_r[..n]);
+        for k in 0..n {
+            qdd_fb[k] = if joints[k].locked {
                 0.0
             } else {
                 let (q_r, dq_r, ddq_r, _) = extrapolate(inputs, k, age);
-                self.ddq_r[k] = ddq_r;
+                ddq_ref[k] = ddq_r;
                 g.kd * (dq_r - dq[k]) + g.kp * (q_r - q[k])
             };
         }
-        inverse_free_floating(model, data, &self.qdd_fb, false, &mut self.tau_fb)?;
-        for (k, (joint, m)) in model.joints.iter().zip(motors).enumerate() {
-            let (tau_ff, tau_ff_rate) = (self.ff_torque[k], self.ff_rate[k]);
-            voltage[k] = if joint.locked {
+        inverse_free_floating(model, data, qdd_fb, false, &mut self.tau_fb)?;
+        let (tau_fb, i_fb_max) = (&self.tau_fb[..n], &self.i_fb_max[..n]);
+        let (ff_torque, ff_rate) = (&self.ff_torque[..n], &self.ff_rate[..n]);
+        for k in 0..n {
+            let m = &motors[k];
+            voltage[k] = if joints[k].locked {
                 0.0
             } else {
                 let rotor_rate = m.gear * dq[k];
                 // Beyond this bound a large error (a reference step) would make the loop
                 // oscillate with growing amplitude; within it the error decays at a bounded
                 // torque.
-                let i_fb_max = self.i_fb_max[k];
-                let i_fb = (self.tau_fb[k] / (m.gear * m.k)).clamp(-i_fb_max, i_fb_max);
-                let i_ff = (tau_ff / m.gear + m.b * rotor_rate) / m.k;
-                let i_ff_rate = (tau_ff_rate / m.gear + m.b * m.gear * self.ddq_r[k]) / m.k;
+                let i_fb = (tau_fb[k] / (m.gear * m.k)).clamp(-i_fb_max[k], i_fb_max[k]);
+                let i_ff = (ff_torque[k] / m.gear + m.b * rotor_rate) / m.k;
+                let i_ff_rate = (ff_rate[k] / m.gear + m.b * m.gear * ddq_ref[k]) / m.k;
                 let i_d = i_ff + i_fb;
                 let v = m.r * i_d
                     + m.k * rotor_rate
@@ -286,21 +291,33 @@ impl Servo {
     }
 }
 
-/// Cubic Lagrange weights on [`NODES`] at `x` in [0, 1], and their derivatives.
-fn lagrange(x: f64) -> ([f64; 4], [f64; 4]) {
-    let mut w = [0.0; 4];
-    let mut d = [0.0; 4];
-    for (i, &xi) in NODES.iter().enumerate() {
-        let (mut value, mut slope) = (1.0, 0.0);
-        for (_, &xj) in NODES.iter().enumerate().filter(|&(j, _)| j != i) {
-            // the product rule, factor by factor
-            slope = slope * (x - xj) / (xi - xj) + value / (xi - xj);
-            value *= (x - xj) / (xi - xj);
-        }
-        w[i] = value;
-        d[i] = slope;
+/// The three nodes other than each node.
+const OTHERS: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
+
+/// `1 / Π_{j≠i} (x_i - x_j)` per node `i` of [`NODES`].
+const INVERSE_DENOMINATORS: [f64; 4] = {
+    let mut out = [0.0; 4];
+    let mut i = 0;
+    while i < 4 {
+        let [a, b, c] = OTHERS[i];
+        out[i] = 1.0 / ((NODES[i] - NODES[a]) * (NODES[i] - NODES[b]) * (NODES[i] - NODES[c]));
+        i += 1;
     }
-    (w, d)
+    out
+};
+
+/// Cubic Lagrange weights on [`NODES`] at `x` in [0, 1], and their derivatives:
+/// `w_i = Π_{j≠i} (x - x_j) / Π_{j≠i} (x_i - x_j)`.
+fn lagrange(x: f64) -> ([f64; 4], [f64; 4]) {
+    let d = NODES.map(|xj| x - xj);
+    let mut w = [0.0; 4];
+    let mut slope = [0.0; 4];
+    for i in 0..4 {
+        let [a, b, c] = OTHERS[i].map(|j| d[j]);
+        w[i] = a * b * c * INVERSE_DENOMINATORS[i];
+        slope[i] = (a * b + a * c + b * c) * INVERSE_DENOMINATORS[i];
+    }
+    (w, slope)
 }
 
 fn same_references(a: &Inputs, b: &Inputs) -> bool {
