@@ -146,7 +146,12 @@ pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &M
     let base = &mut data.bodies[0];
     base.vel = *v0;
     base.acc = Motion::default();
-    base.force = v0.cross_force(&model.base.apply(v0));
+    // the base frame sits at the base CM: I v = (I_c ω, m v), so v ×* I v = (ω × I_c ω, m ω × v)
+    let (w, v) = (v0.ang, v0.lin);
+    base.force = Force {
+        ang: w.cross(&(model.base.ibar * w)),
+        lin: w.cross(&v) * model.base.m,
+    };
     for (k, (joint, &rate)) in model.joints.iter().zip(dq).enumerate() {
         let s = data.cols[k].s;
         let parent = &data.bodies[joint.parent];

@@ -42,15 +42,6 @@ impl Motion {
         }
     }
 
-    /// Force cross product `self ×* f`.
-    #[inline]
-    pub fn cross_force(&self, f: &Force) -> Force {
-        Force {
-            ang: self.ang.cross(&f.ang) + self.lin.cross(&f.lin),
-            lin: self.ang.cross(&f.lin),
-        }
-    }
-
     /// Power pairing `self · f`.
     #[inline]
     pub fn dot(&self, f: &Force) -> f64 {
