@@ -66,9 +66,18 @@ fn advance_rhs_and_outputs_do_not_allocate() {
         COUNT_THIS_THREAD.with(|c| c.set(true));
         let before = ALLOCATIONS.with(Cell::get);
         let mut t = 1e-3;
+        inputs.age = 1e-3;
         for step in 0..200 {
             let h = if step % 2 == 0 { 1e-3 } else { 0.1 };
+            // held inputs (the references' age advancing) step across communication points;
+            // a change now and then ends the integrator's step at one
+            if step % 7 == 0 {
+                inputs.voltage[0] += 0.01;
+                inputs.q_ref[0] += 1e-3;
+                inputs.age = 0.0;
+            }
             sim.advance(&mut state, t, h, &inputs).unwrap();
+            inputs.age += h;
             t += h;
             sim.rhs(0.0, &state.x, &inputs, &mut dx).unwrap();
             let out = sim.outputs(&state, &inputs).unwrap();

@@ -20,7 +20,7 @@ use nalgebra::{Matrix4, Vector4};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-use super::integrator::{DormandPrince, Ode};
+use super::integrator::{DormandPrince, Ode, Span, Step};
 use super::plant::{base_pose_rates, normalize_quaternion};
 use super::tests::{
     base, momentum_scales, naive_kinetic_energy, random_robot, random_vec, simulator,
@@ -147,6 +147,7 @@ fn energy_account(
     y.extend([0.0; POWERS]);
     let mut integrator = DormandPrince::new(len + POWERS, tol);
     let mut h_guess = 1e-3;
+    let mut last = Step::none(len + POWERS);
     for s in 0..segments {
         for v in inputs.voltage.iter_mut() {
             *v = rng.random_range(-v_max..v_max);
@@ -157,23 +158,19 @@ fn energy_account(
             motors: &motors,
             len,
         };
+        let span = Span {
+            label: s as f64 * segment,
+            from: 0.0,
+            to: segment,
+            across: false,
+        };
+        integrator.first_stage(&mut ode, 0.0, &y).unwrap();
         integrator
-            .advance(
-                &mut ode,
-                &mut y,
-                &mut h_guess,
-                s as f64 * segment,
-                segment,
-                false,
-                |_| {},
-            )
+            .advance(&mut ode, &mut y, &mut h_guess, span, &mut last, |_| {})
             .unwrap();
     }
-    let end = State {
-        x: y[..len].to_vec(),
-        h_guess,
-        theta_branch: 0.3,
-    };
+    let mut end = state;
+    end.x.copy_from_slice(&y[..len]);
     let kinetic = sim.outputs(&end, &inputs).unwrap().energy;
     let mut nu = end.x[7..13].to_vec();
     nu.extend_from_slice(&end.x[13 + n..13 + 2 * n]);

@@ -39,12 +39,13 @@
 //!
 //! # Integration
 //! [`Simulator::advance`] integrates one communication step with adaptive Dormand–Prince 5(4)
-//! (FSAL) under [`Tolerance`] (default `rtol = 1e-10`, `atol = 1e-12`), lands exactly on
-//! `t + h`, normalizes the quaternion after every accepted step and keeps the step-size guess
-//! in the [`State`], so results hardly depend on the communication step and a restored clone
-//! of a `State` continues bit-identically. With the voltage drive, a call that starts exactly
-//! where the previous one ended (same state bits, same voltages) reuses the last stage as its
-//! first, so a 1 ms step with held inputs costs 6 right-hand sides instead of 7.
+//! (FSAL) under [`Tolerance`] (default `rtol = 1e-10`, `atol = 1e-12`), normalizes the
+//! quaternion after every accepted step and keeps the step-size guess and the current step in
+//! the [`State`], so results hardly depend on the communication step and a restored clone of
+//! a `State` continues bit-identically. New inputs are integrated to land exactly on `t + h`;
+//! held ones (bit for bit the previous call's) continue the integrator's current step across
+//! communication points and answer from its dense output, so a 1 ms step with held inputs
+//! costs a fraction of one step; a change ends that step exactly at the communication point.
 //!
 //! # Use (what the FMU wrapper needs)
 //! ```
@@ -90,6 +91,8 @@ mod servo;
 mod simulator;
 mod solve;
 mod spatial;
+#[cfg(test)]
+mod step_tests;
 #[cfg(test)]
 mod tests;
 

@@ -11,9 +11,9 @@ use super::algorithms::dense_mass_matrix;
 #[cfg(test)]
 use super::algorithms::rnea_bias;
 use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
-use super::integrator::{AdvanceStats, DormandPrince, Ode, Tolerance};
+use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Layout, Plant, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
-use super::servo::ServoGains;
+use super::servo::{SEGMENT, ServoGains};
 #[cfg(test)]
 use super::spatial::Motion;
 use crate::robot::{JointNames, Robot};
@@ -28,16 +28,27 @@ pub enum Drive {
     Servo,
 }
 
-/// The continuous state plus what else determines the continuation (the step-size guess and
-/// the branch of the unwrapped base yaw). Restoring a clone gives a bit-identical continuation.
+/// The continuous state plus what else determines the continuation (the step-size guess, the
+/// branch of the unwrapped base yaw, the integrator's current step and its inputs). Restoring
+/// a clone gives a bit-identical continuation.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct State {
     /// See the layout in [`super::plant`].
     pub x: Vec<f64>,
     /// Next integrator step size.
     pub h_guess: f64,
-    /// Base yaw at the last accepted step, used to unwrap `base_theta` continuously.
+    /// The unwrapped base yaw of `x`, used to unwrap `base_theta` continuously.
     pub theta_branch: f64,
+    /// The integrator's last accepted step, `x` being its dense output `elapsed` after its
+    /// start (its end when `elapsed == step.h`). With the inputs held, `advance` continues
+    /// it across communication points. None (`step.h == 0`) at the start and after an error.
+    pub(super) step: Step,
+    pub(super) elapsed: f64,
+    /// The inputs of the last `advance` (`age` as at the start of `step`), and the age with
+    /// which the next call's references count as held (the same references, sampled as long
+    /// ago as the time that has passed).
+    inputs: Inputs,
+    next_age: f64,
 }
 
 /// The start pose of the base: CM position (inertial) and ZYX angles (roll, pitch, yaw).
@@ -49,7 +60,7 @@ pub struct BasePose {
 
 /// Inputs held over a communication step, one entry per joint (arm order, then joint order).
 /// `voltage` is used by [`Drive::Voltage`], the references by [`Drive::Servo`].
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
     pub voltage: Vec<f64>,
     pub q_ref: Vec<f64>,
@@ -74,6 +85,21 @@ impl Inputs {
             ddddq_ref: vec![0.0; n_joints],
             age: 0.0,
         }
+    }
+
+    /// `self = src` without allocating (same lengths).
+    fn copy_from(&mut self, src: &Inputs) {
+        for (dst, src) in [
+            (&mut self.voltage, &src.voltage),
+            (&mut self.q_ref, &src.q_ref),
+            (&mut self.dq_ref, &src.dq_ref),
+            (&mut self.ddq_ref, &src.ddq_ref),
+            (&mut self.dddq_ref, &src.dddq_ref),
+            (&mut self.ddddq_ref, &src.ddddq_ref),
+        ] {
+            dst.copy_from_slice(src);
+        }
+        self.age = src.age;
     }
 }
 
@@ -147,11 +173,6 @@ impl Ode for Driven<'_> {
 pub struct Simulator {
     plant: Plant,
     integrator: DormandPrince,
-    /// The state and voltages at which the integrator's first stage is the right-hand side,
-    /// if it is (voltage drive only), so that an `advance` from there reuses it.
-    fsal_valid: bool,
-    fsal_x: Vec<f64>,
-    fsal_voltage: Vec<f64>,
     /// Scratch for the right-hand side the outputs need.
     dx: Vec<f64>,
     out: Outputs,
@@ -177,6 +198,12 @@ impl Simulator {
             return Err(format!("atol = {}: must be finite and > 0", tol.atol));
         }
         let plant = Plant::new(robot, drive, gains);
+        let mut integrator = DormandPrince::new(plant.layout.len(), tol);
+        if drive == Drive::Servo {
+            // The feedforward is a piecewise cubic in reference time, only C¹ where the
+            // pieces join: the error estimate of a step across several joins misses their kinks.
+            integrator.h_max = SEGMENT;
+        }
         let (n, len) = (plant.layout.n, plant.layout.len());
         let out = Outputs {
             joints: vec![JointOutputs::default(); n],
@@ -185,10 +212,7 @@ impl Simulator {
         };
         Ok(Simulator {
             plant,
-            integrator: DormandPrince::new(len, tol),
-            fsal_valid: false,
-            fsal_x: vec![0.0; len],
-            fsal_voltage: vec![0.0; n],
+            integrator,
             dx: vec![0.0; len],
             out,
             joint_names: robot
@@ -268,11 +292,14 @@ impl Simulator {
         crba(&plant.model, &mut plant.data);
         let v0 = zero_momentum_base_twist(&plant.model, &plant.data, dq)?;
         x[Layout::OMEGA..Layout::VEL + 3].copy_from_slice(&v0);
-        self.fsal_valid = false;
         Ok(State {
             x,
             h_guess: 1e-3,
             theta_branch: yaw,
+            step: Step::none(lay.len()),
+            elapsed: 0.0,
+            inputs: Inputs::zeros(n),
+            next_age: 0.0,
         })
     }
 
@@ -304,8 +331,25 @@ impl Simulator {
         Ok(())
     }
 
-    fn check_state(&self, state: &State) -> Result<(), String> {
-        if state.x.len() != self.plant.layout.len() {
+    /// Checks that `state` (restored from bytes, say) belongs to this simulator.
+    pub fn check_state(&self, state: &State) -> Result<(), String> {
+        let (len, n) = (self.plant.layout.len(), self.plant.model.n);
+        let step = &state.step;
+        let [p1, p2, p3, p4, p5] = &step.dense;
+        let vectors = [&state.x, &step.y0, &step.y1, &step.f1, p1, p2, p3, p4, p5];
+        let inputs = &state.inputs;
+        let per_joint = [
+            &inputs.voltage,
+            &inputs.q_ref,
+            &inputs.dq_ref,
+            &inputs.ddq_ref,
+            &inputs.dddq_ref,
+            &inputs.ddddq_ref,
+        ];
+        if vectors.iter().any(|v| v.len() != len)
+            || per_joint.iter().any(|v| v.len() != n)
+            || !(step.h >= 0.0 && (0.0..=step.h).contains(&state.elapsed))
+        {
             return Err("state does not belong to this robot".to_string());
         }
         if let Some(i) = state.x.iter().position(|v| !v.is_finite()) {
@@ -334,12 +378,19 @@ impl Simulator {
         self.plant.rhs(tau, x, inputs, dx)
     }
 
-    /// Integrates from `t` to exactly `t + h` with the inputs held (the servo extrapolates its
+    /// Integrates from `t` to `t + h` with the inputs held (the servo extrapolates its
     /// references from `inputs.age`), adaptive Dormand–Prince 5(4) under the tolerance, the
     /// quaternion normalized after every accepted step, the step-size guess carried in the
-    /// state. The system is autonomous: `t` only labels messages. With the voltage drive, a
-    /// call that starts exactly where the previous one ended (same state bits, same voltages)
-    /// reuses the last stage as its first. On error the state is at the last accepted step.
+    /// state. The system is autonomous: `t` only labels messages.
+    ///
+    /// When the inputs are those of the previous call (bit for bit; the servo's references
+    /// also sampled `h` longer ago), the integrator's steps ignore the communication points:
+    /// the step that reaches past `t + h` is kept in the state and `x` is its dense output
+    /// there (quaternion normalized). Otherwise that step is first ended exactly at `t`
+    /// (re-integrated from its start with its own inputs, so that every state the dynamics
+    /// continue from is an integrated one, not an interpolated one) and the new inputs are
+    /// integrated to land exactly on `t + h`, as inputs that just changed will likely change
+    /// again. On error the state is at the last accepted step.
     pub fn advance(
         &mut self,
         state: &mut State,
@@ -354,31 +405,141 @@ impl Simulator {
         }
         self.check_state(state)?;
         self.check_inputs(inputs)?;
-        // The servo usually gets new references at every step, which changes its right-hand
-        // side at the start: only the voltage drive reuses the last stage.
-        let reuse = self.fsal_valid
-            && self.plant.drive == Drive::Voltage
-            && same_bits(&self.fsal_x, &state.x)
-            && same_bits(&self.fsal_voltage, &inputs.voltage);
-        self.fsal_valid = false;
-        let State {
-            x,
-            h_guess,
-            theta_branch,
-        } = state;
+        self.integrator.stats = AdvanceStats::default();
+        let result = if self.held(state, inputs) {
+            self.step_across(state, t, h, inputs)
+        } else {
+            self.end_step(state, t).and_then(|()| {
+                self.first_stage(&state.x, inputs)?;
+                let start = self.integrate(state, t, 0.0, h, inputs, false)?;
+                state.inputs.copy_from(inputs);
+                state.inputs.age = inputs.age + start;
+                Ok(())
+            })
+        };
+        state.next_age = inputs.age + h;
+        result.map_err(|e| format!("advance: {e}"))
+    }
+
+    /// The inputs the drive uses are those `state` was advanced with last.
+    fn held(&self, state: &State, inputs: &Inputs) -> bool {
+        let last = &state.inputs;
+        match self.plant.drive {
+            Drive::Voltage => same_bits(&last.voltage, &inputs.voltage),
+            Drive::Servo => {
+                inputs.age.to_bits() == state.next_age.to_bits()
+                    && same_bits(&last.q_ref, &inputs.q_ref)
+                    && same_bits(&last.dq_ref, &inputs.dq_ref)
+                    && same_bits(&last.ddq_ref, &inputs.ddq_ref)
+                    && same_bits(&last.dddq_ref, &inputs.dddq_ref)
+                    && same_bits(&last.ddddq_ref, &inputs.ddddq_ref)
+            }
+        }
+    }
+
+    /// Held inputs: interpolates in the current step if it reaches past `t + h`, else
+    /// continues from its end with steps across `t + h`.
+    fn step_across(
+        &mut self,
+        state: &mut State,
+        t: f64,
+        h: f64,
+        inputs: &Inputs,
+    ) -> Result<(), String> {
+        let from = if state.step.h > 0.0 {
+            let end = state.step.h - state.elapsed;
+            if end > h {
+                state.elapsed += h;
+                interpolate(state);
+                return Ok(());
+            }
+            state.x.copy_from_slice(&state.step.y1);
+            state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
+            self.integrator.set_first_stage(&state.step.f1);
+            end
+        } else {
+            self.first_stage(&state.x, inputs)?;
+            0.0
+        };
+        if from < h {
+            let start = self.integrate(state, t, from, h, inputs, true)?;
+            state.inputs.age = inputs.age + start;
+            Ok(())
+        } else {
+            state.elapsed = state.step.h;
+            Ok(())
+        }
+    }
+
+    /// Brings `x` exactly to the communication point inside the current step, if it is inside:
+    /// re-integrated from the step's start with the inputs of that step.
+    fn end_step(&mut self, state: &mut State, t: f64) -> Result<(), String> {
+        if state.elapsed >= state.step.h {
+            return Ok(());
+        }
+        state.x.copy_from_slice(&state.step.y0);
+        let inputs = std::mem::take(&mut state.inputs);
+        let elapsed = state.elapsed;
+        let result = self
+            .first_stage(&state.x, &inputs)
+            .and_then(|()| self.integrate(state, t - elapsed, 0.0, elapsed, &inputs, false));
+        state.inputs = inputs;
+        result.map(|_| ())
+    }
+
+    /// The integrator's first stage at `x`, the start of the communication step.
+    fn first_stage(&mut self, x: &[f64], inputs: &Inputs) -> Result<(), String> {
         let mut driven = Driven {
             plant: &mut self.plant,
             inputs,
         };
-        self.integrator
-            .advance(&mut driven, x, h_guess, t, h, reuse, |y| {
+        self.integrator.first_stage(&mut driven, 0.0, x)
+    }
+
+    /// Integrates `x` from local time `from` to `to` (the first stage set), `across` or
+    /// landing on `to`, and records the last step in the state; returns the step's local
+    /// start time (the caller records the inputs).
+    fn integrate(
+        &mut self,
+        state: &mut State,
+        t: f64,
+        from: f64,
+        to: f64,
+        inputs: &Inputs,
+        across: bool,
+    ) -> Result<f64, String> {
+        let State {
+            x,
+            h_guess,
+            theta_branch,
+            step,
+            ..
+        } = state;
+        // on error, `x` is an integrated point and no step is kept
+        step.h = 0.0;
+        state.elapsed = 0.0;
+        let mut driven = Driven {
+            plant: &mut self.plant,
+            inputs,
+        };
+        let span = Span {
+            label: t,
+            from,
+            to,
+            across,
+        };
+        let start = self
+            .integrator
+            .advance(&mut driven, x, h_guess, span, step, |y| {
                 *theta_branch += wrap_pi(yaw_of(y) - *theta_branch);
-            })
-            .map_err(|e| format!("advance: {e}"))?;
-        self.fsal_x.copy_from_slice(x);
-        self.fsal_voltage.copy_from_slice(&inputs.voltage);
-        self.fsal_valid = true;
-        Ok(())
+            })?;
+        state.elapsed = to - start;
+        if state.elapsed < state.step.h {
+            self.integrator
+                .refine_dense_output(&mut driven, start, &mut state.step)?;
+            interpolate(state);
+        }
+        Ok(start)
     }
 
     /// The outputs computed by the last [`Simulator::outputs`].
@@ -443,6 +604,15 @@ impl Simulator {
     pub fn accept_state(&self, state: &mut State) {
         state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
     }
+}
+
+/// `x` at `elapsed` on the state's step: its dense output, with the quaternion normalized (as
+/// at every integrated point) and the yaw branch carried along.
+fn interpolate(state: &mut State) {
+    let step = &state.step;
+    step.interpolate(state.elapsed / step.h, &mut state.x);
+    normalize_quaternion(&mut state.x);
+    state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {

@@ -13,7 +13,7 @@ use rand::{Rng, SeedableRng};
 
 pub(super) const DEG: f64 = std::f64::consts::PI / 180.0;
 /// The paper's start configuration (DESIGN.md §1): mission (0°, 30°), balance (180°, -30°).
-const Q_PAPER: [f64; 4] = [0.0, 30.0 * DEG, 180.0 * DEG, -30.0 * DEG];
+pub(super) const Q_PAPER: [f64; 4] = [0.0, 30.0 * DEG, 180.0 * DEG, -30.0 * DEG];
 
 /// A base pose in the plane: position `(x, y, 0)`, rotated by `theta` about z.
 pub(super) fn base(x: f64, y: f64, theta: f64) -> BasePose {
@@ -858,58 +858,4 @@ fn locked_joint_torque_is_the_holding_torque() {
             "component {i}"
         );
     }
-}
-
-/// With held voltages, `advance` reuses the previous call's last stage as its first one; the
-/// result must be bit for bit what a simulator without that history computes (a fresh one,
-/// or the same one after the inputs changed in between).
-#[test]
-fn reused_first_stage_gives_the_same_bits_as_a_fresh_evaluation() {
-    let mut params = paper();
-    params.arms[1].joints[1].motor.N = 3.0; // a geared rotor, so every term is exercised
-    let mut sim = simulator(&params, Drive::Voltage);
-    let mut state = sim
-        .initial_state(&base(0.1, 0.0, 0.2), &Q_PAPER, &[0.3, -0.1, 0.0, 0.2])
-        .unwrap();
-    let mut inputs = Inputs::zeros(4);
-    inputs.voltage.copy_from_slice(&[0.3, -0.2, 0.1, 0.25]);
-    for step in 0..20 {
-        sim.advance(&mut state, step as f64 * 1e-3, 1e-3, &inputs)
-            .unwrap();
-    }
-    let start = state.clone();
-    let mut reused = start.clone();
-    sim.advance(&mut reused, 0.02, 1e-3, &inputs).unwrap();
-    let stats = sim.last_advance_stats();
-    assert_eq!(stats.rhs_evaluations, 6 * (stats.accepted + stats.rejected));
-
-    let mut fresh_sim = simulator(&params, Drive::Voltage);
-    let mut fresh = start.clone();
-    fresh_sim.advance(&mut fresh, 0.02, 1e-3, &inputs).unwrap();
-    let stats = fresh_sim.last_advance_stats();
-    assert_eq!(
-        stats.rhs_evaluations,
-        1 + 6 * (stats.accepted + stats.rejected)
-    );
-    let bits = |s: &State| s.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-    assert_eq!(bits(&reused), bits(&fresh));
-    assert_eq!(reused.h_guess.to_bits(), fresh.h_guess.to_bits());
-
-    // no reuse once the state or the voltages differ from where the last call ended
-    let mut other = start.clone();
-    sim.advance(&mut other, 0.02, 1e-3, &inputs).unwrap();
-    assert_eq!(bits(&other), bits(&fresh));
-    let stats = sim.last_advance_stats();
-    assert_eq!(
-        stats.rhs_evaluations,
-        1 + 6 * (stats.accepted + stats.rejected)
-    );
-    inputs.voltage[2] = 0.0;
-    let mut changed = other.clone();
-    sim.advance(&mut changed, 0.021, 1e-3, &inputs).unwrap();
-    let stats = sim.last_advance_stats();
-    assert_eq!(
-        stats.rhs_evaluations,
-        1 + 6 * (stats.accepted + stats.rejected)
-    );
 }

@@ -345,9 +345,9 @@ impl DeclaredModel for SpaceRobot {
         match (d.state, initialized) {
             (Some(state), true) => {
                 let mut run = self.build()?;
-                if state.x.len() != run.state.x.len() || state.x.iter().any(|v| !v.is_finite()) {
-                    return Err("SpaceRobot state: invalid simulation state".into());
-                }
+                run.sim
+                    .check_state(&state)
+                    .map_err(|e| format!("SpaceRobot state: invalid simulation state: {e}"))?;
                 run.state = state;
                 self.running = Some(run);
             }
