@@ -164,3 +164,62 @@ fn the_servicer_fmu_conserves_momentum_through_the_c_functions() {
     }
     assert!(f.get("system.energy") > 1e-3);
 }
+
+/// A held voltage drive steps across communication points: an FMU state saved inside the
+/// integrator's step, serialized and restored into a fresh instance, continues bit for bit,
+/// through held voltages and a change.
+#[test]
+fn a_state_saved_inside_an_integrator_step_continues_bit_identically() {
+    use spacerobot_fmu::fmi::fmi2::types::fmi2FMUstate;
+    use spacerobot_fmu::models as dll;
+    let desc = shipped_robot("paper.toml");
+    let a = Fmu::new(&desc, Kind::Robot, "held-a");
+    assert_eq!(a.init(), Status::OK);
+    let outputs = [
+        "mission.q[1]",
+        "balance.q[2]",
+        "base.theta",
+        "mission.current[1]",
+    ];
+    let run = |fmu: &Fmu, from: usize, to: usize| -> Vec<u64> {
+        let mut bits = Vec::new();
+        for step in from..to {
+            // held but for one change, so the step is ended at a communication point too
+            let v = if step < 60 { 2.0 } else { -1.0 };
+            assert_eq!(fmu.set("mission.V[1]", v), Status::OK);
+            assert_eq!(fmu.step(step as f64 * 1e-3, 1e-3), Status::OK);
+            bits.extend(outputs.iter().map(|name| fmu.get(name).to_bits()));
+        }
+        bits
+    };
+    run(&a, 0, 33);
+    let bytes = unsafe {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(dll::fmi2GetFMUstate(a.c, &mut state), Status::OK);
+        let mut size = 0;
+        assert_eq!(
+            dll::fmi2SerializedFMUstateSize(a.c, state, &mut size),
+            Status::OK
+        );
+        let mut bytes = vec![0u8; size];
+        assert_eq!(
+            dll::fmi2SerializeFMUstate(a.c, state, bytes.as_mut_ptr().cast(), size),
+            Status::OK
+        );
+        assert_eq!(dll::fmi2FreeFMUstate(a.c, &mut state), Status::OK);
+        bytes
+    };
+    let continued = run(&a, 33, 100);
+
+    let b = Fmu::new(&desc, Kind::Robot, "held-b");
+    unsafe {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            dll::fmi2DeSerializeFMUstate(b.c, bytes.as_ptr().cast(), bytes.len(), &mut state),
+            Status::OK
+        );
+        assert_eq!(dll::fmi2SetFMUstate(b.c, state), Status::OK);
+        assert_eq!(dll::fmi2FreeFMUstate(b.c, &mut state), Status::OK);
+    }
+    assert_eq!(run(&b, 33, 100), continued);
+}
