@@ -27,7 +27,7 @@ fn run(drive: Drive, new_inputs: bool, rtol: f64) -> (f64, Vec<f64>) {
     for step in 0..steps {
         let t = step as f64 * dt;
         if new_inputs {
-            for k in 0..n {
+            for (k, &q) in q0.iter().enumerate() {
                 inputs.voltage[k] = 2.0 * (3.0 * t + k as f64).sin();
                 // a quintic rest-to-rest motion of 0.2 rad over 1 s, and its derivatives
                 let s = t;
@@ -35,7 +35,7 @@ fn run(drive: Drive, new_inputs: bool, rtol: f64) -> (f64, Vec<f64>) {
                 let v = 30.0 * s * s * (1.0 - s) * (1.0 - s);
                 let a = 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s);
                 let j = 60.0 * (1.0 - 6.0 * s + 6.0 * s * s);
-                inputs.q_ref[k] = q0[k] + 0.2 * p;
+                inputs.q_ref[k] = q + 0.2 * p;
                 inputs.dq_ref[k] = 0.2 * v;
                 inputs.ddq_ref[k] = 0.2 * a;
                 inputs.dddq_ref[k] = 0.2 * j;
