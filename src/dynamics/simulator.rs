@@ -535,8 +535,15 @@ impl Simulator {
             })?;
         state.elapsed = to - start;
         if state.elapsed < state.step.h {
-            self.integrator
-                .refine_dense_output(&mut driven, start, &mut state.step)?;
+            let refined = self
+                .integrator
+                .refine_dense_output(&mut driven, start, &mut state.step);
+            if let Err(e) = refined {
+                // `x` is the step's end: an integrated point, but past `to`
+                state.step.h = 0.0;
+                state.elapsed = 0.0;
+                return Err(e);
+            }
             interpolate(state);
         }
         Ok(start)
