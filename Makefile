@@ -13,7 +13,7 @@ TARGET_DIR := $(or $(CARGO_TARGET_DIR),target)
 DEB_PACKAGES := libclang-dev binutils
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup deb-packages fmus model-descriptions test rust-test python-test demo study lint bench clean distclean
+.PHONY: setup deb-packages fmus model-descriptions test rust-test python-test demo study lint bench mutants clean distclean
 
 setup: deb-packages $(PACKAGE_STAMP)
 
@@ -87,6 +87,16 @@ lint:
 
 bench:
 	cargo bench
+
+# Mutation testing of the physics, motor, servo and planner math (not part of `make test`):
+# scope, test filter and profile in .cargo/mutants.toml, results in mutants.out/, the last
+# result in README.md. Needs `cargo install cargo-mutants --locked`. The dependencies are
+# built once into target/mutants-target and kept; MUTANTS_ARGS narrows a run, e.g.
+# `make mutants MUTANTS_ARGS="--file src/planner/math.rs"`, or `--iterate` to retry only the
+# mutants the last run missed.
+MUTANTS_ARGS ?=
+mutants:
+	CARGO_TARGET_DIR=$(CURDIR)/target/mutants-target cargo mutants -j 1 $(MUTANTS_ARGS)
 
 clean:
 	cargo clean

@@ -87,6 +87,8 @@ mod model;
 mod momentum_map;
 mod plant;
 mod servo;
+#[cfg(test)]
+mod servo_tests;
 mod simulator;
 mod solve;
 mod spatial;

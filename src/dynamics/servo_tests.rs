@@ -1,0 +1,186 @@
+//! Tests of the servo drive written for the mutation run (`make mutants`): the reference
+//! extrapolation against exact polynomials, and the feedforward with a snap reference.
+
+use super::servo::extrapolate;
+use super::*;
+
+/// A quartic in time, `q(t) = Σ c_i t^i`: its value and first three derivatives at `t`,
+/// written out term by term (not as a Taylor series about another point).
+fn quartic(c: [f64; 5], t: f64) -> (f64, f64, f64, f64) {
+    let [c0, c1, c2, c3, c4] = c;
+    (
+        c0 + c1 * t + c2 * t.powi(2) + c3 * t.powi(3) + c4 * t.powi(4),
+        c1 + 2.0 * c2 * t + 3.0 * c3 * t.powi(2) + 4.0 * c4 * t.powi(3),
+        2.0 * c2 + 6.0 * c3 * t + 12.0 * c4 * t.powi(2),
+        6.0 * c3 + 24.0 * c4 * t,
+    )
+}
+
+/// The servo extrapolates its references with their first four derivatives: for a quartic
+/// motion sampled at `t0` this is exact, so `(q, dq, ddq, dddq)` at `t0 + τ` must be the
+/// quartic's own, for every joint and every term (each coefficient and τ of order one, so no
+/// term hides below the others).
+#[test]
+fn extrapolation_is_exact_for_quartic_references() {
+    let coefficients = [
+        [0.3, -1.1, 0.7, 1.9, -0.8],
+        [-2.0, 0.4, -1.3, 0.6, 1.7],
+        [1.0, 0.0, 0.0, 0.0, 2.5],
+    ];
+    let t0 = 0.6;
+    let mut inputs = Inputs::zeros(coefficients.len());
+    for (k, &c) in coefficients.iter().enumerate() {
+        let (q, dq, ddq, dddq) = quartic(c, t0);
+        inputs.q_ref[k] = q;
+        inputs.dq_ref[k] = dq;
+        inputs.ddq_ref[k] = ddq;
+        inputs.dddq_ref[k] = dddq;
+        inputs.ddddq_ref[k] = 24.0 * c[4];
+    }
+    for (k, &c) in coefficients.iter().enumerate() {
+        for tau in [0.0, 0.35, 1.3, -0.7] {
+            let got = extrapolate(&inputs, k, tau);
+            let want = quartic(c, t0 + tau);
+            for (g, w) in [
+                (got.0, want.0),
+                (got.1, want.1),
+                (got.2, want.2),
+                (got.3, want.3),
+            ] {
+                assert!(
+                    (g - w).abs() <= 1e-12 * (1.0 + w.abs()),
+                    "joint {k}, τ = {tau}: extrapolated {got:?}, exact {want:?}"
+                );
+            }
+        }
+    }
+}
+
+/// A reference step of 20° on the mission shoulder from rest, the references held: the
+/// position error is far beyond what the loop can slew, so the feedback current saturates at
+/// its design bound `V_max / (L √kp)` (DESIGN: the current `V_max` can slew at the position
+/// loop's bandwidth; 24 V / (0.5 H · 10 /s) = 4.8 A on the paper's motors). The motor current
+/// must reach that bound and not exceed it by more than the feedforward's viscous part and
+/// the current loop's lag (observed: 4.8056 A).
+#[test]
+fn a_reference_step_saturates_the_feedback_current_at_its_design_bound() {
+    let params = crate::robot::tests::paper();
+    let gains = ServoGains::default();
+    let motor = &params.arms[0].joints[0].motor;
+    let bound = gains.v_max / (motor.L * gains.kp.sqrt());
+    let mut sim = super::tests::simulator(&params, Drive::Servo);
+    let q0 = [
+        0.0,
+        30f64.to_radians(),
+        180f64.to_radians(),
+        -30f64.to_radians(),
+    ];
+    let mut state = sim
+        .initial_state(&super::tests::base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
+        .unwrap();
+    let mut inputs = Inputs::zeros(4);
+    inputs.q_ref.copy_from_slice(&q0);
+    inputs.q_ref[0] += 20f64.to_radians();
+    let dt = 1e-2;
+    let mut peak = 0.0f64;
+    for i in 0..300 {
+        sim.advance(&mut state, i as f64 * dt, dt, &inputs).unwrap();
+        let out = sim.outputs(&state, &inputs).unwrap();
+        peak = peak.max(out.joints[0].current.abs());
+    }
+    println!("20° step: peak current {peak:.6} A, design bound {bound:.6} A");
+    assert!(
+        peak > 0.99 * bound && peak < 1.005 * bound,
+        "peak {peak} A, bound {bound} A"
+    );
+}
+
+/// The error of the designed feedback loop from `e(0) = 1`, `e'(0) = e''(0) = 0`: the
+/// computed torque makes `q̈ = u = −kd e' − kp e` at the commanded current, and the current
+/// follows its command with the rate `p = kc + R/L` (from `L di/dt = V − R i − K N dq` and
+/// the servo's `V = R i_d + K N dq + L (di_ff/dt + kc (i_d − i))`), so `e''' = p (u − e'')`.
+/// Integrated by RK4 at 10 µs: `e(t)` at each of `times`.
+fn designed_error(kp: f64, kd: f64, p: f64, times: &[f64]) -> Vec<f64> {
+    let f = |y: [f64; 3]| [y[1], y[2], p * (-kd * y[1] - kp * y[0] - y[2])];
+    let add =
+        |y: [f64; 3], k: [f64; 3], s: f64| [y[0] + s * k[0], y[1] + s * k[1], y[2] + s * k[2]];
+    let h = 1e-5;
+    let (mut y, mut t) = ([1.0, 0.0, 0.0], 0.0);
+    let mut out = Vec::new();
+    for &target in times {
+        while t < target - 0.5 * h {
+            let k1 = f(y);
+            let k2 = f(add(y, k1, 0.5 * h));
+            let k3 = f(add(y, k2, 0.5 * h));
+            let k4 = f(add(y, k3, h));
+            for i in 0..3 {
+                y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            t += h;
+        }
+        out.push(y[0]);
+    }
+    out
+}
+
+/// Small offsets from held references on the paper robot with geared, viscous motors: every
+/// joint's error must follow the designed loop (critically damped `kp = 100`, `kd = 20`
+/// behind the current loop's lag; observed deviation 1.6e-5 of the offset), so a wrong gain,
+/// gear or motor constant in the feedback path or the current loop shows. The offsets keep
+/// the servo linear (no saturation).
+#[test]
+fn small_errors_decay_as_the_designed_feedback_loop() {
+    let mut params = crate::robot::tests::paper();
+    for (k, joint) in params
+        .arms
+        .iter_mut()
+        .flat_map(|a| a.joints.iter_mut())
+        .enumerate()
+    {
+        joint.motor.N = [3.0, 7.0, 20.0, 50.0][k];
+        joint.motor.b = 2e-4;
+    }
+    let gains = ServoGains::default();
+    let motor = params.arms[0].joints[0].motor.clone();
+    let p = gains.current_gain + motor.R / motor.L;
+    let mut sim = super::tests::simulator(&params, Drive::Servo);
+    let q_ref = [
+        0.0,
+        30f64.to_radians(),
+        180f64.to_radians(),
+        -30f64.to_radians(),
+    ];
+    let e0 = [1e-5, -0.7e-5, 0.5e-5, -1.2e-5];
+    let q0: Vec<f64> = (0..4).map(|k| q_ref[k] + e0[k]).collect();
+    let mut state = sim
+        .initial_state(&super::tests::base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
+        .unwrap();
+    let mut inputs = Inputs::zeros(4);
+    inputs.q_ref.copy_from_slice(&q_ref);
+    let times = [0.05, 0.1, 0.2, 0.4, 0.7];
+    let want = designed_error(gains.kp, gains.kd, p, &times);
+    // the largest voltage is the first: the whole feedback current is commanded at once
+    let first = sim.outputs(&state, &inputs).unwrap();
+    let mut peak_v = first
+        .joints
+        .iter()
+        .map(|j| j.voltage.abs())
+        .fold(0.0, f64::max);
+    let (mut t, mut worst) = (0.0, 0.0f64);
+    for (&target, &g) in times.iter().zip(&want) {
+        sim.advance(&mut state, t, target - t, &inputs).unwrap();
+        t = target;
+        let out = sim.outputs(&state, &inputs).unwrap();
+        for k in 0..4 {
+            let ratio = (out.joints[k].q - q_ref[k]) / e0[k];
+            worst = worst.max((ratio - g).abs());
+            peak_v = peak_v.max(out.joints[k].voltage.abs());
+        }
+    }
+    println!("designed loop {want:?}: worst deviation {worst:.2e} (of e0), peak |V| {peak_v:.3} V");
+    assert!(peak_v < gains.v_max);
+    assert!(
+        worst < 1e-4,
+        "the error leaves the designed response by {worst:e} of e0"
+    );
+}
