@@ -184,3 +184,68 @@ fn small_errors_decay_as_the_designed_feedback_loop() {
         "the error leaves the designed response by {worst:e} of e0"
     );
 }
+
+/// The servo's voltage is a function of the state, the references and their age alone: the
+/// cache of feedforward segments must never leak one set of references into another. From a
+/// moving state, the voltages for references `R2` after `R1` was used must equal bit for bit
+/// those of a fresh servo that sees `R2` only, for `R2` differing from `R1` in one derivative
+/// at a time (in one joint) and in every entry at once.
+#[test]
+fn servo_voltages_do_not_depend_on_earlier_references() {
+    let params = crate::robot::tests::paper();
+    let q0 = [0.1, 0.5, 3.0, -0.4];
+    let dq0 = [0.02, -0.03, 0.01, 0.04];
+    let base = super::tests::base(0.0, 0.0, 0.0);
+    let voltages = |sim: &mut Simulator, inputs: &Inputs| -> Vec<f64> {
+        let state = sim.initial_state(&base, &q0, &dq0).unwrap();
+        let out = sim.outputs(&state, inputs).unwrap();
+        out.joints.iter().map(|j| j.voltage).collect()
+    };
+    let mut r1 = Inputs::zeros(4);
+    for k in 0..4 {
+        r1.q_ref[k] = q0[k] + 1e-3 * (k as f64 + 1.0);
+        r1.dq_ref[k] = dq0[k] + 2e-3;
+        r1.ddq_ref[k] = 0.01 * (k as f64 - 1.5);
+        r1.dddq_ref[k] = 0.02;
+        r1.ddddq_ref[k] = -0.03;
+    }
+    r1.age = 1.5e-3;
+    let mut variants: Vec<Inputs> = Vec::new();
+    for which in 0..5 {
+        let mut r2 = r1.clone();
+        let v = [
+            &mut r2.q_ref,
+            &mut r2.dq_ref,
+            &mut r2.ddq_ref,
+            &mut r2.dddq_ref,
+            &mut r2.ddddq_ref,
+        ];
+        v.into_iter().nth(which).unwrap()[which % 4] += 0.05;
+        variants.push(r2);
+    }
+    let mut all = r1.clone();
+    for v in [
+        &mut all.q_ref,
+        &mut all.dq_ref,
+        &mut all.ddq_ref,
+        &mut all.dddq_ref,
+        &mut all.ddddq_ref,
+    ] {
+        v.iter_mut().for_each(|x| *x += 0.05);
+    }
+    variants.push(all);
+    for (i, r2) in variants.iter().enumerate() {
+        let mut used = super::tests::simulator(&params, Drive::Servo);
+        let before = voltages(&mut used, &r1);
+        let after = voltages(&mut used, r2);
+        let fresh = voltages(&mut super::tests::simulator(&params, Drive::Servo), r2);
+        assert_ne!(before, fresh, "variant {i}: the references must matter");
+        assert!(
+            after
+                .iter()
+                .zip(&fresh)
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            "variant {i}: after other references {after:?}, fresh {fresh:?}"
+        );
+    }
+}
