@@ -80,6 +80,8 @@
 pub(crate) mod arm;
 mod exact;
 mod math;
+#[cfg(test)]
+mod math_tests;
 mod plan;
 #[cfg(test)]
 mod tests;

@@ -1,0 +1,91 @@
+//! Tests of the planner's small exact tools written for the mutation run (`make mutants`),
+//! each against an independent computation.
+
+use rand::{Rng, SeedableRng, rngs::StdRng};
+
+use super::math::{EndpointCubic, quadratic_roots};
+
+/// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
+/// grid misses an interior extreme by `O(step²)` (the slope is zero there).
+fn sampled_range(c: &EndpointCubic) -> (f64, f64) {
+    let n = 20_000;
+    (0..=n)
+        .map(|i| {
+            let xi = i as f64 / n as f64;
+            // the cubic's definition, not `eval`
+            c.c0 + c.dc * xi + xi * (1.0 - xi) * (c.alpha + c.beta * xi)
+        })
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        })
+}
+
+/// The exact range of the planner's `c(ξ)` cubic is what a dense sampling finds: on random
+/// cubics (extremes inside and at either end) and on monotone ones (extremes at the ends,
+/// `α = β = 0`, either sign of `Δc`).
+#[test]
+fn the_cubic_range_matches_dense_sampling() {
+    let mut rng = StdRng::seed_from_u64(12);
+    let mut cubics: Vec<EndpointCubic> = (0..300)
+        .map(|_| EndpointCubic {
+            c0: rng.random_range(-1.0..1.0),
+            dc: rng.random_range(-1.5..1.5),
+            alpha: rng.random_range(-4.0..4.0),
+            beta: rng.random_range(-6.0..6.0),
+        })
+        .collect();
+    for (c0, dc) in [(0.3, 0.5), (0.3, -0.9), (-0.8, 1.2)] {
+        cubics.push(EndpointCubic {
+            c0,
+            dc,
+            alpha: 0.0,
+            beta: 0.0,
+        });
+    }
+    for c in &cubics {
+        let (lo, hi) = c.range();
+        let (s_lo, s_hi) = sampled_range(c);
+        // exact extremes bound every sample and are found by the grid to O(step²)
+        assert!(
+            lo <= s_lo + 1e-14 && hi >= s_hi - 1e-14,
+            "{c:?}: {lo}, {hi} vs {s_lo}, {s_hi}"
+        );
+        assert!(
+            s_lo - lo < 1e-7 && hi - s_hi < 1e-7,
+            "{c:?}: {lo}, {hi} vs {s_lo}, {s_hi}"
+        );
+    }
+}
+
+/// `quadratic_roots` promises roots without cancellation: on equations whose roots differ by
+/// many orders of magnitude (where the schoolbook formula loses the small root) both roots
+/// are accurate to a few ulps of themselves, and the degenerate cases are right.
+#[test]
+fn quadratic_roots_are_accurate_without_cancellation() {
+    for (r1, r2, a) in [
+        (-1e-8, -1e8, 1.0),
+        (3e-9, 2e7, -2.0),
+        (1.5, -2.5, 0.5),
+        (-0.25, -0.25, 4.0),
+    ] {
+        // a (x - r1)(x - r2)
+        let (b, c) = (-a * (r1 + r2), a * r1 * r2);
+        let roots = quadratic_roots(a, b, c);
+        let mut got: Vec<f64> = roots.iter().flatten().copied().collect();
+        got.sort_by(f64::total_cmp);
+        let mut want = [r1, r2];
+        want.sort_by(f64::total_cmp);
+        assert_eq!(got.len(), 2, "{a} (x - {r1})(x - {r2}): {roots:?}");
+        for (g, w) in got.iter().zip(&want) {
+            assert!(
+                (g - w).abs() <= 1e-14 * w.abs(),
+                "{a} (x - {r1})(x - {r2}): {roots:?}"
+            );
+        }
+    }
+    // no real roots, a linear equation, no equation, the double root at 0
+    assert_eq!(quadratic_roots(1.0, 0.0, 1.0), [None, None]);
+    assert_eq!(quadratic_roots(0.0, 2.0, -3.0), [Some(1.5), None]);
+    assert_eq!(quadratic_roots(0.0, 0.0, 1.0), [None, None]);
+    assert_eq!(quadratic_roots(2.0, 0.0, 0.0), [Some(0.0), None]);
+}
