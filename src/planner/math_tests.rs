@@ -3,7 +3,7 @@
 
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
-use super::math::{EndpointCubic, quadratic_roots};
+use super::math::{EndpointCubic, feasible_interval, quadratic_roots};
 
 /// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
 /// grid misses an interior extreme by `O(step²)` (the slope is zero there).
@@ -88,4 +88,25 @@ fn quadratic_roots_are_accurate_without_cancellation() {
     assert_eq!(quadratic_roots(0.0, 2.0, -3.0), [Some(1.5), None]);
     assert_eq!(quadratic_roots(0.0, 0.0, 1.0), [None, None]);
     assert_eq!(quadratic_roots(2.0, 0.0, 0.0), [Some(0.0), None]);
+}
+
+/// `feasible_interval` finds where `violation ≤ tol`, the bound included: a convex violation
+/// that equals `tol` exactly on `[−1, 2]` (a path touching the constraint's rounding
+/// allowance) is feasible there, and one that stays above `tol` is refused with its least
+/// value.
+#[test]
+fn the_feasible_interval_includes_the_tolerance_itself() {
+    let tol = 1e-12;
+    let flat = |x: f64| tol + (x - 2.0).max(0.0) + (-1.0 - x).max(0.0);
+    let (lo, hi) = feasible_interval(flat, -5.0, 7.0, tol).expect("violation = tol is feasible");
+    assert!(
+        (lo + 1.0).abs() < 1e-12 && (hi - 2.0).abs() < 1e-12,
+        "[{lo}, {hi}]"
+    );
+    let above = |x: f64| 2.0 * tol + (x - 0.5).abs();
+    let (x, least) = feasible_interval(above, -5.0, 7.0, tol).unwrap_err();
+    assert!(
+        (x - 0.5).abs() < 1e-9 && (least - 2.0 * tol).abs() < 1e-9,
+        "{x}, {least}"
+    );
 }
