@@ -92,7 +92,7 @@ bench:
 # scope, test filter and profile in .cargo/mutants.toml, results in mutants.out/, the last
 # result in README.md. Needs `cargo install cargo-mutants --locked`. The dependencies are
 # built once into target/mutants-target and kept; MUTANTS_ARGS narrows a run, e.g.
-# `make mutants MUTANTS_ARGS="--file src/planner/math.rs"`, or `--iterate` to retry only the
+# `make mutants MUTANTS_ARGS="-F ^src/planner/math.rs"`, or `--iterate` to retry only the
 # mutants the last run missed.
 MUTANTS_ARGS ?=
 mutants:
