@@ -270,13 +270,7 @@ impl CFmu {
             .map(|v| (v.name.clone(), v.vr))
             .collect();
         let guid = CString::new(spacerobot_fmu::fmi::guid(&description)).unwrap();
-        let functions = Box::new(fmi2CallbackFunctions {
-            logger: Some(callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: null_mut(),
-        });
+        let functions = Box::new(callbacks());
         let c = unsafe {
             dll::fmi2Instantiate(
                 c"bench".as_ptr(),
@@ -484,6 +478,17 @@ fn set_reals(c: fmi2Component, vrs: &[u32], values: &[f64]) {
     assert_eq!(status, Status::OK);
 }
 
+/// The callbacks every instance gets: fmi-sys's variadic C logger, no allocator (unused).
+fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: Some(callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    }
+}
+
 /// 10 s runs through the C ABI at a 1 ms communication step, one sample a whole run from
 /// initialization (instantiation and initialization not timed), as a master does them:
 /// - `run_10s/paper/planner_servo`: the paper's scenario as the demo couples it, the
@@ -494,13 +499,7 @@ fn set_reals(c: fmi2Component, vrs: &[u32], values: &[f64]) {
 ///   each step), from the reference's start.
 fn run_10s(c: &mut Criterion) {
     const STEPS: usize = 10_000;
-    let functions = fmi2CallbackFunctions {
-        logger: Some(callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
+    let functions = callbacks();
     let mut group = c.benchmark_group("run_10s");
     // one iteration a sample: criterion's minimum of 10 samples, no warm-up beyond one run
     group
@@ -639,13 +638,7 @@ fn run_10s(c: &mut Criterion) {
 fn me_instance(servo: bool) -> (CFmu, fmi2Component, Vec<f64>) {
     let desc = paper();
     let cs = CFmu::new(&desc, servo);
-    let functions = fmi2CallbackFunctions {
-        logger: Some(callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
-    };
+    let functions = callbacks();
     let description = space_robot::factory(&desc).description().clone();
     let guid = CString::new(spacerobot_fmu::fmi::guid(&description)).unwrap();
     let location = CString::new(format!("file://{}", cs._resources.0.display())).unwrap();

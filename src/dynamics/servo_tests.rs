@@ -130,16 +130,7 @@ fn designed_error(kp: f64, kd: f64, p: f64, times: &[f64]) -> Vec<f64> {
 /// the servo linear (no saturation).
 #[test]
 fn small_errors_decay_as_the_designed_feedback_loop() {
-    let mut params = crate::robot::tests::paper();
-    for (k, joint) in params
-        .arms
-        .iter_mut()
-        .flat_map(|a| a.joints.iter_mut())
-        .enumerate()
-    {
-        joint.motor.N = [3.0, 7.0, 20.0, 50.0][k];
-        joint.motor.b = 2e-4;
-    }
+    let params = super::tests::geared_paper();
     let gains = ServoGains::default();
     let motor = params.arms[0].joints[0].motor.clone();
     let p = gains.current_gain + motor.R / motor.L;

@@ -2,7 +2,7 @@
 //! the integrator's current step, a change ends that step exactly at the communication point,
 //! and a state saved inside a step continues bit for bit.
 
-use super::tests::{DEG, Q_PAPER, base, simulator};
+use super::tests::{DEG, Q_PAPER, base, feedforward_only, simulator};
 use super::*;
 use crate::robot::tests::paper;
 
@@ -145,12 +145,7 @@ fn a_state_saved_inside_a_step_continues_bit_identically() {
 #[test]
 fn held_servo_references_step_across() {
     let params = paper();
-    let gains = ServoGains {
-        kp: 0.0,
-        kd: 0.0,
-        current_gain: 0.0,
-        ..ServoGains::default()
-    };
+    let gains = feedforward_only();
     let mut sim = Simulator::new(&params, Drive::Servo, gains, Tolerance::default()).unwrap();
     let (mut state, mut inputs) = servo_state(&mut sim);
     let jerk = inputs.dddq_ref.clone();

@@ -146,6 +146,32 @@ pub(super) fn random_robot(rng: &mut StdRng) -> Robot {
     }
 }
 
+/// The paper robot with a different gear ratio on every joint and rotor friction, so that
+/// every motor term matters.
+pub(super) fn geared_paper() -> Robot {
+    let mut params = paper();
+    for (k, joint) in params
+        .arms
+        .iter_mut()
+        .flat_map(|a| a.joints.iter_mut())
+        .enumerate()
+    {
+        joint.motor.N = [3.0, 7.0, 20.0, 50.0][k];
+        joint.motor.b = 2e-4;
+    }
+    params
+}
+
+/// Servo gains with every feedback gain 0: pure feedforward.
+pub(super) fn feedforward_only() -> ServoGains {
+    ServoGains {
+        kp: 0.0,
+        kd: 0.0,
+        current_gain: 0.0,
+        ..ServoGains::default()
+    }
+}
+
 pub(super) fn random_vec(rng: &mut StdRng, n: usize, range: f64) -> Vec<f64> {
     (0..n).map(|_| rng.random_range(-range..range)).collect()
 }
@@ -589,23 +615,8 @@ fn servo_tracks_a_quintic_rest_to_rest_motion() {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "10 s at 1 ms steps: run with --release")]
 fn feedforward_alone_tracks_the_exact_model() {
-    let mut params = paper();
-    // geared motors with friction, so every motor term matters
-    for (k, joint) in params
-        .arms
-        .iter_mut()
-        .flat_map(|a| a.joints.iter_mut())
-        .enumerate()
-    {
-        joint.motor.N = [3.0, 7.0, 20.0, 50.0][k];
-        joint.motor.b = 2e-4;
-    }
-    let gains = ServoGains {
-        kp: 0.0,
-        kd: 0.0,
-        current_gain: 0.0,
-        ..ServoGains::default()
-    };
+    let params = geared_paper();
+    let gains = feedforward_only();
     let mut sim = Simulator::new(&params, Drive::Servo, gains, Tolerance::default()).unwrap();
     let mut state = sim
         .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
