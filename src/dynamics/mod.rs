@@ -90,6 +90,7 @@ mod plant;
 mod servo;
 #[cfg(test)]
 mod servo_tests;
+mod signals;
 mod simulator;
 mod solve;
 mod spatial;
@@ -101,4 +102,5 @@ mod tests;
 pub use integrator::{AdvanceStats, Tolerance};
 pub use momentum_map::MomentumMap;
 pub use servo::ServoGains;
-pub use simulator::{BasePose, Drive, Inputs, JointOutputs, Outputs, Simulator, State, TipOutputs};
+pub use signals::{Drive, Inputs, JointOutputs, Outputs, TipOutputs};
+pub use simulator::{BasePose, Simulator, State};

@@ -1,5 +1,6 @@
 //! The multibody model: the constant description of the floating-base tree the algorithms
-//! run on (Pinocchio's `Model`); the workspace they fill is [`super::data::MultibodyData`].
+//! run on (Pinocchio's `Model`); the workspace they fill is [`super::data::MultibodyData`]. The
+//! motors' electrical and gear constants sit beside it ([`MotorModel`]).
 //!
 //! Body `b = k + 1` is the link of joint `k`; body 0 is the base, whose frame sits at its CM.
 //! Rotor `k` is a massless axisymmetric body on the parent of joint `k` (axial inertia `J`,
@@ -141,4 +142,15 @@ impl MultibodyModel {
     pub fn total_mass(&self) -> f64 {
         self.base.m + self.joints.iter().map(|j| j.mass).sum::<f64>()
     }
+}
+
+/// The electrical and gear constants of one joint's motor (the rotor's inertia is in the
+/// multibody model).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct MotorModel {
+    pub k: f64,
+    pub b: f64,
+    pub r: f64,
+    pub l: f64,
+    pub gear: f64,
 }

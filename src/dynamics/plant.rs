@@ -17,9 +17,9 @@ use super::algorithms::{
     rnea_bias,
 };
 use super::data::MultibodyData;
-use super::model::MultibodyModel;
+use super::model::{MotorModel, MultibodyModel};
 use super::servo::Servo;
-use super::simulator::{Drive, Inputs, JointOutputs, Outputs};
+use super::signals::{Drive, Inputs, JointOutputs, Outputs};
 use super::spatial::Motion;
 use crate::robot::Robot;
 
@@ -46,17 +46,6 @@ impl Layout {
     pub fn len(self) -> usize {
         13 + 3 * self.n
     }
-}
-
-/// The electrical and gear constants of one joint's motor (the rotor's inertia is in the
-/// multibody model).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct MotorModel {
-    pub k: f64,
-    pub b: f64,
-    pub r: f64,
-    pub l: f64,
-    pub gear: f64,
 }
 
 pub(crate) struct Plant {

@@ -26,9 +26,8 @@ use super::algorithms::{
     crba, inverse_free_floating, kinematics, rnea_bias, zero_momentum_base_twist,
 };
 use super::data::MultibodyData;
-use super::model::MultibodyModel;
-use super::plant::MotorModel;
-use super::simulator::Inputs;
+use super::model::{MotorModel, MultibodyModel};
+use super::signals::Inputs;
 use super::spatial::Motion;
 use nalgebra::Vector3;
 

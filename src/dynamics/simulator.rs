@@ -1,9 +1,8 @@
-//! The simulator: the plant integrated over communication steps, with its continuation state
-//! and the published outputs.
+//! The simulator: the plant integrated over communication steps, with its continuation state.
 
+use nalgebra::UnitQuaternion;
 #[cfg(test)]
-use nalgebra::{DMatrix, DVector};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 #[cfg(test)]
@@ -14,19 +13,10 @@ use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Layout, Plant, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
 use super::servo::{SEGMENT, ServoGains};
+use super::signals::{Drive, Inputs, JointOutputs, Outputs, TipOutputs};
 #[cfg(test)]
 use super::spatial::Motion;
 use crate::robot::{JointNames, Robot};
-
-/// How the motor voltages are produced.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Drive {
-    /// The `voltage` inputs go straight to the motors (no saturation).
-    Voltage,
-    /// The servo tracks `q_ref` with its first four derivatives and produces voltages within
-    /// `v_max`.
-    Servo,
-}
 
 /// The continuous state plus what else determines the continuation (the step-size guess, the
 /// branch of the unwrapped base yaw, the integrator's current step and its inputs). Restoring
@@ -56,97 +46,6 @@ pub struct State {
 pub struct BasePose {
     pub position: [f64; 3],
     pub rpy: [f64; 3],
-}
-
-/// Inputs held over a communication step, one entry per joint (arm order, then joint order).
-/// `voltage` is used by [`Drive::Voltage`], the references by [`Drive::Servo`].
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Inputs {
-    pub voltage: Vec<f64>,
-    pub q_ref: Vec<f64>,
-    pub dq_ref: Vec<f64>,
-    pub ddq_ref: Vec<f64>,
-    pub dddq_ref: Vec<f64>,
-    pub ddddq_ref: Vec<f64>,
-    /// Time since the references were sampled (0 when they were just set): the servo
-    /// extrapolates them over `age + τ`, so references held over several steps describe one
-    /// continuous motion.
-    pub age: f64,
-}
-
-impl Inputs {
-    pub fn zeros(n_joints: usize) -> Self {
-        Inputs {
-            voltage: vec![0.0; n_joints],
-            q_ref: vec![0.0; n_joints],
-            dq_ref: vec![0.0; n_joints],
-            ddq_ref: vec![0.0; n_joints],
-            dddq_ref: vec![0.0; n_joints],
-            ddddq_ref: vec![0.0; n_joints],
-            age: 0.0,
-        }
-    }
-
-    /// `self = src` without allocating (same lengths).
-    fn copy_from(&mut self, src: &Inputs) {
-        for (dst, src) in [
-            (&mut self.voltage, &src.voltage),
-            (&mut self.q_ref, &src.q_ref),
-            (&mut self.dq_ref, &src.dq_ref),
-            (&mut self.ddq_ref, &src.ddq_ref),
-            (&mut self.dddq_ref, &src.dddq_ref),
-            (&mut self.ddddq_ref, &src.ddddq_ref),
-        ] {
-            dst.copy_from_slice(src);
-        }
-        self.age = src.age;
-    }
-}
-
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct JointOutputs {
-    pub q: f64,
-    pub dq: f64,
-    /// Absolute link angle `base_theta + Σ (origin yaw + q)` along the chain (meaningful for
-    /// planar robots).
-    pub theta: f64,
-    pub current: f64,
-    /// Torque the joint delivers to its link: `N (K i - b N dq)` for a free joint, the
-    /// constraint torque (motor included) for a locked joint.
-    pub torque: f64,
-    /// Applied motor voltage (after saturation in servo mode).
-    pub voltage: f64,
-}
-
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct TipOutputs {
-    pub position: Vector3<f64>,
-    pub velocity: Vector3<f64>,
-}
-
-/// Everything the wrapper publishes; all vectors inertial.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Outputs {
-    /// Base CM.
-    pub base_position: Vector3<f64>,
-    pub base_velocity: Vector3<f64>,
-    /// Base attitude (base → inertial), `[w, x, y, z]`.
-    pub base_quaternion: [f64; 4],
-    /// ZYX angles of the attitude; the yaw `base_theta` is unwrapped continuously.
-    pub base_theta: f64,
-    pub base_pitch: f64,
-    pub base_roll: f64,
-    /// Inertial angular velocity of the base.
-    pub base_omega: Vector3<f64>,
-    pub joints: Vec<JointOutputs>,
-    pub tips: Vec<TipOutputs>,
-    pub cm: Vector3<f64>,
-    /// Linear momentum.
-    pub momentum: Vector3<f64>,
-    /// Angular momentum about the system CM, rotors included.
-    pub angular_momentum: Vector3<f64>,
-    /// Kinetic energy, rotors included.
-    pub energy: f64,
 }
 
 /// The plant driven by fixed inputs, as the integrator sees it.
