@@ -23,12 +23,12 @@
 //!   in the number of arms), `inverse_free_floating`, the momentum quantities; `solve`: the
 //!   small dense solves; `spatial`: 6D algebra.
 //! - `plant`: robot + motors + drive as an ODE and the outputs of a state; `servo`: the
-//!   servo drive; `integrator`: Dormand–Prince 5(4); `simulator`: all of it over
-//!   communication steps.
+//!   servo drive; `integrator`: Dormand–Prince 5(4) with its dense output; `signals`: the
+//!   drive, inputs and outputs; `simulator`: all of it over communication steps.
 //!
 //! Runtime sizes: the number of arms and joints comes from the robot description, so every
 //! buffer is allocated once in [`Simulator::new`]; `rhs`, `advance` and `outputs` never
-//! allocate (tested in `tests/dynamics_no_alloc.rs`). Fixed-size types are used where sizes
+//! allocate (tested in `tests/no_alloc.rs`). Fixed-size types are used where sizes
 //! are fixed (3D/6D spatial algebra, the 6×6 base solve).
 //!
 //! # Drives
