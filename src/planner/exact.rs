@@ -22,7 +22,6 @@
 //! The result is smooth in `ξ` to all orders the outputs need, closed-form to evaluate, and
 //! independent of the motion's duration.
 
-use super::plan::ArmPath;
 use crate::dynamics::MomentumMap;
 
 /// Nodes per segment.
@@ -148,10 +147,16 @@ fn clenshaw(c: &[f64], x: f64) -> f64 {
     x * b1 - b2 + c[0]
 }
 
+/// One arm's path as the integration needs it: its absolute link angles and their `ξ`
+/// derivatives at path parameter `ξ`.
+pub(crate) trait ArmGeometry {
+    fn geometry(&self, xi: f64) -> ([f64; 2], [f64; 2]);
+}
+
 /// What the integration evaluates along the path: the joint angles at `(ξ, θ0)` and the
 /// momentum map's yaw rates.
-pub(crate) struct Path<'a> {
-    pub arms: &'a [ArmPath],
+pub(crate) struct Path<'a, A: ArmGeometry> {
+    pub arms: &'a [A],
     /// Per arm, the yaws `ψ` of the two joints' origins.
     pub yaw: &'a [[f64; 2]],
     pub map: &'a mut MomentumMap,
@@ -160,8 +165,8 @@ pub(crate) struct Path<'a> {
     twists: Vec<[f64; 6]>,
 }
 
-impl<'a> Path<'a> {
-    pub fn new(arms: &'a [ArmPath], yaw: &'a [[f64; 2]], map: &'a mut MomentumMap) -> Self {
+impl<'a, A: ArmGeometry> Path<'a, A> {
+    pub fn new(arms: &'a [A], yaw: &'a [[f64; 2]], map: &'a mut MomentumMap) -> Self {
         let n = 2 * arms.len();
         Path {
             arms,
@@ -209,7 +214,10 @@ impl<'a> Path<'a> {
 
 impl ExactRotation {
     /// Integrates `θ0(ξ)` from `theta0_start` along `path`.
-    pub(crate) fn integrate(path: &mut Path, theta0_start: f64) -> Result<Self, String> {
+    pub(crate) fn integrate(
+        path: &mut Path<impl ArmGeometry>,
+        theta0_start: f64,
+    ) -> Result<Self, String> {
         let basis = Basis::new();
         let n_arms = path.arms.len();
         let mut segments: Vec<Segment> = Vec::new();

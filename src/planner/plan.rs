@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 
 use super::arm::{ArmProblem, Interval, arm_problem, fmt_angle, fmt_interval, fmt_plain};
-use super::exact::{Derivatives, ExactRotation, Path, brent};
+use super::exact::{ArmGeometry, Derivatives, ExactRotation, Path, brent};
 use super::math::{Deltas, EndpointCubic, quintic, sin_of_acos};
 use crate::dynamics::MomentumMap;
 use crate::robot::{JointNames, Robot};
@@ -491,10 +491,8 @@ fn in_time(f: Derivatives, [v, a, j, s]: [f64; 4]) -> Derivatives {
     ]
 }
 
-impl ArmPath {
-    /// Absolute link angles and their `ξ` derivatives at `xi` (the path's geometry, for the
-    /// exact rotation).
-    pub(crate) fn geometry(&self, xi: f64) -> ([f64; 2], [f64; 2]) {
+impl ArmGeometry for ArmPath {
+    fn geometry(&self, xi: f64) -> ([f64; 2], [f64; 2]) {
         match self {
             ArmPath::Still { theta, .. } => (*theta, [0.0; 2]),
             ArmPath::Moving(m) => {
