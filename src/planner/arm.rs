@@ -251,6 +251,10 @@ pub(crate) fn arm_problem(
     Ok(Some(ArmProblem::new(d, branch, start, end)))
 }
 
+#[cfg(test)]
+#[path = "arm_tests.rs"]
+mod tests;
+
 pub(crate) fn fmt_angle(x: f64) -> String {
     format!("{x:.9} rad ({:.4}°)", x.to_degrees())
 }

@@ -437,10 +437,59 @@ mod tests {
         }
     }
 
+    /// The DCT-I at the nodes inverts the Chebyshev series of every degree up to `N − 1`,
+    /// the ends of the spectrum (`T_0`, `T_{N−1}`, halved weights) included.
+    #[test]
+    fn chebyshev_coefficients_invert_the_series_of_full_degree() {
+        let basis = Basis::new();
+        let c: [f64; N] = std::array::from_fn(|k| ((k * 7 + 3) % 11) as f64 / 5.0 - 1.0);
+        let back = basis.coefficients(&basis.x.map(|x| clenshaw(&c, x)));
+        for (k, (got, want)) in back.iter().zip(&c).enumerate() {
+            assert!((got - want).abs() < 1e-14, "T_{k}: {got} for {want}");
+        }
+    }
+
     #[test]
     fn brent_finds_roots() {
         let f = |x: f64| Ok::<_, String>(x.cos() - x);
         let r = brent(f, 0.0, 1.0, (1.0, 1f64.cos() - 1.0), 1e-15).unwrap();
         assert!((r.cos() - r).abs() < 1e-15);
+    }
+
+    /// Brent's method on smooth roots needs a handful of evaluations (bisection alone needs
+    /// about 50 for these brackets and tolerance), finds the root to the tolerance from either
+    /// orientation of the bracket, returns an end that is a root, and refuses a bracket
+    /// without a sign change.
+    #[test]
+    fn brent_converges_superlinearly_on_smooth_roots() {
+        // (f, bracket, root)
+        type Case = (fn(f64) -> f64, f64, f64, f64);
+        let cases: [Case; 4] = [
+            (|x| x.cos() - x, 0.0, 1.0, 0.739_085_133_215_160_6),
+            (
+                |x| x * x * x - 2.0 * x - 5.0,
+                2.0,
+                3.0,
+                2.094_551_481_542_326_6,
+            ),
+            (|x| x.exp() - 2.0, -4.0, 3.0, std::f64::consts::LN_2),
+            (|x| (x - 0.3) * (1.0 + x * x), -2.0, 5.0, 0.3),
+        ];
+        for (f, lo, hi, root) in cases {
+            for (a, b) in [(lo, hi), (hi, lo)] {
+                let mut evaluations = 0;
+                let g = |x: f64| {
+                    evaluations += 1;
+                    Ok::<_, String>(f(x))
+                };
+                let r = brent(g, a, b, (f(a), f(b)), 1e-14).unwrap();
+                assert!((r - root).abs() <= 1e-14, "{a}..{b}: {r} for {root}");
+                assert!(evaluations <= 12, "{a}..{b}: {evaluations} evaluations");
+            }
+        }
+        let never = |_: f64| -> Result<f64, String> { panic!("no evaluation needed") };
+        assert_eq!(brent(never, 1.0, 2.0, (0.0, 3.0), 1e-12), Ok(1.0));
+        assert_eq!(brent(never, 1.0, 2.0, (-3.0, 0.0), 1e-12), Ok(2.0));
+        assert!(brent(never, 1.0, 2.0, (1.0, 3.0), 1e-12).is_err());
     }
 }
