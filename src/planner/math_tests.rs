@@ -3,7 +3,7 @@
 
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
-use super::math::{EndpointCubic, feasible_interval, quadratic_roots};
+use super::math::{EndpointCubic, feasible_interval, golden_min, quadratic_roots};
 
 /// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
 /// grid misses an interior extreme by `O(step²)` (the slope is zero there).
@@ -109,4 +109,45 @@ fn the_feasible_interval_includes_the_tolerance_itself() {
         (x - 0.5).abs() < 1e-9 && (least - 2.0 * tol).abs() < 1e-9,
         "{x}, {least}"
     );
+}
+
+/// `golden_min` finds the minimum of a convex function to the resolution its values allow
+/// (about `sqrt(ε)` of the bracket for a smooth minimum, far better at a kink), at an end of
+/// the bracket too, and returns the function's value there; each step shrinks the bracket by
+/// the golden ratio, so it collapses to floating-point resolution in 70 to 90 evaluations
+/// (one per step after the first two).
+#[test]
+fn golden_section_finds_smooth_kinked_and_end_minima() {
+    let ln2 = std::f64::consts::LN_2;
+    // (f, bracket, minimizer, tolerance relative to the bracket)
+    type Case = (fn(f64) -> f64, f64, f64, f64, f64);
+    let cases: [Case; 5] = [
+        (|x| (x - 0.3) * (x - 0.3), -1.0, 2.0, 0.3, 1e-7),
+        (|x| x.exp() - 2.0 * x, -3.0, 4.0, ln2, 1e-7),
+        (|x| (x - 0.7).abs(), 0.0, 1.0, 0.7, 1e-14),
+        (
+            |x| 2.0 * (x - 0.123_456).abs() + 0.5,
+            -10.0,
+            10.0,
+            0.123_456,
+            1e-12,
+        ),
+        (|x| x, 1.0, 3.0, 1.0, 1e-12),
+    ];
+    for (f, lo, hi, x_min, tol) in cases {
+        let evaluations = std::cell::Cell::new(0);
+        let counted = |x: f64| {
+            evaluations.set(evaluations.get() + 1);
+            f(x)
+        };
+        let (x, fx) = golden_min(counted, lo, hi);
+        assert!(
+            (x - x_min).abs() <= tol * (hi - lo),
+            "[{lo}, {hi}]: {x} for {x_min}"
+        );
+        assert_eq!(fx, f(x));
+        assert!(fx <= f(x_min) + 1e-14, "[{lo}, {hi}]: {fx} > {}", f(x_min));
+        let n = evaluations.get();
+        assert!((70..=90).contains(&n), "[{lo}, {hi}]: {n} evaluations");
+    }
 }

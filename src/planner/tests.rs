@@ -899,6 +899,17 @@ fn heavy_base() -> Robot {
     p
 }
 
+/// The paper robot with every joint origin turned about z (`q = θ − θ_parent − ψ`).
+fn turned_origins() -> Robot {
+    let mut p = params();
+    for (arm, yaws) in p.arms.iter_mut().zip([[0.3, -0.2], [0.1, 0.25]]) {
+        for (joint, yaw) in arm.joints.iter_mut().zip(yaws) {
+            joint.origin.rpy[2] = yaw;
+        }
+    }
+    p
+}
+
 /// The final base attitude of `plan` on the robot `p`, recomputed independently of the
 /// planner's own integral: the dynamics core's zero-momentum map along the sampled planned
 /// joint motion, `θ0(T) = θ0(0) + ∫ ω_z(q_ref, dq_ref) dt`, Simpson's rule on a fine grid.
@@ -927,6 +938,7 @@ fn the_exact_plan_ends_on_the_target_by_an_independent_integral() {
         ("paper robot, 2°", params(), 2.0),
         ("paper robot, 4.5°", params(), 4.5),
         ("Fig. 9 base, 2°", heavy_base(), 2.0),
+        ("joint origins turned in yaw, 4°", turned_origins(), 4.0),
     ];
     for (name, p, target) in cases {
         let plan = plan(&p, &exact_spec(deg(target))).unwrap_or_else(|e| panic!("{name}: {e}"));
