@@ -437,6 +437,90 @@ mod tests {
         }
     }
 
+    /// A straight joint path: absolute link angles linear in `ξ`.
+    struct Straight {
+        from: [f64; 2],
+        to: [f64; 2],
+    }
+
+    impl ArmGeometry for Straight {
+        fn geometry(&self, xi: f64) -> ([f64; 2], [f64; 2]) {
+            let d = [self.to[0] - self.from[0], self.to[1] - self.from[1]];
+            ([self.from[0] + xi * d[0], self.from[1] + xi * d[1]], d)
+        }
+    }
+
+    /// The base attitude along straight paths of both paper arms from `theta0`, with every
+    /// angle turned by `offset`: by Chebyshev–Picard and by classical RK4 on the same ODE.
+    fn integrate_both(offset: f64) -> (ExactRotation, f64) {
+        let robot = crate::robot::tests::paper();
+        let mut map = MomentumMap::new(&robot).unwrap();
+        let arms = [
+            Straight {
+                from: [0.0, 0.5],
+                to: [0.6, 1.2],
+            },
+            Straight {
+                from: [3.1, 2.6],
+                to: [2.4, 1.7],
+            },
+        ]
+        .map(|a| Straight {
+            from: a.from.map(|t| t + offset),
+            to: a.to.map(|t| t + offset),
+        });
+        let yaw = [[0.0, 0.0], [0.0, 0.0]];
+        let mut path = Path::new(&arms, &yaw, &mut map);
+        let theta0 = 0.2 + offset;
+        let picard = ExactRotation::integrate(&mut path, theta0).unwrap();
+        let mut out = [0.0; 3];
+        let mut rate = |xi: f64, theta: f64| {
+            path.rates(xi, theta, &mut out).unwrap();
+            out[0]
+        };
+        let n = 4000;
+        let h = 1.0 / f64::from(n);
+        let mut theta = theta0;
+        for i in 0..n {
+            let xi = f64::from(i) * h;
+            let k1 = rate(xi, theta);
+            let k2 = rate(xi + 0.5 * h, theta + 0.5 * h * k1);
+            let k3 = rate(xi + 0.5 * h, theta + 0.5 * h * k2);
+            let k4 = rate(xi + h, theta + h * k3);
+            theta += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        }
+        (picard, theta)
+    }
+
+    /// The Chebyshev–Picard integral agrees with RK4 on a fine grid, accepts its eight initial
+    /// segments on this smooth path without halving, and does not see whole base turns: eight turns
+    /// on, the rotation is the same to the rounding of a 50 rad attitude on as many segments
+    /// (the iteration's stop is relative to the attitude's size).
+    #[test]
+    fn chebyshev_picard_agrees_with_rk4_and_ignores_whole_turns() {
+        let (home, rk4) = integrate_both(0.0);
+        let rotation = home.final_attitude() - 0.2;
+        assert!(
+            (home.final_attitude() - rk4).abs() < 1e-12,
+            "{} vs RK4 {rk4}",
+            home.final_attitude()
+        );
+        assert!(rotation.abs() > 0.01, "{rotation}");
+        assert_eq!(
+            home.segments(),
+            8,
+            "the eight initial segments need no halving here"
+        );
+        let offset = 16.0 * std::f64::consts::PI;
+        let (turned, _) = integrate_both(offset);
+        let turned_rotation = turned.final_attitude() - 0.2 - offset;
+        assert!(
+            (turned_rotation - rotation).abs() < 1e-13,
+            "{turned_rotation} vs {rotation}"
+        );
+        assert_eq!(turned.segments(), home.segments());
+    }
+
     /// The DCT-I at the nodes inverts the Chebyshev series of every degree up to `N − 1`,
     /// the ends of the spectrum (`T_0`, `T_{N−1}`, halved weights) included.
     #[test]
