@@ -540,26 +540,39 @@ mod tests {
         assert!((r.cos() - r).abs() < 1e-15);
     }
 
-    /// Brent's method on smooth roots needs a handful of evaluations (bisection alone needs
-    /// about 50 for these brackets and tolerance), finds the root to the tolerance from either
-    /// orientation of the bracket, returns an end that is a root, and refuses a bracket
-    /// without a sign change.
+    /// Brent's method finds each root to its tolerance (`2ε|x| + x_tol/2`) from either
+    /// orientation of the bracket, in no more evaluations than this implementation of Brent's
+    /// algorithm (1973) needs: a handful on smooth simple roots where bisection alone needs
+    /// about 50, more on a triple root (where interpolation gains little). A change in its
+    /// step selection or its tolerance that costs evaluations shows as a higher count; the
+    /// degenerate brackets are checked after.
     #[test]
     fn brent_converges_superlinearly_on_smooth_roots() {
-        // (f, bracket, root)
-        type Case = (fn(f64) -> f64, f64, f64, f64);
-        let cases: [Case; 4] = [
-            (|x| x.cos() - x, 0.0, 1.0, 0.739_085_133_215_160_6),
+        // (f, bracket, root, most evaluations)
+        type Case = (fn(f64) -> f64, f64, f64, f64, usize);
+        let cases: [Case; 8] = [
+            (|x| x.cos() - x, 0.0, 1.0, 0.739_085_133_215_160_6, 6),
             (
                 |x| x * x * x - 2.0 * x - 5.0,
                 2.0,
                 3.0,
                 2.094_551_481_542_326_6,
+                6,
             ),
-            (|x| x.exp() - 2.0, -4.0, 3.0, std::f64::consts::LN_2),
-            (|x| (x - 0.3) * (1.0 + x * x), -2.0, 5.0, 0.3),
+            (|x| x.exp() - 2.0, -4.0, 3.0, std::f64::consts::LN_2, 10),
+            (|x| (x - 0.3) * (1.0 + x * x), -2.0, 5.0, 0.3, 11),
+            (
+                |x| (x / 1e6).ln() - 1.2,
+                3e6,
+                4e6,
+                3_320_116.922_736_547_4,
+                6,
+            ),
+            (|x| (x - 1.0).powi(3), 0.0, 3.5, 1.0, 143),
+            (|x| 1.0 / x - 2.0, 0.1, 1.0, 0.5, 2),
+            (|x| (10.0 * (x - 0.2)).atan(), -1.0, 4.0, 0.2, 8),
         ];
-        for (f, lo, hi, root) in cases {
+        for (f, lo, hi, root, most) in cases {
             for (a, b) in [(lo, hi), (hi, lo)] {
                 let mut evaluations = 0;
                 let g = |x: f64| {
@@ -567,8 +580,9 @@ mod tests {
                     Ok::<_, String>(f(x))
                 };
                 let r = brent(g, a, b, (f(a), f(b)), 1e-14).unwrap();
-                assert!((r - root).abs() <= 1e-14, "{a}..{b}: {r} for {root}");
-                assert!(evaluations <= 12, "{a}..{b}: {evaluations} evaluations");
+                let tol = 2.0 * f64::EPSILON * root.abs() + 1e-14;
+                assert!((r - root).abs() <= tol, "{a}..{b}: {r} for {root}");
+                assert!(evaluations <= most, "{a}..{b}: {evaluations} evaluations");
             }
         }
         let never = |_: f64| -> Result<f64, String> { panic!("no evaluation needed") };
