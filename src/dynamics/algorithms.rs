@@ -410,3 +410,26 @@ pub(crate) fn first_moment(model: &MultibodyModel, data: &MultibodyData) -> Vect
     let links = model.joints.iter().zip(&data.bodies[1..]);
     links.map(|(joint, body)| body.cm * joint.mass).sum()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::spatial::skew;
+
+    /// The coordinate-axis shortcut of [`kinematics`] is the general axis–angle rotation
+    /// (Rodrigues) about `e_x`, `e_y` and `e_z`, in a turned parent frame.
+    #[test]
+    fn coordinate_axis_turns_are_the_general_rotation() {
+        let tilt = Vector3::new(0.3, -0.5, 0.8).normalize();
+        let frame = axis_rotation(&(tilt * tilt.transpose()), &skew(&tilt), 0.9);
+        for i in 0..3 {
+            let e = Vector3::ith(i, 1.0);
+            for q in [-2.1, -0.4, 0.3, 1.7, 3.0] {
+                let general = frame * axis_rotation(&(e * e.transpose()), &skew(&e), q);
+                let shortcut = turn_about_coordinate_axis(&frame, i, q.sin_cos());
+                let error = (general - shortcut).abs().max();
+                assert!(error < 1e-15, "axis {i}, q {q}: {error:e}");
+            }
+        }
+    }
+}
