@@ -65,33 +65,35 @@ fn widen_pads_by_a_tenth_of_the_width_plus_a_relative_1e_9() {
     );
 }
 
+/// Where the affine `f` satisfies `|f| ≤ bound`, as `(lo, hi)`.
+fn strip(f: impl Fn(f64) -> f64, bound: f64) -> Interval {
+    let (a, b) = (affine_solve(&f, -bound), affine_solve(&f, bound));
+    (a.min(b), a.max(b))
+}
+
+/// Both ends of `bracket` are infeasible at 21 values of the other variable across `other`.
+fn assert_ends_infeasible(bracket: Interval, other: Interval, feasible: impl Fn(f64, f64) -> bool) {
+    for i in 0..=20 {
+        let x = other.0 + (other.1 - other.0) * f64::from(i) / 20.0;
+        assert!(
+            !feasible(bracket.0, x) && !feasible(bracket.1, x),
+            "{bracket:?} at {x}"
+        );
+    }
+}
+
 /// The share bracket is the strip `|c(½)| ≤ 1` (the one constraint that does not depend on
 /// `b4`), widened: its ends are infeasible for every `b4`, and it is no wider than that strip.
 #[test]
 fn the_share_bracket_is_the_b4_free_strip_at_the_middle_of_the_path() {
     for problem in &random_problems(21, 40) {
-        let c_half = |b4: f64| move |s: f64| c_at(problem, b4, s, 0.5);
-        // the strip does not depend on b4
-        let strip = |b4: f64| {
-            let (a, b) = (
-                affine_solve(c_half(b4), -1.0),
-                affine_solve(c_half(b4), 1.0),
-            );
-            (a.min(b), a.max(b))
-        };
-        let at_zero = strip(0.0);
-        assert_close(strip(-3.7), at_zero, "strip at b4 = -3.7");
-        assert_close(
-            problem.share_bracket(),
-            widen(at_zero.0, at_zero.1),
-            "share bracket",
-        );
-        let (lo, hi) = problem.share_bracket();
-        let (b_lo, b_hi) = problem.b4_bracket();
-        for i in 0..=20 {
-            let b4 = b_lo + (b_hi - b_lo) * f64::from(i) / 20.0;
-            assert!(!problem.is_feasible(b4, lo) && !problem.is_feasible(b4, hi));
-        }
+        let at = |b4: f64| strip(|s| c_at(problem, b4, s, 0.5), 1.0);
+        assert_close(at(-3.7), at(0.0), "the strip does not depend on b4");
+        let bracket = problem.share_bracket();
+        assert_close(bracket, widen(at(0.0).0, at(0.0).1), "share bracket");
+        assert_ends_infeasible(bracket, problem.b4_bracket(), |s, b4| {
+            problem.is_feasible(b4, s)
+        });
     }
 }
 
@@ -103,26 +105,13 @@ fn the_b4_bracket_is_the_share_free_strip_of_the_quarter_difference() {
         let diff = |share: f64| {
             move |b4: f64| c_at(problem, b4, share, 0.75) - c_at(problem, b4, share, 0.25)
         };
-        let strip = |share: f64| {
-            let (a, b) = (
-                affine_solve(diff(share), -2.0),
-                affine_solve(diff(share), 2.0),
-            );
-            (a.min(b), a.max(b))
-        };
-        let at_zero = strip(0.0);
-        assert_close(strip(0.9), at_zero, "strip at share 0.9");
-        assert_close(
-            problem.b4_bracket(),
-            widen(at_zero.0, at_zero.1),
-            "b4 bracket",
-        );
-        let (lo, hi) = problem.b4_bracket();
-        let (s_lo, s_hi) = problem.share_bracket();
-        for i in 0..=20 {
-            let share = s_lo + (s_hi - s_lo) * f64::from(i) / 20.0;
-            assert!(!problem.is_feasible(lo, share) && !problem.is_feasible(hi, share));
-        }
+        let at = |share: f64| strip(diff(share), 2.0);
+        assert_close(at(0.9), at(0.0), "the strip does not depend on the share");
+        let bracket = problem.b4_bracket();
+        assert_close(bracket, widen(at(0.0).0, at(0.0).1), "b4 bracket");
+        assert_ends_infeasible(bracket, problem.share_bracket(), |b4, s| {
+            problem.is_feasible(b4, s)
+        });
     }
 }
 
