@@ -244,7 +244,8 @@ pub(crate) fn forward_dynamics(
                 tau[k] - data.c[6 + k],
             ];
             let (done, rest) = rows.split_at_mut(r);
-            let l_row = &l[r * m..r * m + r + 1];
+            // row r of L left of its diagonal
+            let l_row = &l[r * m..r * m + r];
             for (&factor, prev) in l_row.iter().zip(done.iter()) {
                 for (v, p) in row.iter_mut().zip(prev) {
                     *v -= factor * p;

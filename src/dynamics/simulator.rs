@@ -5,11 +5,9 @@ use nalgebra::UnitQuaternion;
 use nalgebra::{DMatrix, DVector, Vector3};
 use serde::{Deserialize, Serialize};
 
-#[cfg(test)]
-use super::algorithms::dense_mass_matrix;
-#[cfg(test)]
-use super::algorithms::rnea_bias;
 use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
+#[cfg(test)]
+use super::algorithms::{dense_mass_matrix, forward_dynamics, inverse_free_floating, rnea_bias};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Layout, Plant, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
 use super::servo::{SEGMENT, ServoGains};
@@ -486,6 +484,35 @@ impl Simulator {
         );
         rnea_bias(&p.model, &mut p.data, &v0, &nu[6..]);
         DVector::from_column_slice(&p.data.c)
+    }
+
+    /// `ν̇` for joint torques `tau` at `(q, ν)` (free joints; the core's forward solve).
+    #[cfg(test)]
+    pub(crate) fn accelerations(&mut self, q: &[f64], nu: &[f64], tau: &[f64]) -> Vec<f64> {
+        self.bias_force(q, nu);
+        let p = &mut self.plant;
+        crba(&p.model, &mut p.data);
+        forward_dynamics(&p.model, &mut p.data, tau).unwrap();
+        p.data.nu_dot.clone()
+    }
+
+    /// Free-floating inverse dynamics at `(q, ν)`: the joint torques for joint accelerations
+    /// `qdd` with the base floating (the servo's feedforward; `with_bias = false` its linear
+    /// part).
+    #[cfg(test)]
+    pub(crate) fn free_floating_torques(
+        &mut self,
+        q: &[f64],
+        nu: &[f64],
+        qdd: &[f64],
+        with_bias: bool,
+    ) -> Vec<f64> {
+        self.bias_force(q, nu);
+        let p = &mut self.plant;
+        crba(&p.model, &mut p.data);
+        let mut tau = vec![0.0; p.model.n];
+        inverse_free_floating(&p.model, &p.data, qdd, with_bias, &mut tau).unwrap();
+        tau
     }
 
     /// For a wrapper whose importer integrates [`Simulator::rhs`] itself (FMI Model

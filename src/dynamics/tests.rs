@@ -100,7 +100,7 @@ fn random_pose(rng: &mut StdRng, reach: f64) -> Pose {
 }
 
 /// A random 3D robot: 1–3 arms of 1–4 links, random origins (with rotations), axes, CMs,
-/// full inertia tensors, masses and gear ratios.
+/// inertia tensors (full, isotropic on second links), masses and gear ratios.
 pub(super) fn random_robot(rng: &mut StdRng) -> Robot {
     let table1 = paper().arms[0].joints[0].motor.clone();
     let arms = (0..rng.random_range(1..=3))
@@ -115,7 +115,14 @@ pub(super) fn random_robot(rng: &mut StdRng) -> Robot {
                         cm: std::array::from_fn(|_| rng.random_range(-0.3..0.3)),
                         inertia: {
                             let scale = rng.random_range(0.01..0.2);
-                            random_inertia(rng, scale)
+                            let full = random_inertia(rng, scale);
+                            // the second links isotropic (the algorithms' shortcut for them)
+                            let mean = (full.xx + full.yy + full.zz) / 3.0;
+                            if j == 1 {
+                                Inertia::diagonal(mean, mean, mean)
+                            } else {
+                                full
+                            }
                         },
                     },
                     motor: Motor {
@@ -270,6 +277,51 @@ fn bias_force_matches_christoffel_symbols_of_the_mass_matrix() {
             "C differs from the Christoffel form by {err:e} (relative)"
         );
     }
+}
+
+/// The forward solve (Schur complement over the arms) satisfies `H ν̇ + C = [0; τ]` with the
+/// dense `H` and `C`, and the free-floating inverse dynamics inverts it: the torques for the
+/// joint accelerations it gives are `τ` again, and without the bias they are the linear part.
+#[test]
+fn forward_and_free_floating_inverse_dynamics_invert_each_other() {
+    let mut rng = StdRng::seed_from_u64(8);
+    let mut longest_arm = 0;
+    for _ in 0..8 {
+        let params = random_robot(&mut rng);
+        longest_arm = longest_arm.max(params.arms.iter().map(|a| a.joints.len()).max().unwrap());
+        let mut sim = simulator(&params, Drive::Voltage);
+        let n = sim.n_joints();
+        let q = random_vec(&mut rng, n, 3.0);
+        let nu = random_vec(&mut rng, 6 + n, 1.0);
+        let tau = random_vec(&mut rng, n, 2.0);
+        let acc = sim.accelerations(&q, &nu, &tau);
+        let residual =
+            sim.mass_matrix(&q) * DVector::from_column_slice(&acc) + sim.bias_force(&q, &nu);
+        let scale = residual.amax().max(1.0);
+        let wrench = [0.0; 6].iter().chain(&tau);
+        for (r, (got, want)) in residual.iter().zip(wrench).enumerate() {
+            assert!(
+                (got - want).abs() <= 1e-10 * scale,
+                "row {r}: {got} for {want}"
+            );
+        }
+        let qdd = &acc[6..];
+        let back = sim.free_floating_torques(&q, &nu, qdd, true);
+        let linear = sim.free_floating_torques(&q, &nu, qdd, false);
+        let bias = sim.free_floating_torques(&q, &nu, &vec![0.0; n], true);
+        for k in 0..n {
+            assert!(
+                (back[k] - tau[k]).abs() <= 1e-10 * scale,
+                "joint {k}: {}",
+                back[k]
+            );
+            assert!(
+                (linear[k] + bias[k] - tau[k]).abs() <= 1e-10 * scale,
+                "joint {k}"
+            );
+        }
+    }
+    assert!(longest_arm >= 3, "{longest_arm}");
 }
 
 #[test]
