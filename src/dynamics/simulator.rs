@@ -7,7 +7,9 @@ use serde::{Deserialize, Serialize};
 
 use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
 #[cfg(test)]
-use super::algorithms::{dense_mass_matrix, forward_dynamics, inverse_free_floating, rnea_bias};
+use super::algorithms::{
+    dense_mass_matrix, forward_dynamics, inverse_free_floating, momentum, quadratic_form, rnea_bias,
+};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Layout, Plant, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
 use super::servo::{SEGMENT, ServoGains};
@@ -484,6 +486,19 @@ impl Simulator {
         );
         rnea_bias(&p.model, &mut p.data, &v0, &nu[6..]);
         DVector::from_column_slice(&p.data.c)
+    }
+
+    /// The spatial momentum `[L; p]` the outputs report and `νᵀ H ν` at `(q, ν)`.
+    #[cfg(test)]
+    pub(crate) fn momentum_and_twice_energy(&mut self, q: &[f64], nu: &[f64]) -> ([f64; 6], f64) {
+        self.mass_matrix(q);
+        let p = &self.plant;
+        let h = momentum(&p.model, &p.data, &nu[..6], &nu[6..]);
+        let two_t = quadratic_form(&p.model, &p.data, &nu[..6], &nu[6..]);
+        (
+            [h.ang.x, h.ang.y, h.ang.z, h.lin.x, h.lin.y, h.lin.z],
+            two_t,
+        )
     }
 
     /// `ν̇` for joint torques `tau` at `(q, ν)` (free joints; the core's forward solve).

@@ -227,6 +227,38 @@ fn mass_matrix_is_the_hessian_of_the_naive_kinetic_energy() {
     }
 }
 
+/// The spatial momentum the outputs report (`H_b ν` about the base CM, base coordinates) is
+/// the gradient of the naive kinetic energy in the base twist, and `νᵀ H ν` twice that energy,
+/// at random motions with non-zero momentum.
+#[test]
+fn momentum_is_the_gradient_of_the_naive_kinetic_energy() {
+    let mut rng = StdRng::seed_from_u64(9);
+    for _ in 0..5 {
+        let params = random_robot(&mut rng);
+        let mut sim = simulator(&params, Drive::Voltage);
+        let n = sim.n_joints();
+        let q = random_vec(&mut rng, n, 3.0);
+        let nu = random_vec(&mut rng, 6 + n, 1.0);
+        let (h, two_t) = sim.momentum_and_twice_energy(&q, &nu);
+        let ke = |v: &[f64]| naive_kinetic_energy(&params, &q, v);
+        let scale = h.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!(scale > 0.1, "{h:?}");
+        for i in 0..6 {
+            // T is quadratic: the central difference is exact up to rounding
+            let (mut up, mut down) = (nu.clone(), nu.clone());
+            up[i] += 1.0;
+            down[i] -= 1.0;
+            let gradient = 0.5 * (ke(&up) - ke(&down));
+            assert!(
+                (h[i] - gradient).abs() <= 1e-12 * scale,
+                "{i}: {} vs {gradient}",
+                h[i]
+            );
+        }
+        assert!((two_t - 2.0 * ke(&nu)).abs() <= 1e-12 * two_t);
+    }
+}
+
 #[test]
 fn bias_force_matches_christoffel_symbols_of_the_mass_matrix() {
     // Base on SE(3) with body twist (Euler–Poincaré), joints by Lagrange:
