@@ -3,7 +3,7 @@
 
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
-use super::math::{EndpointCubic, feasible_interval, golden_min, quadratic_roots};
+use super::math::{Deltas, EndpointCubic, feasible_interval, golden_min, quadratic_roots};
 
 /// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
 /// grid misses an interior extreme by `O(step²)` (the slope is zero there).
@@ -150,4 +150,38 @@ fn golden_section_finds_smooth_kinked_and_end_minima() {
         let n = evaluations.get();
         assert!((70..=90).contains(&n), "[{lo}, {hi}]: {n} evaluations");
     }
+}
+
+/// The planar planner's Δ's refuse what they cannot model, each condition alone: a joint axis
+/// off +z, a joint frame rolled or pitched, an arm of three joints, a link-2 CM on the elbow
+/// (Δ3 = 0), an arm index past the robot's.
+#[test]
+fn the_deltas_refuse_each_non_planar_or_degenerate_arm() {
+    let paper = crate::robot::tests::paper();
+    assert!(Deltas::of_arm(&paper, 1).is_ok());
+    let refused = |change: &dyn Fn(&mut crate::robot::Robot), needle: &str| {
+        let mut robot = paper.clone();
+        change(&mut robot);
+        let err = Deltas::of_arm(&robot, 1).expect_err(needle);
+        assert!(err.contains(needle), "{err:?} lacks {needle:?}");
+    };
+    refused(
+        &|r| r.arms[1].joints[1].axis = [1.0, 0.0, 0.0],
+        "every joint axis along +z",
+    );
+    refused(&|r| r.arms[1].joints[0].origin.rpy[0] = 0.1, "roll 0.1");
+    refused(&|r| r.arms[1].joints[1].origin.rpy[1] = -0.2, "pitch -0.2");
+    refused(
+        &|r| {
+            let extra = r.arms[1].joints[1].clone();
+            r.arms[1].joints.push(extra);
+        },
+        "exactly 2 joints per arm, the robot has 3",
+    );
+    refused(&|r| r.arms[1].joints[1].link.cm[0] = 0.0, "Δ3 = 0");
+    assert!(
+        Deltas::of_arm(&paper, 2)
+            .unwrap_err()
+            .contains("the robot has 2 arms")
+    );
 }
