@@ -3,7 +3,10 @@
 
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
-use super::math::{Deltas, EndpointCubic, feasible_interval, golden_min, quadratic_roots};
+use super::math::{
+    Deltas, ElbowBranch, EndpointCubic, feasible_interval, forward, golden_min, inverse,
+    quadratic_roots,
+};
 
 /// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
 /// grid misses an interior extreme by `O(step²)` (the slope is zero there).
@@ -184,4 +187,26 @@ fn the_deltas_refuse_each_non_planar_or_degenerate_arm() {
             .unwrap_err()
             .contains("the robot has 2 arms")
     );
+}
+
+/// The inverse transform refuses only `|c| > 1`: at `c = ±1` exactly (the stretched and the
+/// folded arm) it gives the configuration, and the forward transform takes it back.
+#[test]
+fn the_inverse_transform_accepts_the_stretched_and_folded_arm() {
+    // binary constants, so that c = (v − Δ1)/(2Δ3) is exactly ±1
+    let d = Deltas {
+        d0: 1.0,
+        d1: 2.0,
+        d2: 0.5,
+        d3: 0.25,
+    };
+    let branch = ElbowBranch::of(0.0, 0.5).unwrap();
+    for (v, elbow) in [(2.5, 0.0), (1.5, std::f64::consts::PI)] {
+        let [theta0, theta1, theta2] = inverse(&d, branch, 0.7, v, 0.3).unwrap();
+        assert_eq!(theta1, 0.3);
+        assert!((theta2 - theta1 - elbow).abs() < 1e-15, "{theta2}");
+        let [u, v_back, w] = forward(&d, theta0, theta1, theta2);
+        assert!((u - 0.7).abs() < 1e-15 && (v_back - v).abs() < 1e-15 && w == 0.3);
+    }
+    assert!(inverse(&d, branch, 0.7, 2.5 + 1e-15, 0.3).is_err());
 }
