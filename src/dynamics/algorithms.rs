@@ -362,6 +362,83 @@ pub(crate) fn zero_momentum_base_twist(
     Ok(v0)
 }
 
+/// The derivatives of the zero-momentum base twist `ν_b = −H_bb⁻¹ H_bq dq` in each joint
+/// angle at fixed rates `dq`, into `out[j] = ∂ν_b/∂q_j`; `twist` is `ν_b` itself (from
+/// [`zero_momentum_base_twist`]). Needs [`crba`]; overwrites the body twists and forces.
+///
+/// Turning joint `j` carries its subtree (links and the rotors on them) with the joint twist
+/// `S_j`, so with the rates held the total momentum changes by
+/// `∂h/∂q_j = S_j ×* h_j − I_j (S_j × v_λ(j))` (`h_j`, `I_j` the subtree's momentum and composite
+/// inertia, `v_λ(j)` the twist of the joint's parent body), and `H_bb ∂ν_b/∂q_j = −∂h/∂q_j`
+/// keeps it zero. Exact (no differencing): the planner's Jacobian.
+pub(crate) fn zero_momentum_twist_derivatives(
+    model: &MultibodyModel,
+    data: &mut MultibodyData,
+    dq: &[f64],
+    twist: &[f64; 6],
+    out: &mut [[f64; 6]],
+) -> Result<(), String> {
+    let n = model.n;
+    let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
+    data.bodies[0].vel = Motion::new(
+        Vector3::new(twist[0], twist[1], twist[2]),
+        Vector3::new(twist[3], twist[4], twist[5]),
+    );
+    for k in 0..n {
+        let parent = model.joints[k].parent;
+        data.bodies[k + 1].vel = data.bodies[parent].vel + data.cols[k].s * dq[k];
+        // `Σ f_i dq_i` over the subtree of k, accumulated below
+        data.bodies[k + 1].force = data.cols[k].f * dq[k];
+    }
+    for k in (0..n).rev() {
+        let parent = model.joints[k].parent;
+        if parent != 0 {
+            let below = data.bodies[k + 1].force;
+            data.bodies[parent].force += below;
+        }
+    }
+    for (k, column) in out.iter_mut().enumerate().take(n) {
+        let joint = &model.joints[k];
+        let s = data.cols[k].s;
+        let v_parent = data.bodies[joint.parent].vel;
+        let comp = &data.bodies[k + 1].comp;
+        // the subtree's momentum: its bodies at the parent's twist, plus every joint rate in
+        // it (f_i includes rotor i's spin, which sits on the parent of k for i = k: not ours)
+        let own_spin = Force {
+            ang: s.ang * (joint.gear_j * dq[k]),
+            lin: Vector3::zeros(),
+        };
+        let momentum = comp.apply(&v_parent) + data.bodies[k + 1].force - own_spin;
+        let dh = s.cross_force(&momentum) - comp.apply(&s.cross(&v_parent));
+        let mut d = [
+            -dh.ang.x, -dh.ang.y, -dh.ang.z, -dh.lin.x, -dh.lin.y, -dh.lin.z,
+        ];
+        hbb.solve(&mut d);
+        *column = d;
+    }
+    Ok(())
+}
+
+/// The joint torques of a reference motion `(q, dq, ddq)` of the free-floating robot at zero
+/// momentum (the base twist from [`zero_momentum_base_twist`], the base acceleration free):
+/// what the servo feeds forward. Runs [`kinematics`], [`crba`] and [`rnea_bias`] on `data`.
+pub(crate) fn zero_momentum_inverse_dynamics(
+    model: &MultibodyModel,
+    data: &mut MultibodyData,
+    (q, dq, ddq): (&[f64], &[f64], &[f64]),
+    tau: &mut [f64],
+) -> Result<(), String> {
+    kinematics(model, data, q);
+    crba(model, data);
+    let v0 = zero_momentum_base_twist(model, data, dq)?;
+    let base = Motion::new(
+        Vector3::new(v0[0], v0[1], v0[2]),
+        Vector3::new(v0[3], v0[4], v0[5]),
+    );
+    rnea_bias(model, data, &base, dq);
+    inverse_free_floating(model, data, ddq, true, tau)
+}
+
 /// `(H ν)_r` for `ν = [nu_base; dq]` (needs the dense `H`).
 fn h_row_times(
     model: &MultibodyModel,

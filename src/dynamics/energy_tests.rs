@@ -307,6 +307,7 @@ fn geared_joint_robot(base_mass: f64, base_inertia: f64, motor: Motor) -> Robot 
                 motor,
                 q0: 0.0,
                 lock: false,
+                limits: None,
             }],
             tip: [0.6, 0.0, 0.0],
         }],

@@ -101,6 +101,6 @@ mod tests;
 
 pub use integrator::{AdvanceStats, Tolerance};
 pub use momentum_map::MomentumMap;
-pub use servo::ServoGains;
+pub use servo::{ServoGains, feedforward_voltage};
 pub use signals::{Drive, Inputs, JointOutputs, Outputs, TipOutputs};
 pub use simulator::{BasePose, Simulator, State};

@@ -154,3 +154,15 @@ pub(crate) struct MotorModel {
     pub l: f64,
     pub gear: f64,
 }
+
+impl MotorModel {
+    pub fn of(motor: &crate::robot::Motor) -> Self {
+        MotorModel {
+            k: motor.K,
+            b: motor.b,
+            r: motor.R,
+            l: motor.L,
+            gear: motor.N,
+        }
+    }
+}

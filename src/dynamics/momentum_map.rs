@@ -3,7 +3,10 @@
 //! rotation along a joint path therefore depends on the path's geometry alone (what the
 //! planner integrates).
 
-use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
+use super::algorithms::{
+    crba, kinematics, zero_momentum_base_twist, zero_momentum_inverse_dynamics,
+    zero_momentum_twist_derivatives,
+};
 use super::data::MultibodyData;
 use super::model::MultibodyModel;
 use crate::robot::{JointNames, Robot};
@@ -53,5 +56,40 @@ impl MomentumMap {
             *twist = zero_momentum_base_twist(&self.model, &self.data, dq)?;
         }
         Ok(())
+    }
+
+    /// The base twist of [`MomentumMap::base_twist`] and its derivative in each joint angle at
+    /// fixed rates, `d[j] = ∂ν_b/∂q_j` (exact, see the algorithm). Does not allocate.
+    pub fn base_twist_derivatives(
+        &mut self,
+        q: &[f64],
+        dq: &[f64],
+        d: &mut [[f64; 6]],
+    ) -> Result<[f64; 6], String> {
+        let n = self.model.n;
+        if q.len() != n || dq.len() != n || d.len() != n {
+            return Err(format!("momentum map: {n} joint angles and rates expected"));
+        }
+        kinematics(&self.model, &mut self.data, q);
+        crba(&self.model, &mut self.data);
+        let twist = zero_momentum_base_twist(&self.model, &self.data, dq)?;
+        zero_momentum_twist_derivatives(&self.model, &mut self.data, dq, &twist, d)?;
+        Ok(twist)
+    }
+
+    /// The joint torques of the reference motion `(q, dq, ddq)` at zero momentum (what the
+    /// servo feeds forward), into `tau`. Does not allocate.
+    pub fn inverse_dynamics(
+        &mut self,
+        q: &[f64],
+        dq: &[f64],
+        ddq: &[f64],
+        tau: &mut [f64],
+    ) -> Result<(), String> {
+        let n = self.model.n;
+        if [q.len(), dq.len(), ddq.len(), tau.len()] != [n; 4] {
+            return Err(format!("momentum map: {n} joint angles, rates and accelerations expected"));
+        }
+        zero_momentum_inverse_dynamics(&self.model, &mut self.data, (q, dq, ddq), tau)
     }
 }

@@ -69,13 +69,7 @@ impl Plant {
         let data = MultibodyData::new(&model);
         let motors: Vec<MotorModel> = robot
             .joints()
-            .map(|j| MotorModel {
-                k: j.motor.K,
-                b: j.motor.b,
-                r: j.motor.R,
-                l: j.motor.L,
-                gear: j.motor.N,
-            })
+            .map(|j| MotorModel::of(&j.motor))
             .collect();
         let n = model.n;
         Plant {

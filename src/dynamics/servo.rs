@@ -22,14 +22,10 @@
 //!
 //! Locked joints' motors get 0 V.
 
-use super::algorithms::{
-    crba, inverse_free_floating, kinematics, rnea_bias, zero_momentum_base_twist,
-};
+use super::algorithms::{inverse_free_floating, zero_momentum_inverse_dynamics};
 use super::data::MultibodyData;
 use super::model::{MotorModel, MultibodyModel};
 use super::signals::Inputs;
-use super::spatial::Motion;
-use nalgebra::Vector3;
 
 /// Servo gains.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -170,16 +166,12 @@ impl Servo {
             self.dq_r[k] = if locked { 0.0 } else { dq };
             self.ddq_r[k] = if locked { 0.0 } else { ddq };
         }
-        let data = &mut self.reference;
-        kinematics(model, data, &self.q_r);
-        crba(model, data);
-        let v0 = zero_momentum_base_twist(model, data, &self.dq_r)?;
-        let base = Motion::new(
-            Vector3::new(v0[0], v0[1], v0[2]),
-            Vector3::new(v0[3], v0[4], v0[5]),
-        );
-        rnea_bias(model, data, &base, &self.dq_r);
-        inverse_free_floating(model, data, &self.ddq_r, true, &mut self.node_torque)
+        zero_momentum_inverse_dynamics(
+            model,
+            &mut self.reference,
+            (&self.q_r, &self.dq_r, &self.ddq_r),
+            &mut self.node_torque,
+        )
     }
 
     /// The feedforward torque and its rate at reference time `tau`, per joint, into
@@ -277,8 +269,8 @@ impl Servo {
                 // oscillate with growing amplitude; within it the error decays at a bounded
                 // torque.
                 let i_fb = (tau_fb[k] / (m.gear * m.k)).clamp(-i_fb_max[k], i_fb_max[k]);
-                let i_ff = (ff_torque[k] / m.gear + m.b * rotor_rate) / m.k;
-                let i_ff_rate = (ff_rate[k] / m.gear + m.b * m.gear * ddq_ref[k]) / m.k;
+                let (i_ff, i_ff_rate) =
+                    feedforward_current(m, (ff_torque[k], ff_rate[k]), (dq[k], ddq_ref[k]));
                 let i_d = i_ff + i_fb;
                 let v = m.r * i_d
                     + m.k * rotor_rate
@@ -288,6 +280,28 @@ impl Servo {
         }
         Ok(())
     }
+}
+
+/// The motor current that produces the joint torque `τ` at joint rate `dq`, and its rate for
+/// `τ̇` and `q̈`: `i = (τ / N + b N dq) / K`, `di/dt = (τ̇ / N + b N q̈) / K`.
+fn feedforward_current(m: &MotorModel, (torque, torque_rate): (f64, f64), (dq, ddq): (f64, f64)) -> (f64, f64) {
+    (
+        (torque / m.gear + m.b * (m.gear * dq)) / m.k,
+        (torque_rate / m.gear + m.b * m.gear * ddq) / m.k,
+    )
+}
+
+/// The voltage the servo feeds forward on an exactly tracked reference (`i = i_ff`, no
+/// feedback): `V = R i + K N dq + L di/dt` with [`feedforward_current`]; before the `V_max`
+/// clamp. The planner's `T_min` keeps it within `V_max`.
+pub fn feedforward_voltage(
+    motor: &crate::robot::Motor,
+    torque: (f64, f64),
+    motion: (f64, f64),
+) -> f64 {
+    let m = MotorModel::of(motor);
+    let (i, di) = feedforward_current(&m, torque, motion);
+    m.r * i + m.k * m.gear * motion.0 + m.l * di
 }
 
 /// The three nodes other than each node.

@@ -4,7 +4,7 @@
 //! `(moment about the origin, force)`. Angular part first, as in RBDA.
 
 use nalgebra::{Matrix3, Vector3};
-use std::ops::{Add, AddAssign, Mul};
+use std::ops::{Add, AddAssign, Mul, Sub};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Motion {
@@ -39,6 +39,16 @@ impl Motion {
         Motion {
             ang: self.ang.cross(&m.ang),
             lin: self.ang.cross(&m.lin) + self.lin.cross(&m.ang),
+        }
+    }
+
+    /// Force cross product `self ×* f` (rate of change of the momentum `f` carried by a body
+    /// moving with `self`).
+    #[inline]
+    pub fn cross_force(&self, f: &Force) -> Force {
+        Force {
+            ang: self.ang.cross(&f.ang) + self.lin.cross(&f.lin),
+            lin: self.ang.cross(&f.lin),
         }
     }
 
@@ -84,6 +94,28 @@ impl Add for Force {
         Force {
             ang: self.ang + o.ang,
             lin: self.lin + o.lin,
+        }
+    }
+}
+
+impl Sub for Force {
+    type Output = Force;
+    #[inline]
+    fn sub(self, o: Force) -> Force {
+        Force {
+            ang: self.ang - o.ang,
+            lin: self.lin - o.lin,
+        }
+    }
+}
+
+impl Mul<f64> for Force {
+    type Output = Force;
+    #[inline]
+    fn mul(self, s: f64) -> Force {
+        Force {
+            ang: self.ang * s,
+            lin: self.lin * s,
         }
     }
 }

@@ -132,6 +132,7 @@ pub(super) fn random_robot(rng: &mut StdRng) -> Robot {
                     },
                     q0: 0.0,
                     lock: false,
+                    limits: None,
                 })
                 .collect();
             Arm {
@@ -952,5 +953,39 @@ fn locked_joint_torque_is_the_holding_torque() {
             (dx_free[i] - dx_locked[i]).abs() < 1e-12 * scale,
             "component {i}"
         );
+    }
+}
+
+/// The exact derivatives of the zero-momentum base twist in the joint angles equal central
+/// differences of the twist itself on random 3D robots with rotors and gears (the planner's
+/// Jacobian rests on them).
+#[test]
+fn zero_momentum_twist_derivatives_match_central_differences() {
+    let mut rng = StdRng::seed_from_u64(1807);
+    for _ in 0..12 {
+        let robot = random_robot(&mut rng);
+        let n = robot.n_joints();
+        let mut map = MomentumMap::new(&robot).unwrap();
+        let q = random_vec(&mut rng, n, 2.0);
+        let dq = random_vec(&mut rng, n, 1.0);
+        let mut d = vec![[0.0; 6]; n];
+        let twist = map.base_twist_derivatives(&q, &dq, &mut d).unwrap();
+        assert_eq!(twist, map.base_twist(&q, &dq).unwrap());
+        let scale = twist.iter().fold(1e-3f64, |a, v| a.max(v.abs()));
+        let h = 1e-5;
+        for j in 0..n {
+            let (mut plus, mut minus) = (q.clone(), q.clone());
+            plus[j] += h;
+            minus[j] -= h;
+            let (tp, tm) = (
+                map.base_twist(&plus, &dq).unwrap(),
+                map.base_twist(&minus, &dq).unwrap(),
+            );
+            for r in 0..6 {
+                let fd = (tp[r] - tm[r]) / (2.0 * h);
+                let err = (fd - d[j][r]).abs();
+                assert!(err < 1e-8 * scale, "joint {j}, row {r}: {} vs {fd} ({err:e})", d[j][r]);
+            }
+        }
     }
 }

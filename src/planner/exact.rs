@@ -25,7 +25,7 @@
 use crate::dynamics::MomentumMap;
 
 /// Nodes per segment.
-const N: usize = 16;
+pub(super) const N: usize = 16;
 /// Accepted size of a segment's last two Chebyshev coefficients of `θ0'` (rad).
 pub const TOLERANCE: f64 = 1e-13;
 const MIN_WIDTH: f64 = 1e-7;
@@ -74,13 +74,13 @@ pub struct ExactRotation {
 pub type Derivatives = [f64; 5];
 
 /// Chebyshev–Lobatto nodes on [-1, 1] in ascending order and `T_k(x_j)`.
-struct Basis {
-    x: [f64; N],
+pub(super) struct Basis {
+    pub x: [f64; N],
     t: [[f64; N]; N],
 }
 
 impl Basis {
-    fn new() -> Basis {
+    pub fn new() -> Basis {
         let mut x = [0.0; N];
         let mut t = [[0.0; N]; N];
         for j in 0..N {
@@ -94,7 +94,7 @@ impl Basis {
     }
 
     /// Chebyshev coefficients of the polynomial through `values` at the nodes (DCT-I).
-    fn coefficients(&self, values: &[f64; N]) -> [f64; N] {
+    pub fn coefficients(&self, values: &[f64; N]) -> [f64; N] {
         let mut c = [0.0; N];
         for (k, ck) in c.iter_mut().enumerate() {
             let mut sum = 0.0;
@@ -126,7 +126,7 @@ fn integral(c: &[f64; N]) -> [f64; N + 1] {
 }
 
 /// Coefficients of `df/dx` for `f = Σ c_k T_k`.
-fn derivative(c: &[f64; N + 1]) -> [f64; N + 1] {
+pub(super) fn derivative(c: &[f64; N + 1]) -> [f64; N + 1] {
     let mut d = [0.0; N + 1];
     for k in (1..=N).rev() {
         let next = if k < N { d[k + 1] } else { 0.0 };
@@ -137,7 +137,7 @@ fn derivative(c: &[f64; N + 1]) -> [f64; N + 1] {
 }
 
 /// `Σ c_k T_k(x)` by Clenshaw's recurrence.
-fn clenshaw(c: &[f64], x: f64) -> f64 {
+pub(super) fn clenshaw(c: &[f64], x: f64) -> f64 {
     let (mut b1, mut b2) = (0.0, 0.0);
     for &ck in c.iter().skip(1).rev() {
         let b0 = 2.0 * x * b1 - b2 + ck;

@@ -79,6 +79,7 @@
 
 pub(crate) mod arm;
 mod exact;
+pub mod general;
 mod math;
 #[cfg(test)]
 mod math_tests;

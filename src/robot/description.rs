@@ -8,8 +8,8 @@
 //! normalized TOML (every value explicit, fixed joints merged, arms resolved).
 //!
 //! URDF rules (DESIGN.md §5): the root link is the free-flying base; non-fixed joints must be
-//! `revolute` or `continuous` (limits are ignored: a free-floating robot in this model has no
-//! joint stops); `fixed` joints are merged into their parent body, and a fixed leaf at the end
+//! `revolute` or `continuous` (a revolute joint's `<limit lower upper>` is kept for the planner,
+//! whose paths stay within it; the dynamics have no joint stops); `fixed` joints are merged into their parent body, and a fixed leaf at the end
 //! of an arm marks its tip (without one the tip is the last link's frame origin). Each arm is
 //! a chain starting on the base.
 
@@ -537,6 +537,8 @@ struct MovingJoint {
     origin: Isometry3<f64>,
     exact_origin: Option<Pose>,
     axis: [f64; 3],
+    /// A revolute joint's `<limit lower upper>` (none for continuous joints, or `lower >= upper`).
+    limits: Option<[f64; 2]>,
 }
 
 struct Tree {
@@ -757,6 +759,9 @@ impl Tree {
                         origin: in_body,
                         exact_origin: identity.then_some(origin),
                         axis: joint.axis.xyz.0,
+                        limits: (joint.joint_type == urdf_rs::JointType::Revolute
+                            && joint.limit.lower < joint.limit.upper)
+                            .then_some([joint.limit.lower, joint.limit.upper]),
                     });
                 }
             }
@@ -985,6 +990,7 @@ fn build_joint(
         motor,
         q0: set.and_then(|s| s.q0).unwrap_or(0.0),
         lock: set.and_then(|s| s.lock).unwrap_or(false),
+        limits: mj.limits,
     })
 }
 

@@ -82,6 +82,10 @@ pub struct Joint {
     pub q0: f64,
     /// Held rigidly at its start angle.
     pub lock: bool,
+    /// `[lower, upper]` angle the planner's paths keep to (a URDF revolute joint's limits);
+    /// `None`: no limit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limits: Option<[f64; 2]>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
