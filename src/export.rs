@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use crate::fmi::package::{FmuDocs, write_partial_fmu};
 use crate::fmi::{FmiVersion, ModelDescription, ModelFactory};
-use crate::models::{oscillator, polynomial_planner, space_robot};
+use crate::models::{oscillator, planner_description, space_robot};
 use crate::robot::description::{RESOURCE_FILE, RobotDescription, load};
 
 const ROBOT_HTML: &str = include_str!("../fmu/robot.html");
@@ -47,10 +47,10 @@ fn packages(desc: &RobotDescription) -> Result<(Vec<Package>, Option<String>), S
         intro: format!("{ROBOT_HTML}\n{summary}"),
         resources: resource.clone(),
     }];
-    let no_planner = match polynomial_planner::factory(desc) {
+    let no_planner = match planner_description(desc) {
         Ok(planner) => {
             out.push(Package {
-                description: planner.description().clone(),
+                description: planner,
                 intro: format!("{PLANNER_HTML}\n{summary}"),
                 resources: resource,
             });
@@ -64,7 +64,7 @@ fn packages(desc: &RobotDescription) -> Result<(Vec<Package>, Option<String>), S
 /// The model descriptions of a robot's FMUs (the robot's, then the planner's if any).
 pub fn fmu_descriptions(desc: &RobotDescription) -> Vec<ModelDescription> {
     let mut out = vec![space_robot::factory(desc).description().clone()];
-    out.extend(polynomial_planner::factory(desc).map(|p| p.description().clone()));
+    out.extend(planner_description(desc));
     out
 }
 

@@ -6,6 +6,7 @@ use std::path::Path;
 use crate::fmi::{DefaultExperiment, ModelEntry};
 use crate::robot::description::{RESOURCE_FILE, RobotDescription};
 
+pub mod general_planner;
 pub mod oscillator;
 pub mod polynomial_planner;
 pub mod robot_parameters;
@@ -15,6 +16,7 @@ pub mod space_robot;
 pub const ALL: &[ModelEntry] = &[
     space_robot::ENTRY,
     polynomial_planner::ENTRY,
+    general_planner::ENTRY,
     oscillator::ENTRY,
 ];
 
@@ -41,5 +43,15 @@ fn experiment(desc: &RobotDescription) -> DefaultExperiment {
         stop_time: e.stop,
         tolerance: e.tolerance,
         step_size: e.step,
+    }
+}
+
+/// The planner FMU of a description: the paper's (`PolynomialPlanner`, planning models 1 to 3)
+/// for a robot that suits it, the general planner for every other.
+pub fn planner_description(desc: &RobotDescription) -> Result<crate::fmi::ModelDescription, String> {
+    use crate::fmi::ModelFactory;
+    match polynomial_planner::factory(desc) {
+        Ok(paper) => Ok(paper.description().clone()),
+        Err(_) => general_planner::factory(desc).map(|g| g.description().clone()),
     }
 }

@@ -10,7 +10,8 @@ use crate::fmi2::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
     ModelFactory, Severity,
 };
-use crate::planner::{self, ArmSpec, Plan, PlanSpec, PlanningModel, Sample};
+use crate::planner::general::{GeneralPlan, GeneralSample, GeneralSpec, TERMS, plan_general};
+use crate::planner::{self, ArmSample, ArmSpec, Plan, PlanSpec, PlanningModel, Sample};
 use crate::robot::Robot;
 use crate::robot::description::RobotDescription;
 
@@ -25,6 +26,8 @@ pub const ENTRY: ModelEntry = ModelEntry {
 /// `planning_model` values.
 pub const PAPER_MODEL: i32 = 1;
 pub const EXACT_MODEL: i32 = 2;
+/// The general method (the planner of every other robot) on the paper's robot.
+pub const GENERAL_MODEL: i32 = 3;
 
 /// The plan's own parameters.
 #[derive(Clone, Debug, PartialEq)]
@@ -36,6 +39,9 @@ struct PlanParameters {
     base_theta_final: f64,
     split_auto: bool,
     arms: Vec<ArmParameters>,
+    /// Planning model 3: shape terms per joint and the servo's voltage limit.
+    terms: i32,
+    v_max: f64,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -58,6 +64,8 @@ impl PlanParameters {
             base_theta_start: 0.0,
             base_theta_final: planner.base_theta_final,
             split_auto: true,
+            terms: planner.terms,
+            v_max: desc.servo.V_max,
             arms: desc
                 .robot
                 .arms
@@ -104,6 +112,32 @@ impl PlanParameters {
     }
 }
 
+impl PlanParameters {
+    /// Planning model 3's specification: the same motion in joint angles, `q1 = θ1 − θ0 − ψ1`,
+    /// `q2 = θ2 − θ1 − ψ2`, and the base turning about z.
+    fn general_spec(&self, robot: &Robot) -> GeneralSpec {
+        let mut q_start = Vec::new();
+        let mut q_final = Vec::new();
+        for (arm, p) in robot.arms.iter().zip(&self.arms) {
+            let psi = [arm.joints[0].origin.rpy[2], arm.joints[1].origin.rpy[2]];
+            let q = |theta: [f64; 2], base: f64| [theta[0] - base - psi[0], theta[1] - theta[0] - psi[1]];
+            q_start.extend(q(p.theta_start, self.base_theta_start));
+            q_final.extend(q(p.theta_final, self.base_theta_final));
+        }
+        GeneralSpec {
+            t_start: self.t_start,
+            duration: self.duration,
+            terms: usize::try_from(self.terms).unwrap_or(0),
+            attitude_start: [0.0, 0.0, self.base_theta_start],
+            attitude_final: [0.0, 0.0, self.base_theta_final],
+            free: vec![false; q_start.len()],
+            q_start,
+            q_final,
+            v_max: self.v_max,
+        }
+    }
+}
+
 /// The plan a description's planner FMU makes with its default parameters.
 pub fn default_spec(desc: &RobotDescription) -> Option<PlanSpec> {
     desc.planner
@@ -117,32 +151,94 @@ pub struct PolynomialPlanner {
     time: f64,
     /// Built at exitInitializationMode, or lazily in initialization mode for the outputs and
     /// calculated parameters; dropped when a parameter changes before that.
-    plan: Option<Plan>,
+    plan: Option<Planned>,
     sample: Sample,
+    general_sample: GeneralSample,
     /// `sample` belongs to `time`.
     fresh: bool,
 }
 
+/// The plan of planning models 1 and 2 (the paper's method) or 3 (the general one).
+enum Planned {
+    Paper(Plan),
+    General(GeneralPlan),
+}
+
 impl PolynomialPlanner {
-    fn plan(&mut self) -> Result<&Plan, String> {
+    fn planned(&mut self) -> Result<&Planned, String> {
         if self.plan.is_none() {
             self.robot.validate(&FmiNames(&self.robot))?;
-            let plan = planner::plan(&self.robot, &self.parameters.spec())?;
-            self.sample = plan.new_sample();
-            self.plan = Some(plan);
+            let planned = if self.parameters.model == GENERAL_MODEL {
+                let plan = plan_general(&self.robot, &self.parameters.general_spec(&self.robot))
+                    .map_err(|r| super::general_planner::refusal_message(&self.robot, &r))?;
+                self.general_sample = plan.new_sample();
+                self.sample = Sample {
+                    arms: vec![ArmSample::default(); self.robot.arms.len()],
+                    ..Sample::default()
+                };
+                Planned::General(plan)
+            } else {
+                let plan = planner::plan(&self.robot, &self.parameters.spec())?;
+                self.sample = plan.new_sample();
+                Planned::Paper(plan)
+            };
+            self.plan = Some(planned);
             self.fresh = false;
         }
         Ok(self.plan.as_ref().expect("built above"))
     }
 
+    /// The paper method's plan (`None` in planning model 3).
+    fn plan(&mut self) -> Result<Option<&Plan>, String> {
+        Ok(match self.planned()? {
+            Planned::Paper(plan) => Some(plan),
+            Planned::General(_) => None,
+        })
+    }
+
+    /// The general method's plan (`None` in planning models 1 and 2).
+    fn general(&mut self) -> Result<Option<&GeneralPlan>, String> {
+        Ok(match self.planned()? {
+            Planned::General(plan) => Some(plan),
+            Planned::Paper(_) => None,
+        })
+    }
+
     fn sample(&mut self) -> Result<&Sample, String> {
-        self.plan()?;
+        self.planned()?;
         if !self.fresh {
-            let plan = self.plan.as_ref().expect("built by plan()");
-            plan.sample_into(self.time, &mut self.sample);
+            match self.plan.as_ref().expect("built by planned()") {
+                Planned::Paper(plan) => plan.sample_into(self.time, &mut self.sample),
+                Planned::General(plan) => {
+                    plan.sample_into(self.time, &mut self.general_sample);
+                    paper_sample(&self.robot, &self.general_sample, &mut self.sample);
+                }
+            }
             self.fresh = true;
         }
         Ok(&self.sample)
+    }
+}
+
+/// The general method's references in the paper FMU's outputs: absolute link angles
+/// `θ1 = θ0 + ψ1 + q1`, `θ2 = θ1 + ψ2 + q2` with `θ0` the planned yaw, `c = cos(θ2 − θ1)`;
+/// the per-arm shares are the paper method's and stay 0 here (the general method integrates
+/// the coupled robot's attitude as a whole).
+fn paper_sample(robot: &Robot, general: &GeneralSample, out: &mut Sample) {
+    out.base_theta_plan = general.rpy[2];
+    for (a, (arm, sample)) in robot.arms.iter().zip(out.arms.iter_mut()).enumerate() {
+        let (j1, j2) = (&general.joints[2 * a], &general.joints[2 * a + 1]);
+        let psi = [arm.joints[0].origin.rpy[2], arm.joints[1].origin.rpy[2]];
+        sample.q_ref = [j1[0], j2[0]];
+        sample.dq_ref = [j1[1], j2[1]];
+        sample.ddq_ref = [j1[2], j2[2]];
+        sample.dddq_ref = [j1[3], j2[3]];
+        sample.ddddq_ref = [j1[4], j2[4]];
+        let theta1 = general.rpy[2] + psi[0] + j1[0];
+        let theta2 = theta1 + psi[1] + j2[0];
+        sample.theta_ref = [theta1, theta2];
+        sample.share = 0.0;
+        sample.c = (theta2 - theta1).cos();
     }
 }
 
@@ -164,7 +260,10 @@ impl DeclaredModel for PolynomialPlanner {
     }
 
     fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
-        let summary = self.plan()?.summary();
+        let summary = match self.planned()? {
+            Planned::Paper(plan) => plan.summary(),
+            Planned::General(plan) => plan.summary(),
+        };
         log.log(Severity::Info, "logModel", &summary);
         Ok(())
     }
@@ -188,7 +287,7 @@ impl DeclaredModel for PolynomialPlanner {
         self.time = d.time;
         self.fresh = false;
         if initialized {
-            self.plan()?;
+            self.planned()?;
         }
         Ok(())
     }
@@ -231,6 +330,7 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlan
         time: 0.0,
         plan: None,
         sample: Sample::default(),
+        general_sample: GeneralSample::default(),
         fresh: false,
     };
     Ok(DeclaredFactory::new(meta, declarations(&desc.robot), make))
@@ -250,10 +350,12 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
             .describe(
                 "1 = the paper's simplified model (eq. 17: each arm alone, shoulder at the base CM, \
                  no rotors); 2 = exact: the full robot's zero-momentum map (arms coupled, mounts, \
-                 CM offsets, rotors and gears), the real base ends on base.theta_final",
+                 CM offsets, rotors and gears), the real base ends on base.theta_final; 3 = the \
+                 general method (the planner of every robot): polynomial joint paths solved on the \
+                 exact map, C4-smooth at both ends",
             )
             .min(PAPER_MODEL as f64)
-            .max(EXACT_MODEL as f64),
+            .max(GENERAL_MODEL as f64),
     );
     v.extend(robot_parameters::mounts(robot_desc, robot));
     v.extend(robot_parameters::motors(
@@ -338,14 +440,14 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
     for (a, arm) in robot_desc.arms.iter().enumerate() {
         v.push(
             D::calculated(format!("{}.b4_used", arm.name), move |m: &mut P| {
-                Ok(m.plan()?.arms()[a].b4)
+                Ok(m.plan()?.map_or(0.0, |p| p.arms()[a].b4))
             })
             .unit("kg.m2")
             .describe("b4 used by the plan"),
         );
         v.push(
             D::calculated(format!("{}.share_used", arm.name), move |m: &mut P| {
-                Ok(m.plan()?.arms()[a].share)
+                Ok(m.plan()?.map_or(0.0, |p| p.arms()[a].share))
             })
             .unit("rad")
             .describe("this arm's share of the base rotation used by the plan"),
@@ -354,7 +456,7 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
     v.push(
         D::calculated("base.theta_final_min", |m: &mut P| {
             let start = m.parameters.base_theta_start;
-            Ok(start + m.plan()?.reachable_total().0)
+            Ok(m.plan()?.map_or(0.0, |p| start + p.reachable_total().0))
         })
         .unit("rad")
         .describe("smallest reachable final base attitude (in the planning model)"),
@@ -362,7 +464,7 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
     v.push(
         D::calculated("base.theta_final_max", |m: &mut P| {
             let start = m.parameters.base_theta_start;
-            Ok(start + m.plan()?.reachable_total().1)
+            Ok(m.plan()?.map_or(0.0, |p| start + p.reachable_total().1))
         })
         .unit("rad")
         .describe("largest reachable final base attitude (in the planning model)"),
@@ -442,5 +544,57 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
             .describe("argument of acos in eq. (23); must stay in [-1, 1]"),
         );
     }
+    v.extend(general_declarations(robot_desc));
+    v
+}
+
+/// Planning model 3's own parameters and results, after every other variable (the value
+/// references of models 1 and 2 stay as they were).
+fn general_declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner>> {
+    type D = Declaration<PolynomialPlanner>;
+    type P = PolynomialPlanner;
+    let mut v = vec![
+        D::parameter("planner.terms", |m: &mut P| &mut m.parameters.terms)
+            .describe("planning model 3: polynomial shape terms per joint")
+            .min(*TERMS.start() as f64)
+            .max(*TERMS.end() as f64),
+        D::parameter("V_max", |m: &mut P| &mut m.parameters.v_max)
+            .unit("V")
+            .describe("planning model 3: motor voltage limit of the servo (for T_min)")
+            .min(0.0),
+    ];
+    v.extend(robot_parameters::motors(robot_desc, robot, &["b", "K", "R", "L"]));
+    type Read = fn(&GeneralPlan) -> f64;
+    let results: [(&str, &'static str, &str, Read); 3] = [
+        ("planner.residual", "rad", "planning model 3: final base attitude error of the plan", |p| {
+            p.report().residual
+        }),
+        (
+            "planner.sigma_min",
+            "rad",
+            "planning model 3: smallest singular value of the attitude Jacobian (0 here: roll and \
+             pitch of a planar robot cannot be turned)",
+            |p| p.report().singular_values[2],
+        ),
+        (
+            "T_min",
+            "s",
+            "planning model 3: shortest duration at which the feedforward voltage stays within V_max",
+            |p| p.report().t_min,
+        ),
+    ];
+    for (name, unit, text, read) in results {
+        v.push(
+            D::calculated(name, move |m: &mut P| Ok(m.general()?.map_or(0.0, read)))
+                .unit(unit)
+                .describe(format!("{text} (0 in models 1 and 2)")),
+        );
+    }
+    v.push(
+        D::calculated("planner.iterations", |m: &mut P| {
+            Ok(m.general()?.map_or(0, |p| i32::try_from(p.report().iterations).unwrap_or(i32::MAX)))
+        })
+        .describe("planning model 3: Gauss-Newton iterations of the solve (0 in models 1 and 2)"),
+    );
     v
 }

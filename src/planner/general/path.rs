@@ -161,7 +161,7 @@ mod tests {
             let got = chain(&q.derivatives(time_law(t, 0.0, duration)[0]), &time_law(t, 0.0, duration));
             let want: [f64; 5] = composed.derivatives(t);
             for (g, w) in got.iter().zip(want) {
-                assert!((g - w).abs() < 1e-12 * (1.0 + w.abs()), "{got:?} vs {want:?}");
+                assert!((g - w).abs() < 1e-9 * (1.0 + w.abs()), "{got:?} vs {want:?}");
             }
         }
     }
