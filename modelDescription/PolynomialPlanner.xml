@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{a1cb764c-35d0-54d2-833b-f82393cb8d15}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{ef5f77cf-5152-5786-bac6-3c83a117bd8f}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PolynomialPlanner" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PolynomialPlanner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -37,6 +37,21 @@
     </Unit>
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -129,8 +144,8 @@
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="planning_model" valueReference="0" description="1 = the paper&apos;s simplified model (eq. 17: each arm alone, shoulder at the base CM, no rotors); 2 = exact: the full robot&apos;s zero-momentum map (arms coupled, mounts, CM offsets, rotors and gears), the real base ends on base.theta_final" causality="parameter" variability="fixed">
-      <Integer min="1" max="2" start="2"/>
+    <ScalarVariable name="planning_model" valueReference="0" description="1 = the paper&apos;s simplified model (eq. 17: each arm alone, shoulder at the base CM, no rotors); 2 = exact: the full robot&apos;s zero-momentum map (arms coupled, mounts, CM offsets, rotors and gears), the real base ends on base.theta_final; 3 = the general method (the planner of every robot): polynomial joint paths solved on the exact map, C4-smooth at both ends" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="mission.mount.x" valueReference="20" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed">
@@ -396,6 +411,94 @@
     <ScalarVariable name="balance.c" valueReference="82" description="argument of acos in eq. (23); must stay in [-1, 1]" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="planner.terms" valueReference="1" description="planning model 3: polynomial shape terms per joint" causality="parameter" variability="fixed">
+      <Integer min="2" max="4" start="3"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="V_max" valueReference="83" description="planning model 3: motor voltage limit of the servo (for T_min)" causality="parameter" variability="fixed">
+      <Real unit="V" min="0.0" start="24.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="mission.motor.b[1]" valueReference="84" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="mission.motor.K[1]" valueReference="85" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="mission.motor.R[1]" valueReference="86" description="armature resistance" causality="parameter" variability="fixed">
+      <Real unit="Ohm" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="mission.motor.L[1]" valueReference="87" description="armature inductance" causality="parameter" variability="fixed">
+      <Real unit="H" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="mission.motor.b[2]" valueReference="88" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="mission.motor.K[2]" valueReference="89" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="mission.motor.R[2]" valueReference="90" description="armature resistance" causality="parameter" variability="fixed">
+      <Real unit="Ohm" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="mission.motor.L[2]" valueReference="91" description="armature inductance" causality="parameter" variability="fixed">
+      <Real unit="H" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="balance.motor.b[1]" valueReference="92" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="balance.motor.K[1]" valueReference="93" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="balance.motor.R[1]" valueReference="94" description="armature resistance" causality="parameter" variability="fixed">
+      <Real unit="Ohm" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="balance.motor.L[1]" valueReference="95" description="armature inductance" causality="parameter" variability="fixed">
+      <Real unit="H" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="balance.motor.b[2]" valueReference="96" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="balance.motor.K[2]" valueReference="97" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+      <Real unit="N.m/A" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="balance.motor.R[2]" valueReference="98" description="armature resistance" causality="parameter" variability="fixed">
+      <Real unit="Ohm" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="balance.motor.L[2]" valueReference="99" description="armature inductance" causality="parameter" variability="fixed">
+      <Real unit="H" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="planner.residual" valueReference="100" description="planning model 3: final base attitude error of the plan (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="planner.sigma_min" valueReference="101" description="planning model 3: smallest singular value of the attitude Jacobian (0 here: roll and pitch of a planar robot cannot be turned) (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="T_min" valueReference="102" description="planning model 3: shortest duration at which the feedforward voltage stays within V_max (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="planner.iterations" valueReference="2" description="planning model 3: Gauss-Newton iterations of the solve (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -465,6 +568,10 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

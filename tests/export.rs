@@ -92,10 +92,12 @@ fn both_shipped_robots_export() {
     assert_eq!(names, ["SpaceRobot.fmu", "PolynomialPlanner.fmu"]);
     assert!(paper.no_planner.is_none());
     let servicer = export(&shipped("example3d.toml"), &dir.0, &cdylib()).unwrap();
-    assert_eq!(servicer.written, [dir.0.join("Servicer.fmu")]);
-    let why = servicer.no_planner.unwrap();
-    assert!(why.contains("not planar"), "{why}");
-    for f in ["SpaceRobot.fmu", "PolynomialPlanner.fmu", "Servicer.fmu"] {
+    assert_eq!(
+        servicer.written,
+        [dir.0.join("Servicer.fmu"), dir.0.join("ServicerPlanner.fmu")]
+    );
+    assert!(servicer.no_planner.is_none());
+    for f in ["SpaceRobot.fmu", "PolynomialPlanner.fmu", "Servicer.fmu", "ServicerPlanner.fmu"] {
         assert!(dir.0.join(f).is_file());
     }
     let leftovers: Vec<_> = std::fs::read_dir(&dir.0)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PolynomialPlanner" instantiationToken="{a1cb764c-35d0-54d2-833b-f82393cb8d15}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PolynomialPlanner" instantiationToken="{ef5f77cf-5152-5786-bac6-3c83a117bd8f}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="PolynomialPlanner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="PolynomialPlanner" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -38,9 +38,29 @@
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
     </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+    </Unit>
+    <Unit name="N.m/A">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="1" unit="1"/>
+    <Float64Type name="H" unit="H"/>
+    <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
+    <Float64Type name="N.m/A" unit="N.m/A"/>
+    <Float64Type name="Ohm" unit="Ohm"/>
+    <Float64Type name="V" unit="V"/>
     <Float64Type name="kg" unit="kg"/>
     <Float64Type name="kg.m2" unit="kg.m2"/>
     <Float64Type name="m" unit="m"/>
@@ -81,7 +101,7 @@
     <Float64 name="balance.a[2]" valueReference="18" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.3"/>
     <Float64 name="balance.l[2]" valueReference="19" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed" declaredType="m" start="0.15"/>
     <Float64 name="balance.I[2]" valueReference="20" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
-    <Int32 name="planning_model" valueReference="21" description="1 = the paper&apos;s simplified model (eq. 17: each arm alone, shoulder at the base CM, no rotors); 2 = exact: the full robot&apos;s zero-momentum map (arms coupled, mounts, CM offsets, rotors and gears), the real base ends on base.theta_final" causality="parameter" variability="fixed" min="1" max="2" start="2"/>
+    <Int32 name="planning_model" valueReference="21" description="1 = the paper&apos;s simplified model (eq. 17: each arm alone, shoulder at the base CM, no rotors); 2 = exact: the full robot&apos;s zero-momentum map (arms coupled, mounts, CM offsets, rotors and gears), the real base ends on base.theta_final; 3 = the general method (the planner of every robot): polynomial joint paths solved on the exact map, C4-smooth at both ends" causality="parameter" variability="fixed" min="1" max="3" start="2"/>
     <Float64 name="mission.mount.x" valueReference="22" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.5"/>
     <Float64 name="mission.mount.y" valueReference="23" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
     <Float64 name="balance.mount.x" valueReference="24" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="-0.5"/>
@@ -148,6 +168,28 @@
     <Float64 name="mission.c" valueReference="85" description="argument of acos in eq. (23); must stay in [-1, 1]" causality="output" variability="continuous" declaredType="1"/>
     <Float64 name="balance.theta0_share" valueReference="86" description="this arm&apos;s contribution to the base rotation so far (model 2: the base rate its joint rates cause through the coupled momentum map; model 1: its share in the paper model)" causality="output" variability="continuous" declaredType="rad"/>
     <Float64 name="balance.c" valueReference="87" description="argument of acos in eq. (23); must stay in [-1, 1]" causality="output" variability="continuous" declaredType="1"/>
+    <Int32 name="planner.terms" valueReference="88" description="planning model 3: polynomial shape terms per joint" causality="parameter" variability="fixed" min="2" max="4" start="3"/>
+    <Float64 name="V_max" valueReference="89" description="planning model 3: motor voltage limit of the servo (for T_min)" causality="parameter" variability="fixed" declaredType="V" min="0.0" start="24.0"/>
+    <Float64 name="mission.motor.b[1]" valueReference="90" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="mission.motor.K[1]" valueReference="91" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="mission.motor.R[1]" valueReference="92" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="mission.motor.L[1]" valueReference="93" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="mission.motor.b[2]" valueReference="94" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="mission.motor.K[2]" valueReference="95" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="mission.motor.R[2]" valueReference="96" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="mission.motor.L[2]" valueReference="97" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="balance.motor.b[1]" valueReference="98" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="balance.motor.K[1]" valueReference="99" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="balance.motor.R[1]" valueReference="100" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="balance.motor.L[1]" valueReference="101" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="balance.motor.b[2]" valueReference="102" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="balance.motor.K[2]" valueReference="103" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="balance.motor.R[2]" valueReference="104" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="balance.motor.L[2]" valueReference="105" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="planner.residual" valueReference="106" description="planning model 3: final base attitude error of the plan (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="rad"/>
+    <Float64 name="planner.sigma_min" valueReference="107" description="planning model 3: smallest singular value of the attitude Jacobian (0 here: roll and pitch of a planar robot cannot be turned) (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="rad"/>
+    <Float64 name="T_min" valueReference="108" description="planning model 3: shortest duration at which the feedforward voltage stays within V_max (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="s"/>
+    <Int32 name="planner.iterations" valueReference="109" description="planning model 3: Gauss-Newton iterations of the solve (0 in models 1 and 2)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="59" dependencies="0"/>
@@ -214,5 +256,9 @@
     <InitialUnknown valueReference="85"/>
     <InitialUnknown valueReference="86"/>
     <InitialUnknown valueReference="87"/>
+    <InitialUnknown valueReference="106"/>
+    <InitialUnknown valueReference="107"/>
+    <InitialUnknown valueReference="108"/>
+    <InitialUnknown valueReference="109"/>
   </ModelStructure>
 </fmiModelDescription>

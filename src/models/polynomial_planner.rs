@@ -302,11 +302,13 @@ impl DeclaredModel for PolynomialPlanner {
 /// The planner FMU's model type for a robot description; `Err` if the description has no
 /// planner (the robot does not suit the paper's planner).
 pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlanner>, String> {
-    let planner = desc.planner.as_ref().ok_or_else(|| {
-        desc.robot
-            .planner_unsuitability()
-            .unwrap_or_else(|| "the description has no [planner]".into())
-    })?;
+    if let Some(why) = desc.robot.planner_unsuitability() {
+        return Err(why);
+    }
+    let planner = desc
+        .planner
+        .as_ref()
+        .ok_or("the description has no [planner]")?;
     let meta = ModelDescription {
         model_name: planner.model.clone(),
         model_identifier: planner.model.clone(),

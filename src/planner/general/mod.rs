@@ -27,7 +27,7 @@ pub use polynomial::Poly;
 pub const TERMS: std::ops::RangeInclusive<usize> = 2..=4;
 /// The largest final attitude error a plan may have (rad).
 pub const MAX_RESIDUAL: f64 = 1e-10;
-/// How often a joint's weight is raised to keep it within its limits.
+/// How often one joint's weight is raised to keep it within its limits.
 const LIMIT_ROUNDS: usize = 8;
 const LIMIT_WEIGHT_FACTOR: f64 = 16.0;
 
@@ -262,7 +262,7 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
     let mut integrator = attitude::Integrator::new(&mut map, n);
     let mut steps = attitude::Integrator::first_steps();
     let (outcome, paths) = 'rounds: {
-        let mut round = 0;
+        let mut raises = vec![0; n];
         loop {
             let l = gram(&columns, &weights)
                 .cholesky()
@@ -306,12 +306,18 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
             match crossing {
                 None => break 'rounds (outcome, final_paths),
                 Some((joint, range, limits)) => {
-                    round += 1;
-                    if round > LIMIT_ROUNDS {
+                    raises[joint] += 1;
+                    if raises[joint] > LIMIT_ROUNDS {
                         return Err(Refusal::LimitsCannotBeKept { joint, range, limits });
                     }
                     weights[joint] *= LIMIT_WEIGHT_FACTOR;
+                    // from the solution, with this joint's deviation taken out
                     x = outcome.x;
+                    for (value, column) in x.iter_mut().zip(&columns) {
+                        if column.joint == joint {
+                            *value = 0.0;
+                        }
+                    }
                 }
             }
         }

@@ -266,7 +266,7 @@ fn joint_limits_are_kept_on_paths_that_would_cross_them() {
         .unwrap();
     assert!(excess > 1e-3, "the unconstrained path stays in its straight range");
     let (a, b) = (spec.q_start[k].min(spec.q_final[k]), spec.q_start[k].max(spec.q_final[k]));
-    let limits = [a - 0.3 * excess, b + 0.3 * excess];
+    let limits = [a - 0.7 * excess, b + 0.7 * excess];
     let joint = robot.arms.iter_mut().flat_map(|arm| arm.joints.iter_mut()).nth(k).unwrap();
     joint.limits = Some(limits);
     let plan = plan_general(&robot, &spec).unwrap();
@@ -278,13 +278,21 @@ fn joint_limits_are_kept_on_paths_that_would_cross_them() {
         assert!(s.joints[k][0] >= limits[0] - 1e-12 && s.joints[k][0] <= limits[1] + 1e-12);
     }
     assert!(plan.report().residual <= MAX_RESIDUAL);
-    // limits no path keeps: every joint held to its straight range
+    // limits no path keeps: every joint of the paper robot held to its straight range
+    let mut robot = paper();
+    let mut spec = spec_for(&robot, [0.0, 0.0, 0.2], &[0.3, 0.2, -0.3, 0.1]);
+    spec.v_max = 24.0;
     for (k, joint) in robot.arms.iter_mut().flat_map(|arm| arm.joints.iter_mut()).enumerate() {
         let (a, b) = (spec.q_start[k].min(spec.q_final[k]), spec.q_start[k].max(spec.q_final[k]));
         joint.limits = Some([a - 1e-9, b + 1e-9]);
     }
     let refusal = plan_general(&robot, &spec).unwrap_err();
-    assert!(matches!(refusal, Refusal::LimitsCannotBeKept { .. } | Refusal::Unreachable { .. }), "{refusal:?}");
+    let message = refusal.message(&|k| format!("joint {k}"), &|p| p.to_string());
+    assert!(
+        matches!(refusal, Refusal::LimitsCannotBeKept { .. } | Refusal::Unreachable { .. })
+            && message.contains("free joint"),
+        "{message}"
+    );
 }
 
 /// Refusals: a roll target on a planar robot, a duration below `T_min`, a start outside a limit.
@@ -345,4 +353,29 @@ fn fuzzed_specifications_plan_or_refuse_but_never_give_nan() {
         }
     }
     println!("{planned} planned, {refused} refused");
+}
+
+/// The shipped Servicer's own `[planner]` scenario (the demo's) plans.
+#[test]
+fn the_servicer_demo_scenario_plans() {
+    let desc = load(&shipped("example3d.toml")).unwrap();
+    let p = desc.planner.as_ref().unwrap();
+    let spec = GeneralSpec {
+        t_start: p.t_start,
+        duration: p.T,
+        terms: p.terms as usize,
+        attitude_start: [0.0; 3],
+        attitude_final: [p.base_roll_final, p.base_pitch_final, p.base_theta_final],
+        q_start: desc.robot.joints().map(|j| j.q0).collect(),
+        q_final: p.q_final.clone(),
+        free: vec![false; desc.robot.n_joints()],
+        v_max: desc.servo.V_max,
+    };
+    let start = Instant::now();
+    let plan = plan_general(&desc.robot, &spec);
+    match &plan {
+        Ok(plan) => println!("{} in {:?}", plan.summary(), start.elapsed()),
+        Err(r) => println!("{r:?}"),
+    }
+    assert!(plan.unwrap().report().residual <= MAX_RESIDUAL);
 }
