@@ -288,24 +288,39 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
             if outcome.converged {
                 outcome = solver.solve(outcome.x.clone(), &target).map_err(model)?;
             }
-            if outcome.converged {
-                outcome = solver.minimize_norm(outcome, &target).map_err(model)?;
-            }
             iterations += solver.iterations;
-            steps = solver.steps;
-            integrator = solver.integrator;
-            let final_paths = JointPaths::new(&spec.q_start, &spec.q_final, &columns, outcome.x.as_slice());
+            let paths_of = |x: &DVector<f64>| JointPaths::new(&spec.q_start, &spec.q_final, &columns, x.as_slice());
+            let crossing = |paths: &JointPaths| {
+                (0..n).find_map(|k| {
+                    let [lo, hi] = limits[k]?;
+                    let range = paths.q[k].range_on(0.0, 1.0);
+                    (range.0 < lo - 1e-12 || range.1 > hi + 1e-12).then_some((k, range, [lo, hi]))
+                })
+            };
+            let final_paths = paths_of(&outcome.x);
             if !outcome.converged {
+                steps = solver.steps;
+                integrator = solver.integrator;
                 break 'rounds (outcome, final_paths);
             }
-            let crossing = (0..n).find_map(|k| {
-                let [lo, hi] = limits[k]?;
-                let range = final_paths.q[k].range_on(0.0, 1.0);
-                (range.0 < lo - 1e-12 || range.1 > hi + 1e-12).then_some((k, range, [lo, hi]))
-            });
-            match crossing {
-                None => break 'rounds (outcome, final_paths),
+            match crossing(&final_paths) {
+                None => {
+                    // the minimum-norm refinement, kept if it stays within the limits
+                    solver.iterations = 0;
+                    let refined = solver.minimize_norm(outcome.clone(), &target).map_err(model)?;
+                    iterations += solver.iterations;
+                    steps = solver.steps;
+                    integrator = solver.integrator;
+                    let refined_paths = paths_of(&refined.x);
+                    break 'rounds if refined.converged && crossing(&refined_paths).is_none() {
+                        (refined, refined_paths)
+                    } else {
+                        (outcome, final_paths)
+                    };
+                }
                 Some((joint, range, limits)) => {
+                    steps = solver.steps;
+                    integrator = solver.integrator;
                     raises[joint] += 1;
                     if raises[joint] > LIMIT_ROUNDS {
                         return Err(Refusal::LimitsCannotBeKept { joint, range, limits });
@@ -323,9 +338,13 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
         }
     };
     let sigma_min = outcome.singular_values[2.min(outcome.singular_values.len() - 1)];
-    if !outcome.converged || outcome.residual > MAX_RESIDUAL {
+    if !outcome.converged {
+        // the residual to the target itself (a continuation may have stopped short of it)
+        let end = integrator
+            .extrapolated_attitude(&paths, start, steps)
+            .map_err(Refusal::Model)?;
         return Err(Refusal::Unreachable {
-            residual: outcome.residual,
+            residual: (target.inverse() * end).angle(),
             sigma_min,
             iterations,
         });

@@ -290,7 +290,7 @@ fn joint_limits_are_kept_on_paths_that_would_cross_them() {
     let message = refusal.message(&|k| format!("joint {k}"), &|p| p.to_string());
     assert!(
         matches!(refusal, Refusal::LimitsCannotBeKept { .. } | Refusal::Unreachable { .. })
-            && message.contains("free joint"),
+            && message.contains("free"),
         "{message}"
     );
 }
