@@ -867,11 +867,50 @@ fn planner(c: &mut Criterion) {
     }
 }
 
+/// The general planner: planning at initialization (the paper robot's default motion in
+/// planning model 3, the Servicer's demo scenario) and one closed-form sample (a doStep's work).
+fn general_planner(c: &mut Criterion) {
+    use spacerobot_fmu::models::general_planner;
+    use spacerobot_fmu::planner::general::plan_general;
+    let servicer = load(&shipped("example3d.toml")).unwrap();
+    let cases = [
+        (
+            "paper",
+            paper(),
+            polynomial_planner::default_general_spec(&paper()).unwrap(),
+        ),
+        (
+            "servicer",
+            servicer.clone(),
+            general_planner::default_spec(&servicer).unwrap(),
+        ),
+    ];
+    let mut group = c.benchmark_group("general_planner");
+    group.sample_size(10).sampling_mode(SamplingMode::Flat);
+    for (name, desc, spec) in cases {
+        group.bench_function(format!("plan/{name}"), |b| {
+            b.iter(|| black_box(plan_general(&desc.robot, &spec).unwrap()))
+        });
+        let plan = plan_general(&desc.robot, &spec).unwrap();
+        println!("{name}: {}", plan.summary());
+        let mut sample = plan.new_sample();
+        let mut t = 0.0;
+        group.bench_function(format!("sample/{name}"), |b| {
+            b.iter(|| {
+                t = (t + 1e-3) % spec.duration;
+                plan.sample_into(black_box(t), &mut sample);
+                black_box(sample.quaternion[0])
+            })
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = shipped_robots, fmu_do_step, run_10s, scaling, planner, fmu_model_exchange, fmu_fmi3_do_step
+    targets = shipped_robots, fmu_do_step, run_10s, scaling, planner, general_planner, fmu_model_exchange, fmu_fmi3_do_step
 }
 criterion_main!(benches);

@@ -94,10 +94,18 @@ fn both_shipped_robots_export() {
     let servicer = export(&shipped("example3d.toml"), &dir.0, &cdylib()).unwrap();
     assert_eq!(
         servicer.written,
-        [dir.0.join("Servicer.fmu"), dir.0.join("ServicerPlanner.fmu")]
+        [
+            dir.0.join("Servicer.fmu"),
+            dir.0.join("ServicerPlanner.fmu")
+        ]
     );
     assert!(servicer.no_planner.is_none());
-    for f in ["SpaceRobot.fmu", "PolynomialPlanner.fmu", "Servicer.fmu", "ServicerPlanner.fmu"] {
+    for f in [
+        "SpaceRobot.fmu",
+        "PolynomialPlanner.fmu",
+        "Servicer.fmu",
+        "ServicerPlanner.fmu",
+    ] {
         assert!(dir.0.join(f).is_file());
     }
     let leftovers: Vec<_> = std::fs::read_dir(&dir.0)

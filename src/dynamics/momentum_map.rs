@@ -88,7 +88,9 @@ impl MomentumMap {
     ) -> Result<(), String> {
         let n = self.model.n;
         if [q.len(), dq.len(), ddq.len(), tau.len()] != [n; 4] {
-            return Err(format!("momentum map: {n} joint angles, rates and accelerations expected"));
+            return Err(format!(
+                "momentum map: {n} joint angles, rates and accelerations expected"
+            ));
         }
         zero_momentum_inverse_dynamics(&self.model, &mut self.data, (q, dq, ddq), tau)
     }

@@ -67,10 +67,7 @@ impl Plant {
     pub fn new(robot: &Robot, drive: Drive, servo: super::ServoGains) -> Self {
         let model = MultibodyModel::new(robot);
         let data = MultibodyData::new(&model);
-        let motors: Vec<MotorModel> = robot
-            .joints()
-            .map(|j| MotorModel::of(&j.motor))
-            .collect();
+        let motors: Vec<MotorModel> = robot.joints().map(|j| MotorModel::of(&j.motor)).collect();
         let n = model.n;
         Plant {
             servo: Servo::new(servo, &model, &motors),

@@ -284,7 +284,11 @@ impl Servo {
 
 /// The motor current that produces the joint torque `τ` at joint rate `dq`, and its rate for
 /// `τ̇` and `q̈`: `i = (τ / N + b N dq) / K`, `di/dt = (τ̇ / N + b N q̈) / K`.
-fn feedforward_current(m: &MotorModel, (torque, torque_rate): (f64, f64), (dq, ddq): (f64, f64)) -> (f64, f64) {
+fn feedforward_current(
+    m: &MotorModel,
+    (torque, torque_rate): (f64, f64),
+    (dq, ddq): (f64, f64),
+) -> (f64, f64) {
     (
         (torque / m.gear + m.b * (m.gear * dq)) / m.k,
         (torque_rate / m.gear + m.b * m.gear * ddq) / m.k,

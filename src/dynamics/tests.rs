@@ -984,7 +984,11 @@ fn zero_momentum_twist_derivatives_match_central_differences() {
             for r in 0..6 {
                 let fd = (tp[r] - tm[r]) / (2.0 * h);
                 let err = (fd - d[j][r]).abs();
-                assert!(err < 1e-8 * scale, "joint {j}, row {r}: {} vs {fd} ({err:e})", d[j][r]);
+                assert!(
+                    err < 1e-8 * scale,
+                    "joint {j}, row {r}: {} vs {fd} ({err:e})",
+                    d[j][r]
+                );
             }
         }
     }

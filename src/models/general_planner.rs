@@ -10,7 +10,9 @@ use crate::fmi2::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
     ModelFactory, Severity,
 };
-use crate::planner::general::{GeneralPlan, GeneralSample, GeneralSpec, Refusal, TERMS, plan_general};
+use crate::planner::general::{
+    GeneralPlan, GeneralSample, GeneralSpec, Refusal, TERMS, plan_general,
+};
 use crate::robot::Robot;
 use crate::robot::description::{Planner, RobotDescription};
 
@@ -51,10 +53,18 @@ impl GeneralParameters {
             duration: planner.T,
             terms: planner.terms,
             attitude_start: [0.0; 3],
-            attitude_final: [planner.base_roll_final, planner.base_pitch_final, planner.base_theta_final],
+            attitude_final: [
+                planner.base_roll_final,
+                planner.base_pitch_final,
+                planner.base_theta_final,
+            ],
             q_start,
             q_final,
-            free: if planner.free.is_empty() { vec![false; n] } else { planner.free.clone() },
+            free: if planner.free.is_empty() {
+                vec![false; n]
+            } else {
+                planner.free.clone()
+            },
             v_max: desc.servo.V_max,
         }
     }
@@ -72,6 +82,13 @@ impl GeneralParameters {
             v_max: self.v_max,
         }
     }
+}
+
+/// The plan a description's general planner FMU makes with its default parameters.
+pub fn default_spec(desc: &RobotDescription) -> Option<GeneralSpec> {
+    desc.planner
+        .as_ref()
+        .map(|p| GeneralParameters::of(desc, p).spec())
 }
 
 /// `<arm>.<key>[i]` of joint `k` (robot order).
@@ -261,34 +278,48 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<GeneralPlanner>> {
             .min(*TERMS.start() as f64)
             .max(*TERMS.end() as f64),
     );
-    let angles = [("roll", 0, "roll"), ("pitch", 1, "pitch"), ("theta", 2, "yaw")];
-    for (end, which) in [("start", false), ("final", true)] {
+    let angles = [
+        ("roll", 0, "roll"),
+        ("pitch", 1, "pitch"),
+        ("theta", 2, "yaw"),
+    ];
+    for (end, which, when) in [("start", false, "start"), ("final", true, "end")] {
         for (key, c, text) in angles {
             v.push(
                 D::parameter(format!("base.{key}_{end}"), move |m: &mut P| {
                     let p = parameters(m);
-                    if which { &mut p.attitude_final[c] } else { &mut p.attitude_start[c] }
+                    if which {
+                        &mut p.attitude_final[c]
+                    } else {
+                        &mut p.attitude_start[c]
+                    }
                 })
                 .unit("rad")
-                .describe(format!("base attitude at the {end}: {text} of the ZYX angles")),
+                .describe(format!(
+                    "base attitude at the {when}: {text} of the ZYX angles"
+                )),
             );
         }
     }
     for k in 0..robot_desc.n_joints() {
         let name = &robot_desc.joints().nth(k).expect("joint").name;
         v.push(
-            D::parameter(joint_variable(robot_desc, k, "q_start"), move |m: &mut P| {
-                &mut parameters(m).q_start[k]
-            })
+            D::parameter(
+                joint_variable(robot_desc, k, "q_start"),
+                move |m: &mut P| &mut parameters(m).q_start[k],
+            )
             .unit("rad")
             .describe(format!("angle of joint {name} at the start")),
         );
         v.push(
-            D::parameter(joint_variable(robot_desc, k, "q_final"), move |m: &mut P| {
-                &mut parameters(m).q_final[k]
-            })
+            D::parameter(
+                joint_variable(robot_desc, k, "q_final"),
+                move |m: &mut P| &mut parameters(m).q_final[k],
+            )
             .unit("rad")
-            .describe(format!("angle of joint {name} at the end (free joints: ignored)")),
+            .describe(format!(
+                "angle of joint {name} at the end (free joints: ignored)"
+            )),
         );
         v.push(
             D::parameter(joint_variable(robot_desc, k, "free"), move |m: &mut P| {
@@ -302,9 +333,11 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<GeneralPlanner>> {
 
     // Calculated parameters: what the solve found.
     v.push(
-        D::calculated("planner.residual", |m: &mut P| Ok(m.plan()?.report().residual))
-            .unit("rad")
-            .describe("final base attitude error of the plan (at most 1e-10)"),
+        D::calculated("planner.residual", |m: &mut P| {
+            Ok(m.plan()?.report().residual)
+        })
+        .unit("rad")
+        .describe("final base attitude error of the plan (at most 1e-10)"),
     );
     v.push(
         D::calculated("planner.iterations", |m: &mut P| {
@@ -313,12 +346,14 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<GeneralPlanner>> {
         .describe("Gauss-Newton iterations of the solve"),
     );
     v.push(
-        D::calculated("planner.sigma_min", |m: &mut P| Ok(m.plan()?.report().singular_values[2]))
-            .unit("rad")
-            .describe(
-                "smallest singular value of the weighted attitude Jacobian (0: an axis the joints \
+        D::calculated("planner.sigma_min", |m: &mut P| {
+            Ok(m.plan()?.report().singular_values[2])
+        })
+        .unit("rad")
+        .describe(
+            "smallest singular value of the weighted attitude Jacobian (0: an axis the joints \
                  cannot turn the base about)",
-            ),
+        ),
     );
     v.push(
         D::calculated("T_min", |m: &mut P| Ok(m.plan()?.report().t_min))
@@ -327,9 +362,10 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<GeneralPlanner>> {
     );
     for k in 0..robot_desc.n_joints() {
         v.push(
-            D::calculated(joint_variable(robot_desc, k, "q_final_used"), move |m: &mut P| {
-                Ok(m.plan()?.report().q_final[k])
-            })
+            D::calculated(
+                joint_variable(robot_desc, k, "q_final_used"),
+                move |m: &mut P| Ok(m.plan()?.report().q_final[k]),
+            )
             .unit("rad")
             .describe("final angle of the plan (a free joint's: the solver's)"),
         );
@@ -361,14 +397,18 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<GeneralPlanner>> {
                 Ok(m.sample()?.quaternion[c])
             })
             .unit("1")
-            .describe(format!("planned base attitude quaternion (base to inertial), {key}")),
+            .describe(format!(
+                "planned base attitude quaternion (base to inertial), {key}"
+            )),
         );
     }
     for (key, c, text) in angles {
         v.push(
-            D::output(format!("base.{key}_plan"), move |m: &mut P| Ok(m.sample()?.rpy[c]))
-                .unit("rad")
-                .describe(format!("planned base attitude: {text} of the ZYX angles")),
+            D::output(format!("base.{key}_plan"), move |m: &mut P| {
+                Ok(m.sample()?.rpy[c])
+            })
+            .unit("rad")
+            .describe(format!("planned base attitude: {text} of the ZYX angles")),
         );
     }
     v

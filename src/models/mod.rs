@@ -48,7 +48,9 @@ fn experiment(desc: &RobotDescription) -> DefaultExperiment {
 
 /// The planner FMU of a description: the paper's (`PolynomialPlanner`, planning models 1 to 3)
 /// for a robot that suits it, the general planner for every other.
-pub fn planner_description(desc: &RobotDescription) -> Result<crate::fmi::ModelDescription, String> {
+pub fn planner_description(
+    desc: &RobotDescription,
+) -> Result<crate::fmi::ModelDescription, String> {
     use crate::fmi::ModelFactory;
     match polynomial_planner::factory(desc) {
         Ok(paper) => Ok(paper.description().clone()),

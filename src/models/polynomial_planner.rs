@@ -120,7 +120,9 @@ impl PlanParameters {
         let mut q_final = Vec::new();
         for (arm, p) in robot.arms.iter().zip(&self.arms) {
             let psi = [arm.joints[0].origin.rpy[2], arm.joints[1].origin.rpy[2]];
-            let q = |theta: [f64; 2], base: f64| [theta[0] - base - psi[0], theta[1] - theta[0] - psi[1]];
+            let q = |theta: [f64; 2], base: f64| {
+                [theta[0] - base - psi[0], theta[1] - theta[0] - psi[1]]
+            };
             q_start.extend(q(p.theta_start, self.base_theta_start));
             q_final.extend(q(p.theta_final, self.base_theta_final));
         }
@@ -136,6 +138,13 @@ impl PlanParameters {
             v_max: self.v_max,
         }
     }
+}
+
+/// The plan of planning model 3 with the description's default motion.
+pub fn default_general_spec(desc: &RobotDescription) -> Option<GeneralSpec> {
+    desc.planner
+        .as_ref()
+        .map(|p| PlanParameters::of(desc, p).general_spec(&desc.robot))
 }
 
 /// The plan a description's planner FMU makes with its default parameters.
@@ -565,12 +574,19 @@ fn general_declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner
             .describe("planning model 3: motor voltage limit of the servo (for T_min)")
             .min(0.0),
     ];
-    v.extend(robot_parameters::motors(robot_desc, robot, &["b", "K", "R", "L"]));
+    v.extend(robot_parameters::motors(
+        robot_desc,
+        robot,
+        &["b", "K", "R", "L"],
+    ));
     type Read = fn(&GeneralPlan) -> f64;
     let results: [(&str, &'static str, &str, Read); 3] = [
-        ("planner.residual", "rad", "planning model 3: final base attitude error of the plan", |p| {
-            p.report().residual
-        }),
+        (
+            "planner.residual",
+            "rad",
+            "planning model 3: final base attitude error of the plan",
+            |p| p.report().residual,
+        ),
         (
             "planner.sigma_min",
             "rad",
@@ -594,7 +610,9 @@ fn general_declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner
     }
     v.push(
         D::calculated("planner.iterations", |m: &mut P| {
-            Ok(m.general()?.map_or(0, |p| i32::try_from(p.report().iterations).unwrap_or(i32::MAX)))
+            Ok(m.general()?.map_or(0, |p| {
+                i32::try_from(p.report().iterations).unwrap_or(i32::MAX)
+            }))
         })
         .describe("planning model 3: Gauss-Newton iterations of the solve (0 in models 1 and 2)"),
     );

@@ -44,24 +44,10 @@ impl Deltas {
             .arms
             .get(arm)
             .ok_or_else(|| format!("arm index {arm}: the robot has {} arms", robot.arms.len()))?;
+        if let Some(why) = spec.paper_planner_unsuitability() {
+            return Err(why);
+        }
         let name = &spec.name;
-        if spec.joints.len() != 2 {
-            return Err(format!(
-                "{name}: the planar planner needs exactly 2 joints per arm, the robot has {}",
-                spec.joints.len()
-            ));
-        }
-        for (k, joint) in spec.joints.iter().enumerate() {
-            let [roll, pitch, _] = joint.origin.rpy;
-            if joint.axis != [0.0, 0.0, 1.0] || roll != 0.0 || pitch != 0.0 {
-                return Err(format!(
-                    "{name}: joint {} turns about {:?} in a frame with roll {roll} and pitch {pitch}: \
-                     the planar planner needs every joint axis along +z",
-                    k + 1,
-                    joint.axis
-                ));
-            }
-        }
         let (link1, link2) = (&spec.joints[0].link, &spec.joints[1].link);
         let m0 = robot.base.mass;
         let mt = robot.total_mass();

@@ -275,10 +275,17 @@ impl RobotDescription {
             let n = self.robot.n_joints();
             for (key, len) in [("q_final", p.q_final.len()), ("free", p.free.len())] {
                 if len != 0 && len != n {
-                    return Err(format!("planner.{key}: {len} joints given, the robot has {n}"));
+                    return Err(format!(
+                        "planner.{key}: {len} joints given, the robot has {n}"
+                    ));
                 }
             }
-            let all = [p.t_start, p.base_theta_final, p.base_roll_final, p.base_pitch_final];
+            let all = [
+                p.t_start,
+                p.base_theta_final,
+                p.base_roll_final,
+                p.base_pitch_final,
+            ];
             if !all
                 .iter()
                 .chain(p.theta_final.iter().flatten())
@@ -1179,7 +1186,11 @@ fn general_planner(
     }
     Ok(Planner {
         q_final,
-        free: if free.iter().any(|f| *f) { free } else { Vec::new() },
+        free: if free.iter().any(|f| *f) {
+            free
+        } else {
+            Vec::new()
+        },
         ..common
     })
 }

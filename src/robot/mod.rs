@@ -248,6 +248,30 @@ impl Joint {
     }
 }
 
+impl Arm {
+    /// Why the paper's planner cannot model this arm, or `None`: it needs exactly two joints,
+    /// each turning about +z of an origin rotated about z only.
+    pub fn paper_planner_unsuitability(&self) -> Option<String> {
+        if self.joints.len() != 2 {
+            return Some(format!(
+                "arm {} has {} joints; the paper's planner needs exactly 2 per arm",
+                self.name,
+                self.joints.len()
+            ));
+        }
+        self.joints.iter().find_map(|joint| {
+            let [r, p, _] = joint.origin.rpy;
+            (r != 0.0 || p != 0.0 || joint.axis != [0.0, 0.0, 1.0]).then(|| {
+                format!(
+                    "joint {} of arm {} does not turn about +z of an origin rotated about z only \
+                     (axis {:?}, rpy {:?})",
+                    joint.name, self.name, joint.axis, joint.origin.rpy
+                )
+            })
+        })
+    }
+}
+
 impl Robot {
     pub fn n_joints(&self) -> usize {
         self.arms.iter().map(|a| a.joints.len()).sum()
@@ -316,26 +340,7 @@ impl Robot {
                 "the robot is not planar (every joint axis parallel to the base z axis)".into(),
             );
         }
-        for arm in &self.arms {
-            if arm.joints.len() != 2 {
-                return Some(format!(
-                    "arm {} has {} joints; the paper's planner needs exactly 2 per arm",
-                    arm.name,
-                    arm.joints.len()
-                ));
-            }
-            for joint in &arm.joints {
-                let [r, p, _] = joint.origin.rpy;
-                if r != 0.0 || p != 0.0 || joint.axis != [0.0, 0.0, 1.0] {
-                    return Some(format!(
-                        "joint {} of arm {} does not turn about +z of an origin rotated about z \
-                         only (axis {:?}, rpy {:?})",
-                        joint.name, arm.name, joint.axis, joint.origin.rpy
-                    ));
-                }
-            }
-        }
-        None
+        self.arms.iter().find_map(Arm::paper_planner_unsuitability)
     }
 
     /// Every physical rule on the robot; the message names the quantity through `names`, says

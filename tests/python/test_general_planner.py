@@ -140,9 +140,13 @@ class Planner:
         """Set the parameters and leave initialization (raises FMICallException if refused)."""
         claim_logger()  # messages to this module's logger even if other code took FMPy's proxy
         self.fmu.setupExperiment(startTime=start_time)
-        self.set(parameters)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
+        try:
+            self.set(parameters)
+            self.fmu.enterInitializationMode()
+            self.fmu.exitInitializationMode()
+        except FMICallException as e:  # the FMU's own words in the exception
+            e.args = (f"{e}: " + " | ".join(self.errors()),)
+            raise
         self.time = start_time
         if self.interface == "ME":
             while self.fmu.newDiscreteStates()[0]:
@@ -343,7 +347,8 @@ def check_plan_against_pinocchio(fmu_path, robot, parameters, rpy_start, r_targe
         joint_names = robot.fmu_names("q_ref")
         rates = [robot.fmu_names(k) for k in ("dq_ref", "ddq_ref")]
         for t, q_expected in ((0.0, q_start), (t0, q_start), (t1, q_final), (t1 + 1.0, q_final)):
-            assert np.abs(planner.at(t, joint_names) - q_expected).max() <= 1e-12, t
+            q_error = np.abs(planner.at(t, joint_names) - q_expected).max()
+            assert q_error <= 1e-10, (t, q_error)  # roundoff of the shape terms at xi = 1
             for names in rates:
                 assert np.abs(planner.at(t, names)).max() <= 1e-12, (t, names[0])
 
@@ -399,6 +404,8 @@ def test_random_robot_plan_ends_on_the_target_by_pinocchio(exporter, tmp_path, c
     robot = load_robot(toml_path)
     fmu = export_planner(exporter, toml_path, tmp_path / "out")
     parameters, rpy_start, r_target, q_start, q_final = plan_case(robot, seed)
+    # weak random motors (N down to 1): the shortest plan within V_max = 24 V takes up to ~45 s
+    parameters["T"] = 60.0
     check_plan_against_pinocchio(fmu, robot, parameters, rpy_start, r_target, q_start, q_final)
 
 
@@ -601,7 +608,7 @@ def test_fuzzed_parameters_are_refused_or_give_finite_outputs(servicer_planner, 
                 assert abs(np.linalg.norm(planner.get(QUAT_PLAN)) - 1.0) <= 1e-12
             q_end = planner.at(t0 + duration, servicer.fmu_names("q_ref"))
             q_final = np.array([parameters[n] for n in servicer.fmu_names("q_final")])
-            assert np.abs(q_end - q_final).max() <= 1e-12, k
+            assert np.abs(q_end - q_final).max() <= 1e-10, k  # roundoff of the shape terms
         finally:
             planner.free()
     print(f"\nfuzzing: {accepted} accepted, {refusals} refused")

@@ -35,6 +35,7 @@ from __future__ import annotations
 import csv
 import ctypes
 import math
+import time as _time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
@@ -193,6 +194,11 @@ class CoSimulation:
         of every instance).
     initialize: False leaves the instances instantiated; reset(parameters) initializes them.
 
+    initialization_times: instance name -> wall time (s) of its FMI calls in the last
+        initialization, fmi2EnterInitializationMode to fmi2ExitInitializationMode with the
+        output reads and input writes between them (a planner FMU plans in there: at the first
+        read of its outputs, or at exit).
+
     The instances are spacerobot_fmu.fmu.Slave objects (components[name]); reset() returns the
     whole system to a new initialization with other parameters without instantiating again,
     which is how a study reuses one system for many samples.
@@ -215,6 +221,7 @@ class CoSimulation:
         self._states: list[SystemState] = []
         self._closed = False
         self._initialized: set[str] = set()  # left initialization mode: terminate before freeing
+        self.initialization_times: dict[str, float] = {}
         try:
             for name, path in fmus.items():
                 if "." in name:
@@ -303,14 +310,21 @@ class CoSimulation:
         for name, comp in self.components.items():
             comp.setupExperiment(tolerance=self._tolerance, startTime=self.start_time, stopTime=self._stop_time)
             comp.set_values(parameters.get(name, {}))
-        for slave in self._slaves:
-            slave.enterInitializationMode()
+        clock = _time.perf_counter
+        spent = dict.fromkeys(self.components, 0.0)  # wall time of each instance's FMI calls
+        for name, comp in self.components.items():
+            t0 = clock()
+            comp.enterInitializationMode()
+            spent[name] += clock() - t0
         # propagate outputs to inputs; one pass per instance settles any acyclic chain
         for _ in range(len(self.components)):
-            self._exchange()
+            self._timed_exchange(spent)
         for name, comp in self.components.items():
+            t0 = clock()
             comp.exitInitializationMode()
+            spent[name] += clock() - t0
             self._initialized.add(name)
+        self.initialization_times = spent
         self.time = self.start_time
         self.steps = 0
         self._n_rows = 0
@@ -339,6 +353,20 @@ class CoSimulation:
             dst[di] = src[si]
         for ex in self._write_list:
             ex.set()
+
+    def _timed_exchange(self, spent: dict) -> None:
+        """_exchange, adding each instance's get and set time to spent[instance]."""
+        clock = _time.perf_counter
+        for (name, _), ex in self._reads.items():
+            t0 = clock()
+            ex.get()
+            spent[name] += clock() - t0
+        for src, si, dst, di in self._copies:
+            dst[di] = src[si]
+        for (name, _), ex in self._writes.items():
+            t0 = clock()
+            ex.set()
+            spent[name] += clock() - t0
 
     def _record(self) -> None:
         if self._n_rows == len(self._rows):

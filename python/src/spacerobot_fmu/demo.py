@@ -1,12 +1,13 @@
 """`make demo`: the paper's scenario end to end (the planner's refusal of the printed plan, the
 paper case and the heavy base of Fig. 9, each planned with the exact model and with the paper's,
 the validation case of Fig. 2), with plots, CSV, the summary table and the same system as an SSP
-for libcosim.
+for libcosim; then the 3D example (servicer_scenario.py): ServicerPlanner plans the Servicer's
+joint paths onto a 3D base attitude target and Servicer follows them in servo drive.
 
     python -m spacerobot_fmu.demo [--out DIR] [--fmus DIR]
 
-writes DIR/plots/*.png, DIR/plots/*.csv, DIR/summary.txt and DIR/PaperScenario.ssp (DIR
-defaults to dist/) and prints the summary table.
+writes DIR/plots/*.png, DIR/plots/*.csv (the Servicer's: servicer_*.png, servicer_case.csv),
+DIR/summary.txt and DIR/PaperScenario.ssp (DIR defaults to dist/) and prints the summary table.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import ssp
+from . import servicer_scenario, ssp
 from .analysis import circle_deviation, circle_geometry, motor_voltage_eq26, summary_text
 from .paths import default_fmu_dir, default_out_dir, require
 from .plots import CSV_FILES, write_csv, write_plots
@@ -51,6 +52,7 @@ class Scenario:
     files: list[Path]
     timings: dict
     refusal: PlannerProbe
+    servicer: servicer_scenario.ServicerCase | None = None
 
 
 def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, progress: bool = True,
@@ -60,6 +62,7 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     plots = out_dir / "plots"
     plots.mkdir(parents=True, exist_ok=True)
     require(fmu_paths(fmu_dir).values())
+    require(servicer_scenario.fmu_paths(fmu_dir).values())
     t_all = time.perf_counter()
     refusal = paper_printed_example(fmu_paths(fmu_dir)["planner"])
     main_case = run_planned_case("paper case (Figs. 3-8)", fmu_dir, progress=progress)
@@ -85,18 +88,24 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     files += write_plots(main_case, heavy, main_paper, heavy_paper, validation, circles, plots)
     files.append(ssp.write_ssp(out_dir / "PaperScenario.ssp", fmu_paths(fmu_dir), parameters=main_case.parameters,
                                step_size=STEP, stop_time=T_MOTION, name="PaperScenario"))
+    # the 3D example: ServicerPlanner -> Servicer
+    servicer = servicer_scenario.run_servicer_case(fmu_dir, progress=progress)
+    files.append(write_csv(servicer.results, plots / servicer_scenario.CSV_FILE))
+    files += servicer_scenario.write_servicer_plots(servicer, plots)
     timings = {
         "10 s co-simulation (paper case)": main_case.wall_time,
         "whole demo (build excluded)": time.perf_counter() - t_all,
     }
     text = summary_text(main_case, heavy, main_paper, heavy_paper, validation, circles, timings, refusal)
+    text += "\n" + servicer_scenario.servicer_summary_text(servicer)
     (out_dir / "summary.txt").write_text(text)
     files.append(out_dir / "summary.txt")
     if echo:
         print()
         print(text, end="")
         print(f"Wrote {len(files)} files to {out_dir} (plots and CSV in {plots})")
-    return Scenario(main_case, heavy, main_paper, heavy_paper, validation, circles, text, files, timings, refusal)
+    return Scenario(main_case, heavy, main_paper, heavy_paper, validation, circles, text, files, timings, refusal,
+                    servicer)
 
 
 def cli(argv=None) -> Scenario:

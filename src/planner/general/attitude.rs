@@ -76,13 +76,17 @@ impl<'a> Integrator<'a> {
     ) -> Result<Vector3<f64>, String> {
         paths.at(xi, &mut self.q, &mut self.dq);
         let units: Vec<&[f64]> = self.units.iter().map(Vec::as_slice).collect();
-        self.map.base_twists(&self.q, &units, &mut self.unit_twists)?;
+        self.map
+            .base_twists(&self.q, &units, &mut self.unit_twists)?;
         let t = self
             .map
             .base_twist_derivatives(&self.q, &self.dq, &mut self.derivatives)?;
         for (c, column) in columns.iter().enumerate() {
             let (s, ds) = (column.shape.eval(xi), column.shape_rate.eval(xi));
-            let (d, e) = (&self.derivatives[column.joint], &self.unit_twists[column.joint]);
+            let (d, e) = (
+                &self.derivatives[column.joint],
+                &self.unit_twists[column.joint],
+            );
             for r in 0..3 {
                 jac[(r, c)] = s * d[r] + ds * e[r];
             }
@@ -192,7 +196,10 @@ impl<'a> Integrator<'a> {
             out.quaternions.push([q.w, q.i, q.j, q.k]);
             out.rates.push(self.rate(paths, a)?.into());
             if step < steps {
-                let w = [self.rate(paths, a + GAUSS[0] * h)?, self.rate(paths, a + GAUSS[1] * h)?];
+                let w = [
+                    self.rate(paths, a + GAUSS[0] * h)?,
+                    self.rate(paths, a + GAUSS[1] * h)?,
+                ];
                 attitude *= magnus_step(&w, h);
             }
         }

@@ -6,8 +6,10 @@
 //!
 //! What is minimized: among the coefficient vectors that reach the target, the one with the
 //! least weighted deviation from the straight path, `∫ Σ_i w_i (q_i(ξ) − q_i,straight(ξ))² dξ`
-//! (`w_i = 1`, raised only on a joint whose limit the lighter path would cross): the motion
-//! stays as close as it can to the joint-space straight line the user asked for.
+//! (`w_i = 1`, raised 16-fold on a joint whose limit the path would cross, which is replanned
+//! from the solution without that joint's deviation): the motion stays as close as it can to
+//! the joint-space straight line the user asked for. The minimum-norm refinement runs once the
+//! limits hold and is kept if they still hold.
 
 mod attitude;
 mod path;
@@ -92,9 +94,15 @@ pub enum Refusal {
 impl Refusal {
     /// The refusal as a message; `joint(*k)` names joint `k`, `parameter(key)` a parameter
     /// (`"T"`, `"terms"`, `"V_max"`, ...).
-    pub fn message(&self, joint: &dyn Fn(usize) -> String, parameter: &dyn Fn(&str) -> String) -> String {
+    pub fn message(
+        &self,
+        joint: &dyn Fn(usize) -> String,
+        parameter: &dyn Fn(&str) -> String,
+    ) -> String {
         match self {
-            Refusal::NotFinite(what) => format!("{}: every angle and time must be finite", parameter(what)),
+            Refusal::NotFinite(what) => {
+                format!("{}: every angle and time must be finite", parameter(what))
+            }
             Refusal::Terms(k) => format!(
                 "{} = {k}: must be {} to {} (shape terms per joint)",
                 parameter("terms"),
@@ -107,14 +115,23 @@ impl Refusal {
                 "{} is locked: its final angle must equal its start angle and it cannot be free",
                 joint(*k)
             ),
-            Refusal::OutsideLimits { joint: k, end, value, limits } => format!(
+            Refusal::OutsideLimits {
+                joint: k,
+                end,
+                value,
+                limits,
+            } => format!(
                 "{} {end} angle {value} rad is outside the joint's limits [{}, {}] rad (URDF <limit>): \
                  choose one inside",
                 joint(*k),
                 limits[0],
                 limits[1]
             ),
-            Refusal::LimitsCannotBeKept { joint: k, range, limits } => format!(
+            Refusal::LimitsCannotBeKept {
+                joint: k,
+                range,
+                limits,
+            } => format!(
                 "no plan keeps {} within its limits [{}, {}] rad: the path reaching the target spans \
                  [{:.6}, {:.6}] rad even with its deviation weighted {}x; choose a smaller base \
                  attitude change, other joint targets, more {}, or a free joint (a reaction wheel)",
@@ -126,7 +143,11 @@ impl Refusal {
                 LIMIT_WEIGHT_FACTOR.powi(LIMIT_ROUNDS as i32),
                 parameter("terms")
             ),
-            Refusal::Unreachable { residual, sigma_min, iterations } => format!(
+            Refusal::Unreachable {
+                residual,
+                sigma_min,
+                iterations,
+            } => format!(
                 "the target base attitude is not reachable with these joint motions: residual \
                  {residual:.3e} rad after {iterations} iterations (at most {MAX_RESIDUAL:e} \
                  allowed), smallest singular value of the attitude Jacobian {sigma_min:.3e}; choose \
@@ -135,7 +156,12 @@ impl Refusal {
                 parameter("terms"),
                 TERMS.end()
             ),
-            Refusal::TooFast { duration, t_min, joint: k, v_max } => format!(
+            Refusal::TooFast {
+                duration,
+                t_min,
+                joint: k,
+                v_max,
+            } => format!(
                 "{} = {duration} s is shorter than {} = {t_min:.6} s: the feedforward voltage of \
                  {} would exceed {} = {v_max} V; choose {} >= {t_min:.6} s",
                 parameter("T"),
@@ -212,7 +238,7 @@ fn gram(columns: &[Column], weights: &[f64]) -> DMatrix<f64> {
     const W: [f64; 5] = [
         0.295_524_224_714_752_9,
         0.269_266_719_309_996_4,
-        0.219_086_362_515_982_0,
+        0.219_086_362_515_982,
         0.149_451_349_150_580_6,
         0.066_671_344_308_688_1,
     ];
@@ -282,14 +308,18 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
             };
             let model = |e: String| Refusal::Model(e);
             solver.refine_grid(&x).map_err(model)?;
-            let mut outcome = solver.solve_with_continuation(x.clone(), &target).map_err(model)?;
+            let mut outcome = solver
+                .solve_with_continuation(x.clone(), &target)
+                .map_err(model)?;
             // the grid at the solution, and the solution on it
             solver.refine_grid(&outcome.x).map_err(model)?;
             if outcome.converged {
                 outcome = solver.solve(outcome.x.clone(), &target).map_err(model)?;
             }
             iterations += solver.iterations;
-            let paths_of = |x: &DVector<f64>| JointPaths::new(&spec.q_start, &spec.q_final, &columns, x.as_slice());
+            let paths_of = |x: &DVector<f64>| {
+                JointPaths::new(&spec.q_start, &spec.q_final, &columns, x.as_slice())
+            };
             let crossing = |paths: &JointPaths| {
                 (0..n).find_map(|k| {
                     let [lo, hi] = limits[k]?;
@@ -307,7 +337,9 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
                 None => {
                     // the minimum-norm refinement, kept if it stays within the limits
                     solver.iterations = 0;
-                    let refined = solver.minimize_norm(outcome.clone(), &target).map_err(model)?;
+                    let refined = solver
+                        .minimize_norm(outcome.clone(), &target)
+                        .map_err(model)?;
                     iterations += solver.iterations;
                     steps = solver.steps;
                     integrator = solver.integrator;
@@ -323,7 +355,11 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
                     integrator = solver.integrator;
                     raises[joint] += 1;
                     if raises[joint] > LIMIT_ROUNDS {
-                        return Err(Refusal::LimitsCannotBeKept { joint, range, limits });
+                        return Err(Refusal::LimitsCannotBeKept {
+                            joint,
+                            range,
+                            limits,
+                        });
                     }
                     weights[joint] *= LIMIT_WEIGHT_FACTOR;
                     // from the solution, with this joint's deviation taken out
@@ -377,7 +413,9 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
     let mut yaw = Vec::with_capacity(trajectory.quaternions.len());
     let mut previous = spec.attitude_start[2];
     for q in &trajectory.quaternions {
-        let (_, _, y) = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3])).euler_angles();
+        let (_, _, y) =
+            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]))
+                .euler_angles();
         previous = unwrap_near(y, previous);
         yaw.push(previous);
     }
@@ -403,7 +441,9 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
 fn check(robot: &Robot, spec: &GeneralSpec) -> Result<(), Refusal> {
     let n = robot.n_joints();
     if spec.q_start.len() != n || spec.q_final.len() != n || spec.free.len() != n {
-        return Err(Refusal::Model(format!("the plan needs {n} start and final joint angles")));
+        return Err(Refusal::Model(format!(
+            "the plan needs {n} start and final joint angles"
+        )));
     }
     for (what, values) in [
         ("t_start", &[spec.t_start][..]),
@@ -433,7 +473,12 @@ fn check(robot: &Robot, spec: &GeneralSpec) -> Result<(), Refusal> {
             let ends = [("start", spec.q_start[k]), ("final", spec.q_final[k])];
             for (end, value) in ends.into_iter().take(if spec.free[k] { 1 } else { 2 }) {
                 if value < limits[0] || value > limits[1] {
-                    return Err(Refusal::OutsideLimits { joint: k, end, value, limits });
+                    return Err(Refusal::OutsideLimits {
+                        joint: k,
+                        end,
+                        value,
+                        limits,
+                    });
                 }
             }
         }
@@ -463,7 +508,8 @@ impl GeneralPlan {
         let q = self.trajectory.attitude(s[0]);
         out.quaternion = q;
         let (roll, pitch, yaw) =
-            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3])).euler_angles();
+            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]))
+                .euler_angles();
         let steps = self.yaw.len() - 1;
         let node = ((s[0] * steps as f64).round() as usize).min(steps);
         out.rpy = [roll, pitch, unwrap_near(yaw, self.yaw[node])];

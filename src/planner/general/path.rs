@@ -22,7 +22,9 @@ pub fn shape(k: usize) -> Poly {
     for j in 0..k {
         let j = j as f64;
         let mut next = y.mul(&legendre);
-        next.0.iter_mut().for_each(|c| *c *= (2.0 * j + 1.0) / (j + 1.0));
+        next.0
+            .iter_mut()
+            .for_each(|c| *c *= (2.0 * j + 1.0) / (j + 1.0));
         next.add_scaled(&previous, -j / (j + 1.0));
         previous = std::mem::replace(&mut legendre, next);
     }
@@ -131,14 +133,21 @@ mod tests {
             let b = shape(k);
             for x in [0.0, 1.0] {
                 let d: [f64; 4] = b.derivatives(x);
-                assert!(d[..3].iter().all(|v| v.abs() < 1e-12), "b_{k} at {x}: {d:?}");
+                assert!(
+                    d[..3].iter().all(|v| v.abs() < 1e-12),
+                    "b_{k} at {x}: {d:?}"
+                );
             }
         }
         assert!((shape(0).eval(0.5) - 1.0).abs() < 1e-15);
         // P_2(y) = (3y² − 1)/2 at y = 2·0.8 − 1 = 0.6
         let bump = 64.0 * 0.8f64.powi(3) * 0.2f64.powi(3);
         let want = bump * (3.0 * 0.36 - 1.0) / 2.0;
-        assert!((shape(2).eval(0.8) - want).abs() < 1e-12, "{} vs {want}", shape(2).eval(0.8));
+        assert!(
+            (shape(2).eval(0.8) - want).abs() < 1e-12,
+            "{} vs {want}",
+            shape(2).eval(0.8)
+        );
         // q(ξ) = ξ² + 3ξ⁴ along the time law: derivatives against the composed polynomial
         let q = Poly(vec![0.0, 0.0, 1.0, 0.0, 3.0]);
         let duration: f64 = 2.0;
@@ -151,17 +160,25 @@ mod tests {
                     .map(|(k, c)| c / duration.powi(k as i32))
                     .collect(),
             );
-            q.0.iter().enumerate().fold(Poly::default(), |mut acc, (k, c)| {
-                let power = (0..k).fold(Poly::constant(1.0), |a, _| a.mul(&scaled));
-                acc.add_scaled(&power, *c);
-                acc
-            })
+            q.0.iter()
+                .enumerate()
+                .fold(Poly::default(), |mut acc, (k, c)| {
+                    let power = (0..k).fold(Poly::constant(1.0), |a, _| a.mul(&scaled));
+                    acc.add_scaled(&power, *c);
+                    acc
+                })
         };
         for t in [0.3, 1.0, 1.7] {
-            let got = chain(&q.derivatives(time_law(t, 0.0, duration)[0]), &time_law(t, 0.0, duration));
+            let got = chain(
+                &q.derivatives(time_law(t, 0.0, duration)[0]),
+                &time_law(t, 0.0, duration),
+            );
             let want: [f64; 5] = composed.derivatives(t);
             for (g, w) in got.iter().zip(want) {
-                assert!((g - w).abs() < 1e-9 * (1.0 + w.abs()), "{got:?} vs {want:?}");
+                assert!(
+                    (g - w).abs() < 1e-9 * (1.0 + w.abs()),
+                    "{got:?} vs {want:?}"
+                );
             }
         }
     }

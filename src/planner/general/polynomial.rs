@@ -86,7 +86,11 @@ impl Poly {
         }
         if degree == 1 {
             let r = -self.0[0] / self.0[1];
-            return if (lo..=hi).contains(&r) { vec![r] } else { Vec::new() };
+            return if (lo..=hi).contains(&r) {
+                vec![r]
+            } else {
+                Vec::new()
+            };
         }
         let mut points = vec![lo];
         points.extend(self.derivative().roots_in(lo, hi));
@@ -117,10 +121,12 @@ impl Poly {
     pub fn range_on(&self, lo: f64, hi: f64) -> (f64, f64) {
         let mut points = vec![lo, hi];
         points.extend(self.derivative().roots_in(lo, hi));
-        points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-            let v = self.eval(x);
-            (a.min(v), b.max(v))
-        })
+        points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                let v = self.eval(x);
+                (a.min(v), b.max(v))
+            })
     }
 }
 
@@ -153,7 +159,9 @@ mod tests {
         // (x − 0.1)(x − 0.5)(x − 0.9)(x + 2)(x − 1.5): two roots outside
         let p = [0.1, 0.5, 0.9, -2.0, 1.5]
             .iter()
-            .fold(Poly::constant(1.0), |acc, r| acc.mul(&Poly::linear(-r, 1.0)));
+            .fold(Poly::constant(1.0), |acc, r| {
+                acc.mul(&Poly::linear(-r, 1.0))
+            });
         let roots = p.roots_in(0.0, 1.0);
         assert_eq!(roots.len(), 3, "{roots:?}");
         for (r, want) in roots.iter().zip([0.1, 0.5, 0.9]) {

@@ -1,14 +1,17 @@
-//! The coefficients that put the base on its target attitude: minimum-norm Gauss–Newton.
+//! The coefficients that put the base on its target attitude: Gauss–Newton in a weighted norm.
 //!
-//! The residual is the rotation vector `r = log(R_targetᵀ R(1))` (end frame). With the
-//! weighted norm `‖x‖²_W = xᵀ W x = ∫ Σ_i w_i (q_i − q_i,straight)² dξ` (the deviation from
-//! the straight path `q_start + Δq p(ξ)`; `W = L Lᵀ`), each step goes to the smallest `x` on
-//! the linearized target, `L ᵀ x = J̃⁺ (J̃ Lᵀ x − r)` with `J̃ = J_r⁻¹(r) J L⁻ᵀ`: its fixed
-//! points are the minimum-norm solutions' first-order conditions. Directions the robot
-//! cannot turn the base about (`σ ≈ 0`, e.g. roll and pitch of a planar robot) are left out of
-//! the pseudo-inverse; a residual along them is what makes a target unreachable. A step that
-//! does not lower `|r|` is halved. If the direct solve fails, the target is approached by
-//! continuation along the geodesic from the straight path's own final attitude.
+//! The residual is the rotation vector `r = log(R_targetᵀ R(1))` (end frame). The norm is
+//! `‖x‖²_W = xᵀ W x = ∫ Σ_i w_i (q_i − q_i,straight)² dξ`, the deviation from the straight path
+//! `q_start + Δq p(ξ)` (`W = L Lᵀ`), and `J̃ = J_r⁻¹(r) J L⁻ᵀ` the Jacobian in its coordinates
+//! `y = Lᵀ x`. [`Solver::solve`] takes the smallest correction that zeroes the linearized
+//! residual, `Δy = −J̃⁺ r` (halved while it does not lower `|r|`): from the straight path
+//! (`x = 0`) it lands next to the minimum-norm solution. [`Solver::minimize_norm`] then moves
+//! to the smallest `x` on the tangent of the solution set and back onto it while that lowers
+//! `‖x‖_W`: the minimum-norm solution's first-order condition `W x ∈ range(Jᵀ)`. Directions the
+//! robot cannot turn the base about (`σ ≈ 0`, e.g. roll and pitch of a planar robot) are left out
+//! of the pseudo-inverse; a residual along them is what makes a target unreachable. If the
+//! direct solve fails, the target is approached by continuation along the geodesic from the
+//! straight path's own final attitude.
 
 use nalgebra::{DMatrix, DVector, Matrix3, UnitQuaternion, Vector3};
 
@@ -39,7 +42,6 @@ pub struct Problem<'p> {
 #[derive(Clone, Debug)]
 pub struct Outcome {
     pub x: DVector<f64>,
-    pub residual: f64,
     /// Singular values of `J̃` at the end, descending.
     pub singular_values: Vec<f64>,
     pub converged: bool,
@@ -48,9 +50,7 @@ pub struct Outcome {
 /// `J_r⁻¹(φ)`: `log(exp(φ) exp(η)) = φ + J_r⁻¹(φ) η + O(η²)`.
 fn right_jacobian_inverse(phi: &Vector3<f64>) -> Matrix3<f64> {
     let theta = phi.norm();
-    let k = nalgebra::Matrix3::new(
-        0.0, -phi.z, phi.y, phi.z, 0.0, -phi.x, -phi.y, phi.x, 0.0,
-    );
+    let k = nalgebra::Matrix3::new(0.0, -phi.z, phi.y, phi.z, 0.0, -phi.x, -phi.y, phi.x, 0.0);
     let c = if theta < 1e-6 {
         1.0 / 12.0 + theta * theta / 720.0
     } else {
@@ -90,7 +90,8 @@ impl Solver<'_, '_> {
     pub fn end(&mut self, x: &DVector<f64>) -> Result<UnitQuaternion<f64>, String> {
         let paths = self.paths(x);
         let start = self.problem.start;
-        self.integrator.extrapolated_attitude(&paths, start, self.steps)
+        self.integrator
+            .extrapolated_attitude(&paths, start, self.steps)
     }
 
     /// Refines the grid at `x` until two grids agree.
@@ -102,7 +103,7 @@ impl Solver<'_, '_> {
         Ok(())
     }
 
-    /// Minimum-norm Gauss–Newton from `x` to `target`.
+    /// Gauss–Newton from `x` to `target` with the smallest correction at each step.
     pub fn solve(
         &mut self,
         mut x: DVector<f64>,
@@ -124,9 +125,6 @@ impl Solver<'_, '_> {
             )?;
             let r = self.residual_of(&end, target);
             let residual = r.norm();
-            if std::env::var("GN_DEBUG").is_ok() {
-                eprintln!("it {iteration} steps {} residual {residual:e} |x| {:e}", self.steps, x.norm());
-            }
             let j = match jacobian {
                 Some(j) => {
                     let jr = right_jacobian_inverse(&r);
@@ -152,7 +150,6 @@ impl Solver<'_, '_> {
                 self.iterations += iteration;
                 return Ok(Outcome {
                     x,
-                    residual,
                     singular_values,
                     converged: residual <= RESIDUAL,
                 });
@@ -186,7 +183,6 @@ impl Solver<'_, '_> {
                     self.iterations += iteration;
                     return Ok(Outcome {
                         x,
-                        residual,
                         singular_values,
                         converged: false,
                     });
@@ -212,7 +208,8 @@ impl Solver<'_, '_> {
                 let paths = self.paths(&best.x);
                 let (start, columns) = (self.problem.start, self.problem.columns);
                 let steps = self.jacobian_steps();
-                self.integrator.final_attitude(&paths, start, steps, Some(columns))?
+                self.integrator
+                    .final_attitude(&paths, start, steps, Some(columns))?
             };
             let Some(j) = jacobian else { break };
             let jt = self

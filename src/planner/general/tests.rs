@@ -15,7 +15,11 @@ fn paper() -> Robot {
 
 pub(super) fn spec_for(robot: &Robot, attitude_final: [f64; 3], dq: &[f64]) -> GeneralSpec {
     let q_start: Vec<f64> = robot.joints().map(|j| j.q0).collect();
-    let q_final = q_start.iter().zip(dq.iter().chain(std::iter::repeat(&0.0))).map(|(a, b)| a + b).collect();
+    let q_final = q_start
+        .iter()
+        .zip(dq.iter().chain(std::iter::repeat(&0.0)))
+        .map(|(a, b)| a + b)
+        .collect();
     GeneralSpec {
         t_start: 0.0,
         duration: 20.0,
@@ -37,14 +41,20 @@ fn attitude_jacobian_matches_central_differences() {
     let robot = servicer();
     let n = robot.n_joints();
     let spec = spec_for(&robot, [0.0; 3], &[0.3, -0.2, 0.4, 0.0, 0.2, 0.1, -0.1]);
-    let columns: Vec<Column> = (0..n).flat_map(|k| (0..2).map(move |t| Column::new(k, shape(t)))).collect();
-    let x: Vec<f64> = (0..columns.len()).map(|i| 0.1 * ((i * 7 % 5) as f64 - 2.0)).collect();
+    let columns: Vec<Column> = (0..n)
+        .flat_map(|k| (0..2).map(move |t| Column::new(k, shape(t))))
+        .collect();
+    let x: Vec<f64> = (0..columns.len())
+        .map(|i| 0.1 * ((i * 7 % 5) as f64 - 2.0))
+        .collect();
     let mut map = MomentumMap::new(&robot).unwrap();
     let mut integrator = attitude::Integrator::new(&mut map, n);
     let start = attitude_of([0.1, -0.2, 0.3]);
     let steps = 512;
     let paths = JointPaths::new(&spec.q_start, &spec.q_final, &columns, &x);
-    let (end, jac) = integrator.final_attitude(&paths, start, steps, Some(&columns)).unwrap();
+    let (end, jac) = integrator
+        .final_attitude(&paths, start, steps, Some(&columns))
+        .unwrap();
     let jac = jac.unwrap();
     let h = 1e-6;
     let mut worst = 0.0f64;
@@ -53,7 +63,9 @@ fn attitude_jacobian_matches_central_differences() {
             let mut y = x.clone();
             y[c] += s;
             let paths = JointPaths::new(&spec.q_start, &spec.q_final, &columns, &y);
-            let (e, _) = integrator.final_attitude(&paths, start, steps, None).unwrap();
+            let (e, _) = integrator
+                .final_attitude(&paths, start, steps, None)
+                .unwrap();
             (end.inverse() * e).scaled_axis()
         };
         let fd = (at(h) - at(-h)) / (2.0 * h);
@@ -66,17 +78,25 @@ fn attitude_jacobian_matches_central_differences() {
     println!("jacobian: worst {worst:e} of {scale:e}");
 }
 
-
 /// The Servicer's grapple arm and tool arm moving while the base turns by `angle` about a
 /// non-principal axis.
 pub(super) fn servicer_spec(robot: &Robot, angle: f64) -> GeneralSpec {
     let axis = nalgebra::Unit::new_normalize(nalgebra::Vector3::new(1.0, 2.0, 2.0));
     let (roll, pitch, yaw) = UnitQuaternion::from_axis_angle(&axis, angle).euler_angles();
-    spec_for(robot, [roll, pitch, yaw], &[0.3, -0.2, 0.4, 0.0, 0.2, 0.1, -0.1])
+    spec_for(
+        robot,
+        [roll, pitch, yaw],
+        &[0.3, -0.2, 0.4, 0.0, 0.2, 0.1, -0.1],
+    )
 }
 
 fn sample_finite(s: &GeneralSample) -> bool {
-    s.joints.iter().flatten().chain(&s.quaternion).chain(&s.rpy).all(|v| v.is_finite())
+    s.joints
+        .iter()
+        .flatten()
+        .chain(&s.quaternion)
+        .chain(&s.rpy)
+        .all(|v| v.is_finite())
 }
 
 /// The plan's own references, sampled in time and run through the momentum map with classical
@@ -139,7 +159,12 @@ fn paper_robot_general_method_reaches_model_2s_target() {
     use crate::planner::{ArmSpec, PlanSpec, PlanningModel, plan};
     let robot = paper();
     let deg = |a: [f64; 2]| a.map(f64::to_radians);
-    let arm = |start, end| ArmSpec { theta_start: deg(start), theta_final: deg(end), b4: None, share: None };
+    let arm = |start, end| ArmSpec {
+        theta_start: deg(start),
+        theta_final: deg(end),
+        b4: None,
+        share: None,
+    };
     let base_final = 5f64.to_radians();
     let spec2 = PlanSpec {
         model: PlanningModel::Exact,
@@ -147,7 +172,10 @@ fn paper_robot_general_method_reaches_model_2s_target() {
         duration: 20.0,
         base_theta_start: 0.0,
         base_theta_final: base_final,
-        arms: vec![arm([0.0, 30.0], [30.0, 60.0]), arm([180.0, 150.0], [140.0, 100.0])],
+        arms: vec![
+            arm([0.0, 30.0], [30.0, 60.0]),
+            arm([180.0, 150.0], [140.0, 100.0]),
+        ],
     };
     let model2 = plan(&robot, &spec2).unwrap();
     let q = |t1: f64, t2: f64, base: f64| [t1 - base, t2 - t1];
@@ -165,11 +193,18 @@ fn paper_robot_general_method_reaches_model_2s_target() {
     general.sample_into(spec.duration, &mut sample);
     let exact2 = model2.exact().unwrap().final_attitude();
     assert!((exact2 - base_final).abs() < 1e-8, "model 2: {exact2}");
-    assert!((sample.rpy[2] - base_final).abs() < 1e-8, "general: {}", sample.rpy[2]);
+    assert!(
+        (sample.rpy[2] - base_final).abs() < 1e-8,
+        "general: {}",
+        sample.rpy[2]
+    );
     assert!(sample.rpy[0].abs() < 1e-12 && sample.rpy[1].abs() < 1e-12);
     for (k, joint) in sample.joints.iter().enumerate() {
         assert!((joint[0] - spec.q_final[k]).abs() < 1e-12);
-        assert!(joint[1..].iter().all(|v| v.abs() < 1e-12), "at rest at the end");
+        assert!(
+            joint[1..].iter().all(|v| v.abs() < 1e-12),
+            "at rest at the end"
+        );
     }
     // roll and pitch are not actuated on a planar robot
     assert!(general.report().singular_values[1] < 1e-12 * general.report().singular_values[0]);
@@ -193,7 +228,11 @@ fn duration_does_not_change_the_final_attitude() {
         })
         .collect();
     for e in &ends[1..] {
-        let d = e.iter().zip(&ends[0]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let d = e
+            .iter()
+            .zip(&ends[0])
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         assert!(d < 1e-10, "{ends:?}");
     }
 }
@@ -219,7 +258,8 @@ fn t_min_is_where_the_peak_feedforward_voltage_reaches_v_max() {
             }
             let col = |i: usize| sample.joints.iter().map(|j| j[i]).collect::<Vec<f64>>();
             let mut tau = vec![0.0; n];
-            map.inverse_dynamics(&col(0), &col(1), &col(2), &mut tau).unwrap();
+            map.inverse_dynamics(&col(0), &col(1), &col(2), &mut tau)
+                .unwrap();
             (tau, col(1), col(2))
         };
         let mut worst = 0.0f64;
@@ -232,7 +272,11 @@ fn t_min_is_where_the_peak_feedforward_voltage_reaches_v_max() {
             let (minus, _, _) = torque_at(t - dt, &mut sample);
             for k in 0..n {
                 let rate = (plus[k] - minus[k]) / (2.0 * dt);
-                let v = crate::dynamics::feedforward_voltage(&motors[k], (tau[k], rate), (dq[k], ddq[k]));
+                let v = crate::dynamics::feedforward_voltage(
+                    &motors[k],
+                    (tau[k], rate),
+                    (dq[k], ddq[k]),
+                );
                 worst = worst.max(v.abs());
             }
         }
@@ -242,10 +286,17 @@ fn t_min_is_where_the_peak_feedforward_voltage_reaches_v_max() {
     assert!(peak(lo) > spec.v_max && peak(hi) < spec.v_max);
     for _ in 0..30 {
         let mid = 0.5 * (lo + hi);
-        if peak(mid) > spec.v_max { lo = mid } else { hi = mid }
+        if peak(mid) > spec.v_max {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     println!("T_min {t_min} s, scan {hi} s");
-    assert!((hi - t_min).abs() < 2e-3 * t_min, "T_min {t_min} vs scan {hi}");
+    assert!(
+        (hi - t_min).abs() < 2e-3 * t_min,
+        "T_min {t_min} vs scan {hi}"
+    );
 }
 
 /// A joint whose limits the minimum-norm path crosses is kept inside them (checked on the
@@ -259,19 +310,36 @@ fn joint_limits_are_kept_on_paths_that_would_cross_them() {
     let (k, excess) = (0..robot.n_joints())
         .map(|k| {
             let (lo, hi) = free_plan.paths[k].range_on(0.0, 1.0);
-            let (a, b) = (spec.q_start[k].min(spec.q_final[k]), spec.q_start[k].max(spec.q_final[k]));
+            let (a, b) = (
+                spec.q_start[k].min(spec.q_final[k]),
+                spec.q_start[k].max(spec.q_final[k]),
+            );
             (k, (a - lo).max(hi - b))
         })
         .max_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap();
-    assert!(excess > 1e-3, "the unconstrained path stays in its straight range");
-    let (a, b) = (spec.q_start[k].min(spec.q_final[k]), spec.q_start[k].max(spec.q_final[k]));
+    assert!(
+        excess > 1e-3,
+        "the unconstrained path stays in its straight range"
+    );
+    let (a, b) = (
+        spec.q_start[k].min(spec.q_final[k]),
+        spec.q_start[k].max(spec.q_final[k]),
+    );
     let limits = [a - 0.7 * excess, b + 0.7 * excess];
-    let joint = robot.arms.iter_mut().flat_map(|arm| arm.joints.iter_mut()).nth(k).unwrap();
+    let joint = robot
+        .arms
+        .iter_mut()
+        .flat_map(|arm| arm.joints.iter_mut())
+        .nth(k)
+        .unwrap();
     joint.limits = Some(limits);
     let plan = plan_general(&robot, &spec).unwrap();
     let (lo, hi) = plan.paths[k].range_on(0.0, 1.0);
-    assert!(lo >= limits[0] - 1e-12 && hi <= limits[1] + 1e-12, "{lo} {hi} in {limits:?}");
+    assert!(
+        lo >= limits[0] - 1e-12 && hi <= limits[1] + 1e-12,
+        "{lo} {hi} in {limits:?}"
+    );
     let mut s = plan.new_sample();
     for i in 0..=1000 {
         plan.sample_into(spec.duration * f64::from(i) / 1000.0, &mut s);
@@ -282,15 +350,25 @@ fn joint_limits_are_kept_on_paths_that_would_cross_them() {
     let mut robot = paper();
     let mut spec = spec_for(&robot, [0.0, 0.0, 0.2], &[0.3, 0.2, -0.3, 0.1]);
     spec.v_max = 24.0;
-    for (k, joint) in robot.arms.iter_mut().flat_map(|arm| arm.joints.iter_mut()).enumerate() {
-        let (a, b) = (spec.q_start[k].min(spec.q_final[k]), spec.q_start[k].max(spec.q_final[k]));
+    for (k, joint) in robot
+        .arms
+        .iter_mut()
+        .flat_map(|arm| arm.joints.iter_mut())
+        .enumerate()
+    {
+        let (a, b) = (
+            spec.q_start[k].min(spec.q_final[k]),
+            spec.q_start[k].max(spec.q_final[k]),
+        );
         joint.limits = Some([a - 1e-9, b + 1e-9]);
     }
     let refusal = plan_general(&robot, &spec).unwrap_err();
     let message = refusal.message(&|k| format!("joint {k}"), &|p| p.to_string());
     assert!(
-        matches!(refusal, Refusal::LimitsCannotBeKept { .. } | Refusal::Unreachable { .. })
-            && message.contains("free"),
+        matches!(
+            refusal,
+            Refusal::LimitsCannotBeKept { .. } | Refusal::Unreachable { .. }
+        ) && message.contains("free"),
         "{message}"
     );
 }
@@ -302,8 +380,15 @@ fn unreachable_targets_short_durations_and_bad_starts_are_refused() {
     let mut spec = spec_for(&robot, [0.1, 0.0, 0.0], &[0.3, 0.2, -0.3, 0.1]);
     spec.v_max = 24.0;
     match plan_general(&robot, &spec).unwrap_err() {
-        Refusal::Unreachable { residual, sigma_min, .. } => {
-            assert!(residual > 0.09 && sigma_min < 1e-12, "{residual} {sigma_min}");
+        Refusal::Unreachable {
+            residual,
+            sigma_min,
+            ..
+        } => {
+            assert!(
+                residual > 0.09 && sigma_min < 1e-12,
+                "{residual} {sigma_min}"
+            );
         }
         other => panic!("{other:?}"),
     }
@@ -313,12 +398,25 @@ fn unreachable_targets_short_durations_and_bad_starts_are_refused() {
     let t_min = plan_general(&robot, &spec).unwrap().report().t_min;
     spec.duration = 0.9 * t_min;
     let refusal = plan_general(&robot, &spec).unwrap_err();
-    assert!(matches!(refusal, Refusal::TooFast { t_min: t, .. } if (t - t_min).abs() < 1e-9 * t_min), "{refusal:?}");
+    assert!(
+        matches!(refusal, Refusal::TooFast { t_min: t, .. } if (t - t_min).abs() < 1e-9 * t_min),
+        "{refusal:?}"
+    );
     let message = refusal.message(&|k| format!("joint {k}"), &|p| p.to_string());
-    assert!(message.contains("T_min") && message.contains(&format!("{t_min:.6}")), "{message}");
+    assert!(
+        message.contains("T_min") && message.contains(&format!("{t_min:.6}")),
+        "{message}"
+    );
     let mut limited = robot.clone();
     limited.arms[0].joints[1].limits = Some([0.0, 1.0]);
-    assert!(matches!(plan_general(&limited, &spec), Err(Refusal::OutsideLimits { joint: 1, end: "start", .. })));
+    assert!(matches!(
+        plan_general(&limited, &spec),
+        Err(Refusal::OutsideLimits {
+            joint: 1,
+            end: "start",
+            ..
+        })
+    ));
 }
 
 /// Random targets, durations and term counts: a plan with finite references everywhere, or a
@@ -348,7 +446,11 @@ fn fuzzed_specifications_plan_or_refuse_but_never_give_nan() {
             }
             Err(r) => {
                 refused += 1;
-                assert!(!r.message(&|k| k.to_string(), &|p| p.to_string()).contains("NaN"), "{r:?}");
+                assert!(
+                    !r.message(&|k| k.to_string(), &|p| p.to_string())
+                        .contains("NaN"),
+                    "{r:?}"
+                );
             }
         }
     }

@@ -28,12 +28,16 @@ pub fn shortest_duration(
     let motors: Vec<_> = robot.joints().map(|j| j.motor.clone()).collect();
     let locked: Vec<bool> = robot.joints().map(|j| j.lock).collect();
     let basis = Basis::new();
-    let (mut q, mut dq, mut ddq, mut tau) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut q, mut dq, mut ddq, mut tau) =
+        (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut torque = vec![[0.0; N]; n];
     let mut motion = vec![[[0.0; 2]; N]; n];
     let mut best: (f64, Option<usize>) = (f64::INFINITY, None);
     for segment in 0..SEGMENTS {
-        let (a, b) = (segment as f64 / SEGMENTS as f64, (segment + 1) as f64 / SEGMENTS as f64);
+        let (a, b) = (
+            segment as f64 / SEGMENTS as f64,
+            (segment + 1) as f64 / SEGMENTS as f64,
+        );
         let half = 0.5 * (b - a);
         for (node, x) in basis.x.iter().enumerate() {
             let sigma = a + half * (x + 1.0);
