@@ -3,8 +3,9 @@ geared rotors included) at a 1 ms communication step, references connected by na
 shipped scenario (10 deg about (1, 2, 2)/3 while two arms move, T = 20 s).
 
 The plan is exact (planner.residual <= 1e-10 rad) and the servo tracks it; what is left at the
-end is the tracking error, bounded here at 1e-6 rad for the base attitude and the joints, and
-the planned attitude stays within that of the robot's along the whole motion."""
+end is the tracking error, bounded here at 1e-9 rad for the base attitude and the joints
+(typically 4e-12 and 1e-12 rad), and the planned attitude stays within that bound of the
+robot's along the whole motion (typically 5e-11 rad)."""
 
 import math
 
@@ -18,9 +19,12 @@ STEP = 1e-3
 
 
 def quat_angle(a, b):
-    """Rotation angle between unit quaternions a and b (w, x, y, z)."""
-    dot = abs(float(np.dot(a / np.linalg.norm(a), b / np.linalg.norm(b))))
-    return 2.0 * math.acos(min(1.0, dot))
+    """Rotation angle between unit quaternions a and b (w, x, y, z), accurate for small angles:
+    2 atan2(|vec(a* b)|, |w(a* b)|)."""
+    a, b = a / np.linalg.norm(a), b / np.linalg.norm(b)
+    w = a[0] * b[0] + np.dot(a[1:], b[1:])
+    vec = a[0] * b[1:] - b[0] * a[1:] - np.cross(a[1:], b[1:])
+    return 2.0 * math.atan2(float(np.linalg.norm(vec)), abs(float(w)))
 
 
 def target_quaternion(roll, pitch, yaw):
@@ -80,9 +84,9 @@ def test_the_plan_is_exact(run):
 
 def test_the_robot_ends_on_the_target_attitude_and_joint_angles(run):
     print(run)
-    assert run["miss"] < 1e-6, run
-    assert run["joint_miss"] < 1e-6, run
+    assert run["miss"] < 1e-9, run
+    assert run["joint_miss"] < 1e-9, run
 
 
 def test_the_planned_attitude_follows_the_robot_throughout(run):
-    assert run["worst_along"] < 1e-6, run
+    assert run["worst_along"] < 1e-9, run

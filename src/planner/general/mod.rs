@@ -396,9 +396,9 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
             iterations,
         });
     }
-    // the nodes for sampling on twice the grid (their own error a sixteenth of its)
+    // the nodes for sampling on four times the grid (unextrapolated, their error 1/256 of its)
     let trajectory = integrator
-        .trajectory(&paths, start, 2 * steps)
+        .trajectory(&paths, start, 4 * steps)
         .map_err(Refusal::Model)?;
     let (t_min, limiting) =
         voltage::shortest_duration(robot, &mut map, &paths, spec.v_max).map_err(Refusal::Model)?;
@@ -425,7 +425,7 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
         iterations,
         singular_values: [s[0], s[1], s[2]],
         t_min,
-        steps: 2 * steps,
+        steps: 4 * steps,
         q_final: paths.q.iter().map(|p| p.eval(1.0)).collect(),
     };
     Ok(GeneralPlan {
