@@ -20,9 +20,8 @@
 //! The length of the share interval is concave in `b4`, so the paper's rule for `b4` (the
 //! widest range of final base attitudes) is a 1-D concave maximization.
 
-use super::math::{
-    Deltas, ElbowBranch, EndpointCubic, bisect_boundary, feasible_interval, golden_min, sin_of_acos,
-};
+use super::math::{Deltas, ElbowBranch, EndpointCubic, sin_of_acos};
+use super::numerics::{bisect_boundary, feasible_interval, golden_min};
 
 /// Rounding allowance on constraint (23): a plan is accepted when `max |c| ≤ 1 + C_TOLERANCE`
 /// along its whole path (computed exactly from the cubic), and the sampled `acos` argument is

@@ -3,10 +3,8 @@
 
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
-use super::math::{
-    Deltas, ElbowBranch, EndpointCubic, feasible_interval, forward, golden_min, inverse,
-    quadratic_roots,
-};
+use super::math::{Deltas, ElbowBranch, EndpointCubic, forward, inverse, quadratic_roots};
+use super::numerics::{feasible_interval, golden_min};
 
 /// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
 /// grid misses an interior extreme by `O(step²)` (the slope is zero there).

@@ -83,6 +83,7 @@ pub mod general;
 mod math;
 #[cfg(test)]
 mod math_tests;
+mod numerics;
 mod plan;
 #[cfg(test)]
 mod tests;

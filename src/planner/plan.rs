@@ -5,8 +5,9 @@
 use std::fmt::Write as _;
 
 use super::arm::{ArmProblem, Interval, arm_problem, fmt_angle, fmt_interval, fmt_plain};
-use super::exact::{ArmGeometry, Derivatives, ExactRotation, Path, brent};
+use super::exact::{ArmGeometry, Derivatives, ExactRotation, Path};
 use super::math::{Deltas, EndpointCubic, quintic, sin_of_acos};
+use super::numerics::brent;
 use crate::dynamics::MomentumMap;
 use crate::robot::{JointNames, Robot};
 

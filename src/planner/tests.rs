@@ -90,7 +90,7 @@ fn sampled_c_extremes(plan: &Plan, arm: usize) -> ((f64, f64), (f64, f64)) {
         }
         let dt = (t1 - t0) / n as f64;
         let (lo, hi) = ((best_t - dt).max(t0), (best_t + dt).min(t1));
-        let (t_ref, neg) = super::math::golden_min(|t| -sign * c_at(t), lo, hi);
+        let (t_ref, neg) = super::numerics::golden_min(|t| -sign * c_at(t), lo, hi);
         let refined = if -neg > best {
             (t_ref, -neg)
         } else {

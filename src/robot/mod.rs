@@ -254,18 +254,21 @@ impl Arm {
     pub fn paper_planner_unsuitability(&self) -> Option<String> {
         if self.joints.len() != 2 {
             return Some(format!(
-                "arm {} has {} joints; the paper's planner needs exactly 2 per arm",
+                "{}: the paper's planner needs exactly 2 joints per arm, the robot has {}",
                 self.name,
                 self.joints.len()
             ));
         }
-        self.joints.iter().find_map(|joint| {
-            let [r, p, _] = joint.origin.rpy;
-            (r != 0.0 || p != 0.0 || joint.axis != [0.0, 0.0, 1.0]).then(|| {
+        self.joints.iter().enumerate().find_map(|(k, joint)| {
+            let [roll, pitch, _] = joint.origin.rpy;
+            (roll != 0.0 || pitch != 0.0 || joint.axis != [0.0, 0.0, 1.0]).then(|| {
                 format!(
-                    "joint {} of arm {} does not turn about +z of an origin rotated about z only \
-                     (axis {:?}, rpy {:?})",
-                    joint.name, self.name, joint.axis, joint.origin.rpy
+                    "{}: joint {} ({}) turns about {:?} in a frame with roll {roll} and pitch \
+                     {pitch}: the paper's planner needs every joint axis along +z",
+                    self.name,
+                    k + 1,
+                    joint.name,
+                    joint.axis
                 )
             })
         })

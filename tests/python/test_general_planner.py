@@ -524,9 +524,9 @@ def refused(fmu_path, parameters):
 
 
 def test_an_unreachable_attitude_is_refused(servicer_planner, servicer):
-    """170 degrees about x with joint motions of 0.01 rad and two polynomial terms: no
-    polynomial of that family turns the 150 kg bus that far (the plan's joints would have to
-    sweep many turns), so exitInitializationMode refuses it with a message, never
+    """170 degrees about x with joint motions of 0.01 rad and two polynomial terms per joint:
+    the family cannot turn the 150 kg bus that far (30 degrees already take shoulder sweeps of
+    4-5 rad), so exitInitializationMode refuses it with a message saying so, never
     approximates it."""
     q_start = np.array([servicer.q0[j] for j in servicer.joints])
     parameters = {"T": 10.0, "t_start": 0.0, "planner.terms": 2}
@@ -534,6 +534,7 @@ def test_an_unreachable_attitude_is_refused(servicer_planner, servicer):
     parameters.update(joint_parameters(servicer, q_start, q_start + 0.01))
     errors = refused(servicer_planner, parameters)
     print(f"\nrefusal of 170 deg about x: {errors}")
+    assert "not reachable" in errors, errors  # refused for the attitude, not for T_min or a panic
 
 
 def test_a_duration_below_t_min_is_refused_with_t_min_in_the_message(servicer_planner, servicer):
@@ -562,54 +563,104 @@ def test_a_duration_below_t_min_is_refused_with_t_min_in_the_message(servicer_pl
 
 
 def fuzz_parameters(rng, robot):
-    """Random targets and durations, from easy to impossible: attitude offsets up to 0.6 rad
-    per angle, joint offsets up to 1.5 rad, T in 1e-3..30 s (log-uniform), t_start in 0..2,
-    planner.terms 2..4."""
+    """Random targets and durations: any start attitude (pitch within +-1.2 rad), the target
+    turned from it by up to 0.2 rad about a random axis, joints started up to 0.5 rad from
+    the TOML's q0 and moved up to 0.6 rad (some beyond the URDF limits), T in 0.3..30 s
+    (log-uniform: many below T_min), t_start in 0..2 s, planner.terms 2..4. (Turns of 20-30
+    degrees are planned too, but take the planner 10-25 s each: kept out of this test's budget.)"""
     n = len(robot.joints)
     q_start = np.array([robot.q0[j] for j in robot.joints]) + rng.uniform(-0.5, 0.5, size=n)
-    q_final = q_start + rng.uniform(-1.5, 1.5, size=n) * rng.uniform(0.0, 1.0)
+    q_final = q_start + rng.uniform(-0.6, 0.6, size=n) * rng.uniform(0.0, 1.0)
     rpy_start = rng.uniform(-1.0, 1.0, size=3) * np.array([math.pi, 1.2, math.pi])
-    rpy_final = rpy_start + rng.uniform(-0.6, 0.6, size=3) * rng.uniform(0.0, 1.0)
-    parameters = {"T": float(10 ** rng.uniform(-3.0, 1.5)), "t_start": float(rng.uniform(0.0, 2.0)),
+    r_final = rpy_matrix(rpy_start) @ rotation_about(rng.normal(size=3), rng.uniform(0.0, 0.2))
+    parameters = {"T": float(10 ** rng.uniform(-0.5, 1.5)), "t_start": float(rng.uniform(0.0, 2.0)),
                   "planner.terms": int(rng.integers(2, 5))}
-    parameters.update(attitude_parameters(rpy_start, rpy_final))
+    parameters.update(attitude_parameters(rpy_start, pin.rpy.matrixToRpy(r_final)))
     parameters.update(joint_parameters(robot, q_start, q_final))
     return parameters
 
 
-def test_fuzzed_parameters_are_refused_or_give_finite_outputs(servicer_planner, servicer):
-    """24 seeded random parameter sets on the Servicer, through Model Exchange: each is either
-    refused at exitInitializationMode (with an error message) or every output is finite at 25
-    times before, during and after the motion, with a unit quaternion, and the accepted plan
-    keeps its promise (residual <= 1e-10, q_ref ends on q_final)."""
-    rng = np.random.default_rng(20240611)
-    outputs = [v.name for v in model_description(servicer_planner).modelVariables if v.causality == "output"]
-    calculated = ["planner.residual", "planner.sigma_min", "T_min"]
-    accepted = refusals = 0
-    for k in range(24):
-        parameters = fuzz_parameters(rng, servicer)
-        planner = Planner(servicer_planner, "ME")
+def edge_cases(robot):
+    """Hand-made corner cases: (name, parameters)."""
+    q0 = np.array([robot.q0[j] for j in robot.joints])
+    n = len(q0)
+
+    def case(T=10.0, t_start=0.0, terms=3, rpy_start=(0.0, 0.0, 0.0), rpy_final=(0.0, 0.0, 0.0), dq=0.0, **extra):
+        out = {"T": T, "t_start": t_start, "planner.terms": terms}
+        out.update(attitude_parameters(rpy_start, rpy_final))
+        out.update(joint_parameters(robot, q0, q0 + dq))
+        out.update(extra)
+        return out
+
+    small = dict(rpy_final=(0.01, 0.0, 0.0), dq=np.full(n, 0.1))
+    return [
+        ("nothing moves", case()),
+        ("nothing moves, tilted", case(rpy_start=(0.3, -0.2, 0.1), rpy_final=(0.3, -0.2, 0.1))),
+        ("the base turns, the joints end where they start", case(rpy_final=(0.01, 0.0, 0.0))),
+        ("pitch exactly pi/2 at both ends", case(rpy_start=(0.1, math.pi / 2, 0.2), rpy_final=(0.1, math.pi / 2, 0.2),
+                                                 dq=np.full(n, 0.05))),
+        ("180 degrees about x", case(rpy_final=(math.pi, 0.0, 0.0), dq=np.full(n, 0.3))),
+        ("T = 1e-300", case(T=1e-300, **small)),
+        ("T = 1e9", case(T=1e9, **small)),
+        ("t_start = 1e12", case(t_start=1e12, **small)),
+        ("angles of 1e6 rad", case(rpy_start=(1e6, 0.0, 0.0), rpy_final=(1e6, 0.0, 0.01), dq=np.full(n, 0.1))),
+        ("V_max = 1e-300", case(V_max=1e-300, **small)),
+        ("V_max = 1e300", case(V_max=1e300, **small)),
+        ("every joint free", case(**small, **{name: True for name in robot.fmu_names("free")})),
+    ]
+
+
+def check_refused_or_finite(fmu_path, robot, label, parameters):
+    """One parameter set through Model Exchange: refused at initialization with an error
+    message (a proper refusal, not a caught panic), or every output finite before, during and
+    after the motion, a unit quaternion, residual <= 1e-10, q_ref ending on q_final_used (=
+    q_final for joints that are not free). Returns "accepted" or "refused"."""
+    outputs = [v.name for v in model_description(fmu_path).modelVariables if v.causality == "output"]
+    calculated = ["planner.residual", "planner.sigma_min", "T_min"] + robot.fmu_names("q_final_used")
+    planner = Planner(fmu_path, "ME")
+    try:
         try:
-            try:
-                planner.initialize(parameters)
-            except FMICallException:
-                assert planner.errors(), f"case {k}: refused without a message ({parameters})"
-                refusals += 1
-                continue
-            accepted += 1
-            t0, duration = parameters["t_start"], parameters["T"]
-            values = planner.get(calculated)
-            assert np.isfinite(values).all(), (k, values)
-            assert values[0] <= 1e-10, (k, values)
-            for t in np.concatenate([[0.0], t0 + duration * np.linspace(0.0, 1.0, 23), [t0 + duration + 5.0]]):
-                out = planner.at(t, outputs)
-                bad = [n for n, v in zip(outputs, out) if not np.isfinite(v)]
-                assert not bad, f"case {k} at t = {t}: non-finite {bad} ({parameters})"
-                assert abs(np.linalg.norm(planner.get(QUAT_PLAN)) - 1.0) <= 1e-12
-            q_end = planner.at(t0 + duration, servicer.fmu_names("q_ref"))
-            q_final = np.array([parameters[n] for n in servicer.fmu_names("q_final")])
-            assert np.abs(q_end - q_final).max() <= 1e-10, k  # roundoff of the shape terms
-        finally:
-            planner.free()
-    print(f"\nfuzzing: {accepted} accepted, {refusals} refused")
-    assert accepted >= 3 and refusals >= 3, (accepted, refusals)
+            planner.initialize(parameters, start_time=min(0.0, parameters["t_start"]))
+        except FMICallException:
+            errors = " | ".join(planner.errors())
+            assert errors, f"{label}: refused without a message ({parameters})"
+            assert "panic" not in errors, f"{label}: {errors}"
+            return "refused"
+        values = planner.get(calculated)
+        assert np.isfinite(values).all(), (label, dict(zip(calculated, values)))
+        assert values[0] <= 1e-10, (label, values[0])
+        t0, duration = parameters["t_start"], parameters["T"]
+        times = np.concatenate([[min(0.0, t0)], t0 + duration * np.linspace(0.0, 1.0, 23), [t0 + 2.0 * duration]])
+        for t in times:
+            out = planner.at(t, outputs)
+            bad = [n for n, v in zip(outputs, out) if not np.isfinite(v)]
+            assert not bad, f"{label} at t = {t}: non-finite {bad}"
+            assert abs(np.linalg.norm(planner.get(QUAT_PLAN)) - 1.0) <= 1e-12, (label, t)
+        q_end = planner.at(t0 + duration, robot.fmu_names("q_ref"))
+        q_used = values[3:]
+        assert np.abs(q_end - q_used).max() <= 1e-10, label  # roundoff of the shape terms
+        for name, used, free in zip(robot.fmu_names("q_final"), q_used, robot.fmu_names("free")):
+            if not parameters.get(free, False):
+                assert abs(used - parameters[name]) <= 1e-10, (label, name)
+        return "accepted"
+    finally:
+        planner.free()
+
+
+def test_fuzzed_parameters_are_refused_or_give_finite_outputs(servicer_planner, servicer):
+    """16 seeded random parameter sets and 12 corner cases (nothing moves, gimbal lock at both
+    ends, 180 degrees, T of 1e-300 and 1e9 s, t_start 1e12 s, angles of 1e6 rad, V_max of
+    1e-300 and 1e300, every joint free) on the Servicer: each is refused with a proper
+    message or plans finite outputs everywhere (check_refused_or_finite). Never NaN, never a
+    panic."""
+    rng = np.random.default_rng(20240611)
+    cases = [(f"random {k}", fuzz_parameters(rng, servicer)) for k in range(16)] + edge_cases(servicer)
+    found, failures = {"accepted": [], "refused": []}, []
+    for label, parameters in cases:
+        try:
+            found[check_refused_or_finite(servicer_planner, servicer, label, parameters)].append(label)
+        except AssertionError as e:
+            failures.append(str(e).splitlines()[0])
+    print(f"\nfuzzing: {len(found['accepted'])} accepted, {len(found['refused'])} refused: {found['refused']}")
+    assert not failures, failures
+    assert len(found["accepted"]) >= 3 and len(found["refused"]) >= 3, found

@@ -1,6 +1,8 @@
 //! Real polynomials in the monomial basis: evaluation with derivatives (allocation-free, for
 //! sampling), products, and every real root in an interval (for exact ranges and `T_min`).
 
+use crate::planner::numerics::bisect_boundary;
+
 /// `Σ c[k] x^k`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Poly(pub Vec<f64>);
@@ -76,7 +78,7 @@ impl Poly {
 
     /// Every real root in `[lo, hi]`, ascending: the critical points (roots of the derivative,
     /// recursively) split the interval into monotone pieces, each with at most one root,
-    /// found by bisection to the last bit. The zero polynomial has none.
+    /// found by bisection to the last bit (the last point of the first sign). The zero polynomial has none.
     pub fn roots_in(&self, lo: f64, hi: f64) -> Vec<f64> {
         let Some(degree) = self.degree() else {
             return Vec::new();
@@ -107,7 +109,11 @@ impl Poly {
             if fa == 0.0 {
                 push(a, &mut roots);
             } else if fa.signum() != fb.signum() && fb != 0.0 {
-                push(bisect(|x| self.eval(x), a, b, fa), &mut roots);
+                let sign = fa.signum();
+                push(
+                    bisect_boundary(|x| self.eval(x).signum() == sign, a, b),
+                    &mut roots,
+                );
             }
         }
         if self.eval(hi) == 0.0 {
@@ -127,26 +133,6 @@ impl Poly {
                 let v = self.eval(x);
                 (a.min(v), b.max(v))
             })
-    }
-}
-
-/// The sign change of `f` in `[a, b]` (`f(a) = fa`, `f(b)` of the other sign) to the last bit.
-fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, fa: f64) -> f64 {
-    let sa = fa.signum();
-    loop {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
-            return m;
-        }
-        let fm = f(m);
-        if fm == 0.0 {
-            return m;
-        }
-        if fm.signum() == sa {
-            a = m;
-        } else {
-            b = m;
-        }
     }
 }
 
