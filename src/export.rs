@@ -1,7 +1,7 @@
 //! The exporter behind `spacerobot-fmu export`: a robot description becomes its FMUs (the
-//! robot and, when the robot suits the paper's planner, the planner), each carrying the
-//! normalized description in `resources/robot.toml` and a copy of this library, in both FMI
-//! versions: `DIR/<model>.fmu` (FMI 2.0) and `DIR/fmi3/<model>.fmu` (FMI 3.0), each for
+//! robot and its planner: the paper's for a robot that suits it, the general one otherwise),
+//! each carrying the normalized description in `resources/robot.toml` and a copy of this
+//! library, in both FMI versions: `DIR/<model>.fmu` (FMI 2.0) and `DIR/fmi3/<model>.fmu` (FMI 3.0), each for
 //! Co-Simulation and Model Exchange.
 
 use std::fmt::Write as _;
@@ -15,20 +15,20 @@ use crate::robot::description::{RESOURCE_FILE, RobotDescription, load};
 
 const ROBOT_HTML: &str = include_str!("../fmu/robot.html");
 const PLANNER_HTML: &str = include_str!("../fmu/planner.html");
+const GENERAL_PLANNER_HTML: &str = include_str!("../fmu/general_planner.html");
 const OSCILLATOR_HTML: &str = include_str!("../fmu/oscillator.html");
 const ABOUT_HTML: &str = include_str!("../fmu/about.html");
 
 /// The folder of the FMI 3.0 FMUs inside an export's output folder.
 pub const FMI3_FOLDER: &str = "fmi3";
 
-/// What an export wrote, and why no planner FMU was written (if none was).
+/// What an export wrote.
 #[derive(Debug)]
 pub struct Exported {
     /// The FMI 2.0 FMUs, `DIR/<model>.fmu`.
     pub written: Vec<PathBuf>,
     /// The FMI 3.0 FMUs, `DIR/fmi3/<model>.fmu`.
     pub written_fmi3: Vec<PathBuf>,
-    pub no_planner: Option<String>,
 }
 
 /// One FMU to write: its description, introduction and resources.
@@ -38,27 +38,27 @@ struct Package {
     resources: Vec<(String, Vec<u8>)>,
 }
 
-/// The FMUs of a robot description.
-fn packages(desc: &RobotDescription) -> Result<(Vec<Package>, Option<String>), String> {
+/// The FMUs of a robot description: the robot's and its planner's.
+fn packages(desc: &RobotDescription) -> Result<Vec<Package>, String> {
     let resource = vec![(RESOURCE_FILE.to_string(), desc.to_resource().into_bytes())];
     let summary = robot_summary(desc);
-    let mut out = vec![Package {
-        description: space_robot::factory(desc).description().clone(),
-        intro: format!("{ROBOT_HTML}\n{summary}"),
-        resources: resource.clone(),
-    }];
-    let no_planner = match planner_description(desc) {
-        Ok(planner) => {
-            out.push(Package {
-                description: planner,
-                intro: format!("{PLANNER_HTML}\n{summary}"),
-                resources: resource,
-            });
-            None
-        }
-        Err(why) => Some(why),
+    let planner_html = if desc.robot.planner_unsuitability().is_none() {
+        PLANNER_HTML
+    } else {
+        GENERAL_PLANNER_HTML
     };
-    Ok((out, no_planner))
+    Ok(vec![
+        Package {
+            description: space_robot::factory(desc).description().clone(),
+            intro: format!("{ROBOT_HTML}\n{summary}"),
+            resources: resource.clone(),
+        },
+        Package {
+            description: planner_description(desc)?,
+            intro: format!("{planner_html}\n{summary}"),
+            resources: resource,
+        },
+    ])
 }
 
 /// The model descriptions of a robot's FMUs (the robot's, then the planner's if any).
@@ -89,7 +89,7 @@ pub fn model_descriptions(
 /// unless every FMU is.
 pub fn export(toml: &Path, out_dir: &Path, cdylib: &Path) -> Result<Exported, String> {
     let desc = load(toml)?;
-    let (packages, no_planner) = packages(&desc)?;
+    let packages = packages(&desc)?;
     for p in &packages {
         for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
             version
@@ -108,7 +108,6 @@ pub fn export(toml: &Path, out_dir: &Path, cdylib: &Path) -> Result<Exported, St
     Ok(Exported {
         written,
         written_fmi3,
-        no_planner,
     })
 }
 

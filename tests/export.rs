@@ -90,7 +90,6 @@ fn both_shipped_robots_export() {
         .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
         .collect();
     assert_eq!(names, ["SpaceRobot.fmu", "PolynomialPlanner.fmu"]);
-    assert!(paper.no_planner.is_none());
     let servicer = export(&shipped("example3d.toml"), &dir.0, &cdylib()).unwrap();
     assert_eq!(
         servicer.written,
@@ -99,7 +98,6 @@ fn both_shipped_robots_export() {
             dir.0.join("ServicerPlanner.fmu")
         ]
     );
-    assert!(servicer.no_planner.is_none());
     for f in [
         "SpaceRobot.fmu",
         "PolynomialPlanner.fmu",

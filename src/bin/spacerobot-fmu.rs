@@ -82,9 +82,6 @@ fn run(cli: Cli) -> Result<(), String> {
             for path in exported.written.iter().chain(&exported.written_fmi3) {
                 println!("wrote {}", path.display());
             }
-            if let Some(why) = exported.no_planner {
-                println!("no planner FMU: {why}");
-            }
             Ok(())
         }
         Command::Oscillator { out, lib } => {
