@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ServicerPlanner" guid="{5a11956c-bcd9-5e7e-a207-d08a42e581dd}" description="Polynomial path planner for Servicer: joint paths whose zero-momentum base rotation ends exactly on a 3D target attitude" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ServicerPlanner" guid="{92d0acfe-1a79-56cc-8277-1a40cf391147}" description="Polynomial path planner for Servicer: joint paths whose zero-momentum base rotation ends exactly on a 3D target attitude" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ServicerPlanner" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ServicerPlanner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -832,15 +832,15 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="base.roll_final" valueReference="191" description="base attitude at the final: roll of the ZYX angles" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.roll_final" valueReference="191" description="base attitude at the end: roll of the ZYX angles" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.06509292"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="base.pitch_final" valueReference="192" description="base attitude at the final: pitch of the ZYX angles" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.pitch_final" valueReference="192" description="base attitude at the end: pitch of the ZYX angles" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.11262736"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="base.theta_final" valueReference="193" description="base attitude at the final: yaw of the ZYX angles" causality="parameter" variability="fixed">
+    <ScalarVariable name="base.theta_final" valueReference="193" description="base attitude at the end: yaw of the ZYX angles" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.12019034"/>
     </ScalarVariable>
     <!-- index 196 -->

@@ -3,8 +3,7 @@
 
 use std::sync::Arc;
 
-use serde::{Deserialize, Serialize};
-
+use super::PlanClock;
 use super::robot_parameters::{self, FmiNames, MOTOR};
 use crate::fmi2::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
@@ -24,71 +23,39 @@ pub const ENTRY: ModelEntry = ModelEntry {
     },
 };
 
-/// The plan's parameters as the FMU declares them (`terms` an FMI Integer).
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct GeneralParameters {
-    pub t_start: f64,
-    pub duration: f64,
-    pub terms: i32,
-    pub attitude_start: [f64; 3],
-    pub attitude_final: [f64; 3],
-    pub q_start: Vec<f64>,
-    pub q_final: Vec<f64>,
-    pub free: Vec<bool>,
-    pub v_max: f64,
-}
-
-impl GeneralParameters {
-    /// The description's defaults: start at the robot's start state (base level, yaw 0).
-    pub fn of(desc: &RobotDescription, planner: &Planner) -> Self {
-        let q_start: Vec<f64> = desc.robot.joints().map(|j| j.q0).collect();
-        let q_final = if planner.q_final.is_empty() {
-            q_start.clone()
+/// The description's defaults: start at the robot's start state (base level, yaw 0).
+fn spec_of(desc: &RobotDescription, planner: &Planner) -> GeneralSpec {
+    let q_start: Vec<f64> = desc.robot.joints().map(|j| j.q0).collect();
+    let q_final = if planner.q_final.is_empty() {
+        q_start.clone()
+    } else {
+        planner.q_final.clone()
+    };
+    let n = q_start.len();
+    GeneralSpec {
+        t_start: planner.t_start,
+        duration: planner.T,
+        terms: planner.terms,
+        attitude_start: [0.0; 3],
+        attitude_final: [
+            planner.base_roll_final,
+            planner.base_pitch_final,
+            planner.base_theta_final,
+        ],
+        q_start,
+        q_final,
+        free: if planner.free.is_empty() {
+            vec![false; n]
         } else {
-            planner.q_final.clone()
-        };
-        let n = q_start.len();
-        GeneralParameters {
-            t_start: planner.t_start,
-            duration: planner.T,
-            terms: planner.terms,
-            attitude_start: [0.0; 3],
-            attitude_final: [
-                planner.base_roll_final,
-                planner.base_pitch_final,
-                planner.base_theta_final,
-            ],
-            q_start,
-            q_final,
-            free: if planner.free.is_empty() {
-                vec![false; n]
-            } else {
-                planner.free.clone()
-            },
-            v_max: desc.servo.V_max,
-        }
-    }
-
-    pub fn spec(&self) -> GeneralSpec {
-        GeneralSpec {
-            t_start: self.t_start,
-            duration: self.duration,
-            terms: usize::try_from(self.terms).unwrap_or(0),
-            attitude_start: self.attitude_start,
-            attitude_final: self.attitude_final,
-            q_start: self.q_start.clone(),
-            q_final: self.q_final.clone(),
-            free: self.free.clone(),
-            v_max: self.v_max,
-        }
+            planner.free.clone()
+        },
+        v_max: desc.servo.V_max,
     }
 }
 
 /// The plan a description's general planner FMU makes with its default parameters.
 pub fn default_spec(desc: &RobotDescription) -> Option<GeneralSpec> {
-    desc.planner
-        .as_ref()
-        .map(|p| GeneralParameters::of(desc, p).spec())
+    desc.planner.as_ref().map(|p| spec_of(desc, p))
 }
 
 /// `<arm>.<key>[i]` of joint `k` (robot order).
@@ -119,40 +86,34 @@ pub(crate) fn refusal_message(robot: &Robot, refusal: &Refusal) -> String {
 
 pub struct GeneralPlanner {
     robot: Robot,
-    parameters: GeneralParameters,
-    time: f64,
+    parameters: GeneralSpec,
+    clock: PlanClock,
     plan: Option<GeneralPlan>,
     sample: GeneralSample,
-    fresh: bool,
 }
 
 impl GeneralPlanner {
     fn plan(&mut self) -> Result<&GeneralPlan, String> {
         if self.plan.is_none() {
             self.robot.validate(&FmiNames(&self.robot))?;
-            let plan = plan_general(&self.robot, &self.parameters.spec())
+            let plan = plan_general(&self.robot, &self.parameters)
                 .map_err(|r| refusal_message(&self.robot, &r))?;
             self.sample = plan.new_sample();
             self.plan = Some(plan);
-            self.fresh = false;
+            self.clock.fresh = false;
         }
         Ok(self.plan.as_ref().expect("built above"))
     }
 
     fn sample(&mut self) -> Result<&GeneralSample, String> {
         self.plan()?;
-        if !self.fresh {
+        if !self.clock.fresh {
             let plan = self.plan.as_ref().expect("built by plan()");
-            plan.sample_into(self.time, &mut self.sample);
-            self.fresh = true;
+            plan.sample_into(self.clock.time, &mut self.sample);
+            self.clock.fresh = true;
         }
         Ok(&self.sample)
     }
-}
-
-#[derive(Serialize, Deserialize)]
-struct Dynamics {
-    time: f64,
 }
 
 impl DeclaredModel for GeneralPlanner {
@@ -161,8 +122,7 @@ impl DeclaredModel for GeneralPlanner {
     }
 
     fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
-        self.time = start_time;
-        self.fresh = false;
+        self.clock.set(start_time);
     }
 
     fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
@@ -172,22 +132,15 @@ impl DeclaredModel for GeneralPlanner {
     }
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        if self.plan.is_none() {
-            return Err("doStep before initialization".into());
-        }
-        self.time = t + h;
-        self.fresh = false;
-        Ok(())
+        self.clock.step(self.plan.is_some(), t, h)
     }
 
     fn save_dynamics(&self) -> Vec<u8> {
-        postcard::to_stdvec(&Dynamics { time: self.time }).expect("always serializes")
+        self.clock.save()
     }
 
     fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
-        let d: Dynamics = postcard::from_bytes(bytes).map_err(|e| format!("planner state: {e}"))?;
-        self.time = d.time;
-        self.fresh = false;
+        self.clock.restore(bytes, "planner")?;
         if initialized {
             self.plan()?;
         }
@@ -195,8 +148,7 @@ impl DeclaredModel for GeneralPlanner {
     }
 
     fn set_time(&mut self, time: f64) {
-        self.time = time;
-        self.fresh = false;
+        self.clock.set(time);
     }
 }
 
@@ -226,15 +178,14 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<GeneralPlanner
         variables: Vec::new(),
         identity: desc.to_resource(),
     };
-    let parameters = GeneralParameters::of(desc, planner);
+    let parameters = spec_of(desc, planner);
     let robot = desc.robot.clone();
     let make = move || GeneralPlanner {
         robot: robot.clone(),
         parameters: parameters.clone(),
-        time: 0.0,
+        clock: PlanClock::default(),
         plan: None,
         sample: GeneralSample::default(),
-        fresh: false,
     };
     Ok(DeclaredFactory::new(meta, declarations(&desc.robot), make))
 }
@@ -243,12 +194,11 @@ fn robot(m: &mut GeneralPlanner) -> &mut Robot {
     &mut m.robot
 }
 
-fn parameters(m: &mut GeneralPlanner) -> &mut GeneralParameters {
+fn parameters(m: &mut GeneralPlanner) -> &mut GeneralSpec {
     &mut m.parameters
 }
 
-/// The plan's own parameters and calculated parameters, for any model holding
-/// [`GeneralParameters`] (through `lens`): the general planner FMU's.
+/// Every variable of the general planner FMU, in the order of their value references.
 fn declarations(robot_desc: &Robot) -> Vec<Declaration<GeneralPlanner>> {
     type D = Declaration<GeneralPlanner>;
     type P = GeneralPlanner;

@@ -57,3 +57,40 @@ pub fn planner_description(
         Err(_) => general_planner::factory(desc).map(|g| g.description().clone()),
     }
 }
+
+/// A planner FMU's clock: its outputs are closed-form functions of the time, and the FMU state
+/// is the time alone (the plan is rebuilt from the parameters, deterministically).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub(crate) struct PlanClock {
+    pub time: f64,
+    /// The model's sample belongs to `time`.
+    #[serde(skip)]
+    pub fresh: bool,
+}
+
+impl PlanClock {
+    pub fn set(&mut self, time: f64) {
+        self.time = time;
+        self.fresh = false;
+    }
+
+    /// A communication step, refused before the plan exists.
+    pub fn step(&mut self, planned: bool, t: f64, h: f64) -> Result<(), String> {
+        if !planned {
+            return Err("doStep before initialization".into());
+        }
+        self.set(t + h);
+        Ok(())
+    }
+
+    pub fn save(&self) -> Vec<u8> {
+        postcard::to_stdvec(self).expect("always serializes")
+    }
+
+    pub fn restore(&mut self, bytes: &[u8], model: &str) -> Result<(), String> {
+        let restored: PlanClock =
+            postcard::from_bytes(bytes).map_err(|e| format!("{model} state: {e}"))?;
+        self.set(restored.time);
+        Ok(())
+    }
+}

@@ -3,8 +3,7 @@
 
 use std::sync::Arc;
 
-use serde::{Deserialize, Serialize};
-
+use super::PlanClock;
 use super::robot_parameters::{self, FmiNames};
 use crate::fmi2::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
@@ -129,7 +128,7 @@ impl PlanParameters {
         GeneralSpec {
             t_start: self.t_start,
             duration: self.duration,
-            terms: usize::try_from(self.terms).unwrap_or(0),
+            terms: self.terms,
             attitude_start: [0.0, 0.0, self.base_theta_start],
             attitude_final: [0.0, 0.0, self.base_theta_final],
             free: vec![false; q_start.len()],
@@ -157,14 +156,12 @@ pub fn default_spec(desc: &RobotDescription) -> Option<PlanSpec> {
 pub struct PolynomialPlanner {
     robot: Robot,
     parameters: PlanParameters,
-    time: f64,
+    clock: PlanClock,
     /// Built at exitInitializationMode, or lazily in initialization mode for the outputs and
     /// calculated parameters; dropped when a parameter changes before that.
     plan: Option<Planned>,
     sample: Sample,
     general_sample: GeneralSample,
-    /// `sample` belongs to `time`.
-    fresh: bool,
 }
 
 /// The plan of planning models 1 and 2 (the paper's method) or 3 (the general one).
@@ -192,7 +189,7 @@ impl PolynomialPlanner {
                 Planned::Paper(plan)
             };
             self.plan = Some(planned);
-            self.fresh = false;
+            self.clock.fresh = false;
         }
         Ok(self.plan.as_ref().expect("built above"))
     }
@@ -215,15 +212,15 @@ impl PolynomialPlanner {
 
     fn sample(&mut self) -> Result<&Sample, String> {
         self.planned()?;
-        if !self.fresh {
+        if !self.clock.fresh {
             match self.plan.as_ref().expect("built by planned()") {
-                Planned::Paper(plan) => plan.sample_into(self.time, &mut self.sample),
+                Planned::Paper(plan) => plan.sample_into(self.clock.time, &mut self.sample),
                 Planned::General(plan) => {
-                    plan.sample_into(self.time, &mut self.general_sample);
+                    plan.sample_into(self.clock.time, &mut self.general_sample);
                     paper_sample(&self.robot, &self.general_sample, &mut self.sample);
                 }
             }
-            self.fresh = true;
+            self.clock.fresh = true;
         }
         Ok(&self.sample)
     }
@@ -251,21 +248,13 @@ fn paper_sample(robot: &Robot, general: &GeneralSample, out: &mut Sample) {
     }
 }
 
-/// What the FMU state needs besides the declared parameters: the plan is rebuilt from them
-/// (deterministically).
-#[derive(Serialize, Deserialize)]
-struct Dynamics {
-    time: f64,
-}
-
 impl DeclaredModel for PolynomialPlanner {
     fn changed(&mut self, _causality: Causality) {
         self.plan = None;
     }
 
     fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
-        self.time = start_time;
-        self.fresh = false;
+        self.clock.set(start_time);
     }
 
     fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
@@ -278,23 +267,15 @@ impl DeclaredModel for PolynomialPlanner {
     }
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        if self.plan.is_none() {
-            return Err("doStep before initialization".into());
-        }
-        self.time = t + h;
-        self.fresh = false;
-        Ok(())
+        self.clock.step(self.plan.is_some(), t, h)
     }
 
     fn save_dynamics(&self) -> Vec<u8> {
-        postcard::to_stdvec(&Dynamics { time: self.time }).expect("always serializes")
+        self.clock.save()
     }
 
     fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
-        let d: Dynamics =
-            postcard::from_bytes(bytes).map_err(|e| format!("PolynomialPlanner state: {e}"))?;
-        self.time = d.time;
-        self.fresh = false;
+        self.clock.restore(bytes, "PolynomialPlanner")?;
         if initialized {
             self.planned()?;
         }
@@ -303,8 +284,7 @@ impl DeclaredModel for PolynomialPlanner {
 
     /// Model Exchange: the outputs are closed-form functions of the importer's time.
     fn set_time(&mut self, time: f64) {
-        self.time = time;
-        self.fresh = false;
+        self.clock.set(time);
     }
 }
 
@@ -338,11 +318,10 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlan
     let make = move || PolynomialPlanner {
         robot: robot.clone(),
         parameters: parameters.clone(),
-        time: 0.0,
+        clock: PlanClock::default(),
         plan: None,
         sample: Sample::default(),
         general_sample: GeneralSample::default(),
-        fresh: false,
     };
     Ok(DeclaredFactory::new(meta, declarations(&desc.robot), make))
 }

@@ -48,8 +48,9 @@ DEG = math.pi / 180.0
 
 #: The attitude the reference integrates must end on the target to this (rad): the planner's
 #: residual is <= 1e-10 and the reference's DOP853 at rtol = atol = 1e-12 (steps of at most
-#: T/40) is within ~1e-10 rad of its rtol 1e-13 result, so 1e-8 leaves two orders of magnitude
-#: for both sides' integration and roundoff and is still far below any modelling difference
+#: T/40) agrees with its rtol 1e-13 result to ~1e-16 rad (without the step bound, ~1e-10), so
+#: 1e-8 is far above both sides' integration and roundoff (the errors seen are ~1e-12) and
+#: still far below any modelling difference
 #: (leaving out the Servicer's rotors moves its final attitude by ~6e-5 rad, see
 #: test_the_servicers_rotors_matter).
 TOL_ATTITUDE = 1e-8

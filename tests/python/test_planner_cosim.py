@@ -7,37 +7,14 @@ end is the tracking error, bounded here at 1e-9 rad for the base attitude and th
 (typically 4e-12 and 1e-12 rad), and the planned attitude stays within that bound of the
 robot's along the whole motion (typically 5e-11 rad)."""
 
-import math
-
 import numpy as np
 import pytest
 
 from conftest import DIST
 from spacerobot_fmu.fmu import Slave
+from spacerobot_fmu.servicer_scenario import rotation_angle, zyx_quaternion
 
 STEP = 1e-3
-
-
-def quat_angle(a, b):
-    """Rotation angle between unit quaternions a and b (w, x, y, z), accurate for small angles:
-    2 atan2(|vec(a* b)|, |w(a* b)|)."""
-    a, b = a / np.linalg.norm(a), b / np.linalg.norm(b)
-    w = a[0] * b[0] + np.dot(a[1:], b[1:])
-    vec = a[0] * b[1:] - b[0] * a[1:] - np.cross(a[1:], b[1:])
-    return 2.0 * math.atan2(float(np.linalg.norm(vec)), abs(float(w)))
-
-
-def target_quaternion(roll, pitch, yaw):
-    """ZYX angles -> (w, x, y, z) of R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return np.array([
-        cr * cp * cy + sr * sp * sy,
-        sr * cp * cy - cr * sp * sy,
-        cr * sp * cy + sr * cp * sy,
-        cr * cp * sy - sr * sp * cy,
-    ])
 
 
 @pytest.fixture(scope="module")
@@ -60,15 +37,15 @@ def run():
             planner.doStep(t, STEP)
             robot.doStep(t, STEP)
             t += STEP
-            worst_along = max(worst_along, quat_angle(np.array(robot.get_many(quat)),
-                                                      np.array(planner.get_many(plan_quat))))
-        target = target_quaternion(planner.get("base.roll_final"), planner.get("base.pitch_final"),
+            worst_along = max(worst_along, float(rotation_angle(np.array(robot.get_many(quat)),
+                                                            np.array(planner.get_many(plan_quat)))))
+        target = zyx_quaternion(planner.get("base.roll_final"), planner.get("base.pitch_final"),
                                    planner.get("base.theta_final"))
         q_final = [planner.get(n.replace(".q[", ".q_final[")) for n in joints]
         return {
             "residual": planner.get("planner.residual"),
-            "miss": quat_angle(np.array(robot.get_many(quat)), target),
-            "plan_miss": quat_angle(np.array(planner.get_many(plan_quat)), target),
+            "miss": float(rotation_angle(np.array(robot.get_many(quat)), target)),
+            "plan_miss": float(rotation_angle(np.array(planner.get_many(plan_quat)), target)),
             "joint_miss": max(abs(q - f) for q, f in zip(robot.get_many(joints), q_final)),
             "worst_along": worst_along,
         }

@@ -4,8 +4,10 @@
 //! `ω(ξ) = A(q(ξ)) q'(ξ)` ([`MomentumMap`]: every arm coupled, mounts, CM offsets, rotors and
 //! gears), so the attitude solves `R' = R [ω]×` with a known `ω(ξ)`: a fourth-order Magnus
 //! step on two Gauss points, `R_{n+1} = R_n exp([h/2 (ω₁ + ω₂) + √3/12 h² ω₁ × ω₂]×)`, on a
-//! uniform grid of `ξ` doubled until two grids agree to [`TOLERANCE`]. The path parameter
-//! carries no time: the attitude does not depend on the motion's duration.
+//! uniform grid of `ξ`, Richardson-extrapolated from half as many steps (the step's error is
+//! `O(h⁴)`), the grid doubled until doubling changes the result by at most [`TOLERANCE`] plus
+//! the rounding of that many steps ([`ROUNDING`] each). The path parameter carries no time:
+//! the attitude does not depend on the motion's duration.
 //!
 //! The derivative of the final attitude in the unknowns is the variational equation's
 //! solution `η(1) = ∫ R(1)ᵀ R(ξ) δω(ξ) dξ` (`δR(1) = R(1) [η]×`), with `δω` from the exact
@@ -17,10 +19,12 @@ use nalgebra::{DMatrix, Quaternion, UnitQuaternion, Vector3};
 use super::path::{Column, JointPaths};
 use crate::dynamics::MomentumMap;
 
-/// The final attitude's integration error (rad).
+/// The final attitude's integration error (rad), beyond the rounding of the steps.
 pub const TOLERANCE: f64 = 1e-13;
+/// The rounding one step adds to the attitude (rad): a few units of the last place.
+const ROUNDING: f64 = 4.0 * f64::EPSILON;
 const FIRST_STEPS: usize = 32;
-const MAX_STEPS: usize = 1 << 16;
+const MAX_STEPS: usize = 1 << 15;
 
 /// Gauss–Legendre points on [0, 1].
 const GAUSS: [f64; 2] = [0.5 - 0.288_675_134_594_812_9, 0.5 + 0.288_675_134_594_812_9];
@@ -155,7 +159,7 @@ impl<'a> Integrator<'a> {
     }
 
     /// The number of steps, from `steps` up by doubling, whose extrapolated final attitude
-    /// agrees with that of twice as many to [`TOLERANCE`].
+    /// agrees with that of twice as many to [`TOLERANCE`] plus their rounding.
     pub fn converged_steps(
         &mut self,
         paths: &JointPaths,
@@ -165,7 +169,8 @@ impl<'a> Integrator<'a> {
         let mut coarse = self.extrapolated_attitude(paths, start, steps)?;
         loop {
             let fine = self.extrapolated_attitude(paths, start, 2 * steps)?;
-            if coarse.angle_to(&fine) <= TOLERANCE || steps >= MAX_STEPS {
+            let rounding = ROUNDING * (2 * steps) as f64;
+            if coarse.angle_to(&fine) <= TOLERANCE + rounding || steps >= MAX_STEPS {
                 return Ok(steps);
             }
             coarse = fine;

@@ -39,8 +39,8 @@ const LIMIT_WEIGHT_FACTOR: f64 = 16.0;
 pub struct GeneralSpec {
     pub t_start: f64,
     pub duration: f64,
-    /// Shape terms per joint (`K`).
-    pub terms: usize,
+    /// Shape terms per joint (`K`, in [`TERMS`]).
+    pub terms: i32,
     pub attitude_start: [f64; 3],
     pub attitude_final: [f64; 3],
     pub q_start: Vec<f64>,
@@ -56,7 +56,7 @@ pub struct GeneralSpec {
 pub enum Refusal {
     /// A parameter is NaN or infinite.
     NotFinite(&'static str),
-    Terms(usize),
+    Terms(i32),
     Duration(f64),
     VMax(f64),
     /// A locked joint asked to move (or left free).
@@ -91,6 +91,15 @@ pub enum Refusal {
     Model(String),
 }
 
+/// A number for a message: six significant digits, exponent form when very large or small.
+fn num(v: f64) -> String {
+    if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:.6e}")
+    } else {
+        format!("{v:.6}")
+    }
+}
+
 impl Refusal {
     /// The refusal as a message; `joint(*k)` names joint `k`, `parameter(key)` a parameter
     /// (`"T"`, `"terms"`, `"V_max"`, ...).
@@ -109,8 +118,14 @@ impl Refusal {
                 TERMS.start(),
                 TERMS.end()
             ),
-            Refusal::Duration(t) => format!("{} = {t}: must be finite and > 0", parameter("T")),
-            Refusal::VMax(v) => format!("{} = {v}: must be finite and > 0", parameter("V_max")),
+            Refusal::Duration(t) => {
+                format!("{} = {}: must be finite and > 0", parameter("T"), num(*t))
+            }
+            Refusal::VMax(v) => format!(
+                "{} = {}: must be finite and > 0",
+                parameter("V_max"),
+                num(*v)
+            ),
             Refusal::LockedJointMoves(k) => format!(
                 "{} is locked: its final angle must equal its start angle and it cannot be free",
                 joint(*k)
@@ -162,13 +177,17 @@ impl Refusal {
                 joint: k,
                 v_max,
             } => format!(
-                "{} = {duration} s is shorter than {} = {t_min:.6} s: the feedforward voltage of \
-                 {} would exceed {} = {v_max} V; choose {} >= {t_min:.6} s",
+                "{} = {} s is shorter than {} = {} s: the feedforward voltage of {} would exceed \
+                 {} = {} V; choose {} >= {} s",
                 parameter("T"),
+                num(*duration),
                 parameter("T_min"),
+                num(*t_min),
                 joint(*k),
                 parameter("V_max"),
-                parameter("T")
+                num(*v_max),
+                parameter("T"),
+                num(*t_min)
             ),
             Refusal::Model(m) => m.clone(),
         }
@@ -198,6 +217,9 @@ pub struct GeneralPlan {
     t_start: f64,
     duration: f64,
     paths: Vec<Poly>,
+    /// Per joint, the angles before and after the motion, exactly (the polynomials give them
+    /// only to the rounding of their coefficients).
+    ends: Vec<[f64; 2]>,
     trajectory: Trajectory,
     /// The yaw at each node, unwrapped from the start's.
     yaw: Vec<f64>,
@@ -274,7 +296,7 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
     let mut columns = Vec::new();
     for k in (0..n).filter(|&k| !locked[k]) {
         if moves {
-            columns.extend((0..spec.terms).map(|t| Column::new(k, shape(t))));
+            columns.extend((0..spec.terms as usize).map(|t| Column::new(k, shape(t))));
         }
         if spec.free[k] {
             columns.push(Column::new(k, rest_to_rest()));
@@ -419,6 +441,16 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
         previous = unwrap_near(y, previous);
         yaw.push(previous);
     }
+    let ends: Vec<[f64; 2]> = (0..n)
+        .map(|k| {
+            let end = if spec.free[k] {
+                paths.q[k].eval(1.0)
+            } else {
+                spec.q_final[k]
+            };
+            [spec.q_start[k], end]
+        })
+        .collect();
     let s = &outcome.singular_values;
     let report = Report {
         residual,
@@ -426,12 +458,13 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
         singular_values: [s[0], s[1], s[2]],
         t_min,
         steps: 4 * steps,
-        q_final: paths.q.iter().map(|p| p.eval(1.0)).collect(),
+        q_final: ends.iter().map(|e| e[1]).collect(),
     };
     Ok(GeneralPlan {
         t_start: spec.t_start,
         duration: spec.duration,
         paths: paths.q,
+        ends,
         trajectory,
         yaw,
         report,
@@ -456,7 +489,7 @@ fn check(robot: &Robot, spec: &GeneralSpec) -> Result<(), Refusal> {
             return Err(Refusal::NotFinite(what));
         }
     }
-    if !TERMS.contains(&spec.terms) {
+    if !usize::try_from(spec.terms).is_ok_and(|t| TERMS.contains(&t)) {
         return Err(Refusal::Terms(spec.terms));
     }
     if !(spec.duration.is_finite() && spec.duration > 0.0) {
@@ -502,8 +535,16 @@ impl GeneralPlan {
     /// does not allocate.
     pub fn sample_into(&self, t: f64, out: &mut GeneralSample) {
         let s = time_law(t, self.t_start, self.duration);
-        for (path, joint) in self.paths.iter().zip(out.joints.iter_mut()) {
-            *joint = chain(&path.derivatives(s[0]), &s);
+        let at_rest = match s[0] {
+            0.0 => Some(0),
+            1.0 => Some(1),
+            _ => None,
+        };
+        for ((path, ends), joint) in self.paths.iter().zip(&self.ends).zip(out.joints.iter_mut()) {
+            *joint = match at_rest {
+                Some(end) => [ends[end], 0.0, 0.0, 0.0, 0.0],
+                None => chain(&path.derivatives(s[0]), &s),
+            };
         }
         let q = self.trajectory.attitude(s[0]);
         out.quaternion = q;

@@ -73,6 +73,16 @@ impl Solver<'_, '_> {
         (self.steps / 16).max(32)
     }
 
+    /// `J̃ = J L⁻ᵀ` (from `L J̃ᵀ = Jᵀ`): the Jacobian in the coordinates `y = Lᵀ x`.
+    fn weighted(&self, j: &DMatrix<f64>) -> Result<DMatrix<f64>, String> {
+        Ok(self
+            .problem
+            .l
+            .solve_lower_triangular(&j.transpose())
+            .ok_or("the path's weight matrix is singular")?
+            .transpose())
+    }
+
     fn paths(&self, x: &DVector<f64>) -> JointPaths {
         JointPaths::new(
             self.problem.q_start,
@@ -125,6 +135,14 @@ impl Solver<'_, '_> {
             )?;
             let r = self.residual_of(&end, target);
             let residual = r.norm();
+            if m == 0 {
+                // nothing to solve for: the path is the straight one
+                return Ok(Outcome {
+                    x,
+                    singular_values: vec![0.0; 3],
+                    converged: residual <= RESIDUAL,
+                });
+            }
             let j = match jacobian {
                 Some(j) => {
                     let jr = right_jacobian_inverse(&r);
@@ -132,13 +150,7 @@ impl Solver<'_, '_> {
                 }
                 None => DMatrix::zeros(3, 0),
             };
-            // J̃ = J L⁻ᵀ: solve L J̃ᵀ = Jᵀ
-            let jt = self
-                .problem
-                .l
-                .solve_lower_triangular(&j.transpose())
-                .ok_or("the path's weight matrix is singular")?
-                .transpose();
+            let jt = self.weighted(&j)?;
             let svd = jt.clone().svd(true, true);
             let singular_values = {
                 let mut s: Vec<f64> = svd.singular_values.iter().copied().collect();
@@ -146,7 +158,7 @@ impl Solver<'_, '_> {
                 s.resize(3, 0.0);
                 s
             };
-            if residual <= RESIDUAL || iteration == MAX_ITERATIONS || m == 0 {
+            if residual <= RESIDUAL || iteration == MAX_ITERATIONS {
                 self.iterations += iteration;
                 return Ok(Outcome {
                     x,
@@ -201,6 +213,9 @@ impl Solver<'_, '_> {
         mut best: Outcome,
         target: &UnitQuaternion<f64>,
     ) -> Result<Outcome, String> {
+        if best.x.is_empty() {
+            return Ok(best);
+        }
         let lt = self.problem.l.transpose();
         let norm = |x: &DVector<f64>| (&lt * x).norm();
         for _ in 0..NORM_ROUNDS {
@@ -212,12 +227,7 @@ impl Solver<'_, '_> {
                     .final_attitude(&paths, start, steps, Some(columns))?
             };
             let Some(j) = jacobian else { break };
-            let jt = self
-                .problem
-                .l
-                .solve_lower_triangular(&j.transpose())
-                .ok_or("the path's weight matrix is singular")?
-                .transpose();
+            let jt = self.weighted(&j)?;
             let svd = jt.clone().svd(true, true);
             let largest = svd.singular_values.max();
             let y = &lt * &best.x;

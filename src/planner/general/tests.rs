@@ -465,7 +465,7 @@ fn the_servicer_demo_scenario_plans() {
     let spec = GeneralSpec {
         t_start: p.t_start,
         duration: p.T,
-        terms: p.terms as usize,
+        terms: p.terms,
         attitude_start: [0.0; 3],
         attitude_final: [p.base_roll_final, p.base_pitch_final, p.base_theta_final],
         q_start: desc.robot.joints().map(|j| j.q0).collect(),
