@@ -6,7 +6,9 @@ FMU log messages: spacerobot_fmu.fmu.Slave keeps each instance's messages in its
 that logs), so no test installs a logger of its own: LOG below is fed by that same logger."""
 
 import math
+import os
 import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -15,6 +17,25 @@ from spacerobot_fmu.fmu import callbacks_for
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = ROOT / "dist"
+#: The exporter binary (`make fmus` builds it).
+EXPORTER = ROOT / (os.environ.get("CARGO_TARGET_DIR") or "target") / "release" / "spacerobot-fmu"
+
+
+@pytest.fixture(scope="session")
+def exporter():
+    if not EXPORTER.is_file():
+        pytest.fail(f"{EXPORTER} does not exist: build the exporter (make fmus)")
+    return EXPORTER
+
+
+def export_robot(exporter, toml_path, out, model_identifier):
+    """`spacerobot-fmu export toml_path --out out`; the path of out/<model_identifier>.fmu."""
+    out.mkdir(parents=True, exist_ok=True)
+    run = subprocess.run([str(exporter), "export", str(toml_path), "--out", str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, f"export {Path(toml_path).name} failed: {run.stderr.strip()}"
+    fmu = out / f"{model_identifier}.fmu"
+    assert fmu.is_file(), f"the exporter wrote no {fmu.name} (it wrote {sorted(p.name for p in out.iterdir())})"
+    return fmu
 
 #: The 34 functions of the FMI 2.0 Co-Simulation API (common + CS-specific).
 FMI2_CS_FUNCTIONS = frozenset(

@@ -22,8 +22,6 @@ from __future__ import annotations
 
 import ctypes
 import math
-import os
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -33,14 +31,13 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 from scipy.integrate import solve_ivp
 
-from conftest import DIST
+from conftest import DIST, export_robot
 from interfaces import DIST3
 from pinocchio_reference import ReferenceModel
 from robots import load_robot, write_random_robot
 from spacerobot_fmu.fmu import callbacks_for, claim_logger, extracted, model_description
 
 ROOT = Path(__file__).resolve().parents[2]
-EXPORTER = ROOT / (os.environ.get("CARGO_TARGET_DIR") or "target") / "release" / "spacerobot-fmu"
 EXAMPLE_3D = ROOT / "robots" / "example3d.toml"
 SERVICER_PLANNER = DIST / "ServicerPlanner.fmu"
 SERVICER_PLANNER_FMI3 = DIST3 / "ServicerPlanner.fmu"
@@ -277,22 +274,9 @@ def planner_joints(planner, robot):
 # --------------------------------------------------------------------------- exporting
 
 
-@pytest.fixture(scope="session")
-def exporter():
-    if not EXPORTER.is_file():
-        pytest.skip(f"{EXPORTER} does not exist: build the exporter (cargo build --release) for the random robots")
-    return EXPORTER
-
-
 def export_planner(exporter, toml_path, out):
     """Export the robot of toml_path into `out`; the path of its FMI 2.0 planner FMU."""
-    out.mkdir(parents=True, exist_ok=True)
-    run = subprocess.run([str(exporter), "export", str(toml_path), "--out", str(out)], capture_output=True, text=True)
-    assert run.returncode == 0, f"export {toml_path.name} failed: {run.stderr.strip()}"
-    robot = load_robot(toml_path)
-    fmu = out / f"{robot.model}Planner.fmu"
-    assert fmu.is_file(), f"the exporter wrote no {fmu.name} (it wrote {sorted(p.name for p in out.iterdir())})"
-    return fmu
+    return export_robot(exporter, toml_path, out, f"{load_robot(toml_path).model}Planner")
 
 
 @pytest.fixture(scope="session")

@@ -15,9 +15,7 @@ dist/SpaceRobot.fmu (the paper's planar robot, with and without its rotors) agai
 reference of a URDF built from the FMU's own parameters.
 """
 
-import os
 import re
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -25,13 +23,12 @@ import pinocchio as pin
 import pytest
 from fmpy import extract, read_model_description
 
-from conftest import DIST
+from conftest import DIST, export_robot
 from spacerobot_fmu import Slave
 from pinocchio_reference import ReferenceModel, random_schedule, simulate_robot
 from robots import Robot, load_robot, write_random_robot
 
 ROOT = Path(__file__).resolve().parents[2]
-EXPORTER = ROOT / (os.environ.get("CARGO_TARGET_DIR") or "target") / "release" / "spacerobot-fmu"
 EXAMPLE_3D = ROOT / "robots" / "example3d.toml"
 T_END, H = 5.0, 0.01
 TOL_ANGLE, TOL_LENGTH = 1e-8, 1e-8
@@ -52,21 +49,8 @@ ROTOR_CASES = [
 ]
 
 
-@pytest.fixture(scope="session")
-def exporter():
-    if not EXPORTER.is_file():
-        pytest.skip(f"{EXPORTER} does not exist: build the exporter (cargo build --release) to run this comparison")
-    return EXPORTER
-
-
 def export(exporter, toml_path, out):
-    out.mkdir(parents=True, exist_ok=True)
-    run = subprocess.run([str(exporter), "export", str(toml_path), "--out", str(out)], capture_output=True, text=True)
-    assert run.returncode == 0, f"export {toml_path.name} failed: {run.stderr.strip()}"
-    robot = load_robot(toml_path)
-    fmu = out / f"{robot.model}.fmu"
-    assert fmu.is_file(), f"the exporter wrote no {fmu.name} (it wrote {sorted(p.name for p in out.iterdir())})"
-    return fmu
+    return export_robot(exporter, toml_path, out, load_robot(toml_path).model)
 
 
 class Fmu:
