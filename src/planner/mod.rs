@@ -85,12 +85,14 @@ mod math;
 mod math_tests;
 mod numerics;
 mod plan;
+mod sample;
+mod spec;
 #[cfg(test)]
 mod tests;
 
 pub use arm::{ArmProblem, C_TOLERANCE, Interval};
 pub use exact::ExactRotation;
 pub use math::{Deltas, ElbowBranch, forward, inverse};
-pub use plan::{
-    ArmReport, ArmSample, ArmSpec, B4Choice, Plan, PlanSpec, PlanningModel, Sample, plan,
-};
+pub use plan::{Plan, plan};
+pub use sample::{ArmSample, Sample};
+pub use spec::{ArmReport, ArmSpec, B4Choice, PlanSpec, PlanningModel};

@@ -1,5 +1,6 @@
 //! The planners' numerical tools: golden-section minimization, bisection of a boundary, the
-//! feasible interval of a convex violation, and Brent's root finder.
+//! feasible interval of a convex violation, Brent's root finder and the chain rule to the
+//! fourth order.
 
 /// Minimizes a convex (or unimodal) `f` on `[lo, hi]` by golden-section search down to the
 /// floating-point resolution of the interval. Returns `(x, f(x))` of the best point seen.
@@ -146,6 +147,21 @@ pub(crate) fn brent(
         fb = f(b)?;
     }
     Ok(b)
+}
+
+/// The value and first four time derivatives of `f(ξ(t))` from `f`'s `ξ` derivatives and
+/// `ξ`'s time derivatives `[ξ', ξ'', ξ''', ξ'''']` (Faà di Bruno).
+pub(crate) fn faa_di_bruno(f: [f64; 5], [v, a, j, s]: [f64; 4]) -> [f64; 5] {
+    [
+        f[0],
+        f[1] * v,
+        f[2] * v * v + f[1] * a,
+        f[3] * v * v * v + 3.0 * f[2] * v * a + f[1] * j,
+        f[4] * v * v * v * v
+            + 6.0 * f[3] * v * v * a
+            + f[2] * (3.0 * a * a + 4.0 * v * j)
+            + f[1] * s,
+    ]
 }
 
 #[cfg(test)]

@@ -7,6 +7,7 @@
 //! the motion smoothly (C⁴).
 
 use super::polynomial::Poly;
+use crate::planner::numerics::faa_di_bruno;
 
 /// `10x³ − 15x⁴ + 6x⁵`: 0 → 1 with zero first and second derivatives at both ends.
 pub fn rest_to_rest() -> Poly {
@@ -105,20 +106,9 @@ pub fn time_law(t: f64, t_start: f64, duration: f64) -> [f64; 5] {
     out
 }
 
-/// Time derivatives of `q(ξ(t))` from the path's `ξ` derivatives `d` and the time law `s`
-/// (Faà di Bruno to the fourth order).
+/// Time derivatives of `q(ξ(t))` from the path's `ξ` derivatives `d` and the time law `s`.
 pub fn chain(d: &[f64; 5], s: &[f64; 5]) -> [f64; 5] {
-    let (s1, s2, s3, s4) = (s[1], s[2], s[3], s[4]);
-    [
-        d[0],
-        d[1] * s1,
-        d[2] * s1 * s1 + d[1] * s2,
-        d[3] * s1 * s1 * s1 + 3.0 * d[2] * s1 * s2 + d[1] * s3,
-        d[4] * s1.powi(4)
-            + 6.0 * d[3] * s1 * s1 * s2
-            + d[2] * (3.0 * s2 * s2 + 4.0 * s1 * s3)
-            + d[1] * s4,
-    ]
+    faa_di_bruno(*d, [s[1], s[2], s[3], s[4]])
 }
 
 #[cfg(test)]
