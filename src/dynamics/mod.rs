@@ -1,4 +1,4 @@
-//! Floating-base multibody dynamics of the robot with its DC motors (DESIGN.md §3), as plain
+//! Floating-base multibody dynamics of the robot with its DC motors (docs/design.md §3), as plain
 //! Rust (no FMI here).
 //!
 //! # Model

@@ -12,7 +12,7 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
 pub(super) const DEG: f64 = std::f64::consts::PI / 180.0;
-/// The paper's start configuration (DESIGN.md §1): mission (0°, 30°), balance (180°, -30°).
+/// The paper's start configuration (docs/design.md §1): mission (0°, 30°), balance (180°, -30°).
 pub(super) const Q_PAPER: [f64; 4] = [0.0, 30.0 * DEG, 180.0 * DEG, -30.0 * DEG];
 
 /// A base pose in the plane: position `(x, y, 0)`, rotated by `theta` about z.

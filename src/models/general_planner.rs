@@ -1,4 +1,4 @@
-//! `<model>Planner.fmu` for any robot: the general planner (DESIGN.md §4b), whose outputs are
+//! `<model>Planner.fmu` for any robot: the general planner (docs/design.md §4b), whose outputs are
 //! the robot FMU's servo inputs of the same names and the planned base attitude.
 
 use std::sync::Arc;

@@ -2,7 +2,7 @@
 //! the same-named parameter of PolynomialPlanner are the same field of [`Robot`].
 //!
 //! Naming rule (README "Interface"): a planar robot (every joint axis along the base z axis)
-//! has DESIGN.md §2's names: `base.m`, `base.I.xx|yy|zz`, `<arm>.mount.x|y`, per link
+//! has docs/design.md §2's names: `base.m`, `base.I.xx|yy|zz`, `<arm>.mount.x|y`, per link
 //! `<arm>.m[i]`, `<arm>.a[i]` (x of the next joint, or of the tip, in the link frame),
 //! `<arm>.l[i]` (x of the CM in the link frame), `<arm>.I[i]` (the moment about the joint
 //! axis through the CM); a 3D robot has the full vectors and tensors: `base.I.xx..yz`,

@@ -22,7 +22,7 @@ use crate::robot::Robot;
 /// Δ3 = (m0 m2 a1 l2 + m1 m2 r1 l2) / mT
 /// ```
 ///
-/// As in the paper (and DESIGN.md §4), `mT` is the total mass of the whole robot
+/// As in the paper (and docs/design.md §4), `mT` is the total mass of the whole robot
 /// ([`Robot::total_mass`], both arms) and `m0` the base mass alone. For the isolated
 /// base + one arm system the exact pairwise formula would use `m0 + m1 + m2` instead; the
 /// difference is part of the planner's model error, like the ignored `s0`.

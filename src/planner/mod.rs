@@ -33,7 +33,7 @@
 //!
 //! Decisions (each is tested):
 //! - `mT` in the Δ's is the whole robot's mass and `m0` the base mass, as in the paper and
-//!   DESIGN.md §4 (see [`Deltas`]).
+//!   docs/design.md §4 (see [`Deltas`]).
 //! - Constraint (23) is `|c| ≤ 1` (with [`C_TOLERANCE`] = 1e-12 for rounding): a path that
 //!   touches `c = ±1` inside the motion is accepted. There the elbow reaches the stretched
 //!   (`c = 1`) or folded (`c = −1`) configuration and turns back on its branch: the elbow rate

@@ -7,7 +7,7 @@
 //! [`RobotDescription::to_resource`] / [`RobotDescription::from_resource`] write and read the
 //! normalized TOML (every value explicit, fixed joints merged, arms resolved).
 //!
-//! URDF rules (DESIGN.md §5): the root link is the free-flying base; non-fixed joints must be
+//! URDF rules (docs/design.md §5): the root link is the free-flying base; non-fixed joints must be
 //! `revolute` or `continuous` (a revolute joint's `<limit lower upper>` is kept for the planner,
 //! whose paths stay within it; the dynamics have no joint stops); `fixed` joints are merged into their parent body, and a fixed leaf at the end
 //! of an arm marks its tip (without one the tip is the last link's frame origin). Each arm is

@@ -2,7 +2,7 @@
 //! an armature-controlled DC motor. Shared by the dynamics, the planner and both FMUs so that
 //! the planner's model and the simulated robot cannot drift apart. No FMI here.
 //!
-//! Frames and conventions (DESIGN.md §1, §5):
+//! Frames and conventions (docs/design.md §1, §5):
 //! - The base frame is the root link's frame moved to the base CM (same orientation); the base
 //!   inertia is the full tensor about that CM in the base frame.
 //! - A joint's `origin` is its frame in the parent body's frame (the base frame for an arm's
@@ -315,7 +315,7 @@ impl Robot {
     /// Planar: every joint axis is parallel to the base z axis and every body's inertia has no
     /// xz, yz products in base-aligned axes, so a motion that starts in the base's x-y plane
     /// stays in it (no out-of-plane moment arises). Planar robots have the FMI names of
-    /// DESIGN.md §2.
+    /// docs/design.md §2.
     pub fn is_planar(&self) -> bool {
         let tiny = |v: f64, scale: f64| v.abs() <= 1e-12 * scale.max(f64::MIN_POSITIVE);
         let b = &self.base.inertia;

@@ -1,4 +1,4 @@
-"""The general planner FMU `<model>Planner` (DESIGN.md section 4b) against an independent
+"""The general planner FMU `<model>Planner` (docs/design.md section 4b) against an independent
 reference, for random URDF robots and the shipped Servicer.
 
 The planner moves every joint along a polynomial in a path parameter xi = s(t) (quintic time

@@ -264,7 +264,7 @@ def test_rotor_robot_matches_pinocchio(rotor_runs, seed):
 
 
 def planar_robot_from_fmu(fmu, directory):
-    """The URDF of a planar FMU with the names of DESIGN.md section 2 (SpaceRobot.fmu), built
+    """The URDF of a planar FMU with the names of docs/design.md section 2 (SpaceRobot.fmu), built
     from its parameters: base CM at the base frame origin, shoulders at <arm>.mount, links
     along their x axis (length a, CM at l, inertia I times the identity), joint axes +z,
     the tip a massless fixed link at the end of link 2."""

@@ -52,7 +52,7 @@ THETA_FINAL = {"mission": (30.0, 60.0), "balance": (140.0, 100.0)}
 HEAVY_BASE = {"base.m": 10.0, "base.I.xx": 1.0, "base.I.yy": 1.0, "base.I.zz": 1.0}
 VALIDATION_BASE = {"base.m": 400.0, "base.I.xx": 300.0, "base.I.yy": 300.0, "base.I.zz": 300.0}
 VALIDATION_VOLTAGE, VALIDATION_TIME, VALIDATION_STEP_NS = 0.15, 15.0, 5_000_000
-PAPER_MODEL, EXACT_MODEL = 1, 2  # DESIGN.md section 4, `planning_model`
+PAPER_MODEL, EXACT_MODEL = 1, 2  # docs/design.md section 4, `planning_model`
 
 
 def planner_parameters(target: float, model: int = EXACT_MODEL) -> dict:

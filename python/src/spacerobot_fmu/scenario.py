@@ -100,7 +100,7 @@ def planner_parameters(base_target: float = PAPER_BASE_TARGET, planning_model: i
 
 
 def robot_parameters() -> dict:
-    """Servo drive, the paper's start state (relative angles, DESIGN.md section 1)."""
+    """Servo drive, the paper's start state (relative angles, docs/design.md section 1)."""
     p = {"drive": 2, "base.theta": 0.0}
     for arm in ARMS:
         q1 = THETA_START[arm][0]

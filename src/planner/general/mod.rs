@@ -1,4 +1,4 @@
-//! The planner for any robot (DESIGN.md §4b): polynomial joint paths ([`path`]) whose
+//! The planner for any robot (docs/design.md §4b): polynomial joint paths ([`path`]) whose
 //! coefficients are solved ([`solve`]) so that the exact zero-momentum map of the whole robot,
 //! integrated in SO(3) ([`attitude`]), ends on the target base attitude; joint limits kept
 //! exactly on the polynomials, `T_min` from the feedforward voltage ([`voltage`]), refusals as
