@@ -143,6 +143,32 @@ fn base_inertia_raised_alone_is_refused_with_the_fix() {
     assert_eq!(g.init(), Status::OK);
 }
 
+/// A 3D link tensor whose `zz` is raised alone is refused with the fix naming `zz` (not the last
+/// product), and a negative link mass without the exporter's URDF hint.
+#[test]
+fn a_3d_link_tensor_and_mass_are_refused_with_their_own_names() {
+    let servicer = shipped_robot("example3d.toml");
+    let f = Fmu::new(&servicer, Kind::Robot, "triangle-3d");
+    assert_eq!(f.set("grapple.I[2].zz", 50.0), Status::OK);
+    assert_eq!(f.init(), Status::Error);
+    let log = f.log();
+    let fix =
+        "raise grapple.I[2].xx and grapple.I[2].yy with grapple.I[2].zz, or lower grapple.I[2].zz";
+    assert!(log.contains(fix), "{fix:?} missing in {log}");
+    let g = Fmu::new(&servicer, Kind::Robot, "negative-mass");
+    assert_eq!(g.set("grapple.m[1]", -1.0), Status::OK);
+    assert_eq!(g.init(), Status::Error);
+    let log = g.log();
+    assert!(
+        log.contains("grapple.m[1] = -1: must be finite and > 0"),
+        "{log}"
+    );
+    assert!(
+        !log.contains("fixed joint"),
+        "a URDF hint in an FMU message: {log}"
+    );
+}
+
 #[test]
 fn the_servicer_fmu_conserves_momentum_through_the_c_functions() {
     let servicer = shipped_robot("example3d.toml");

@@ -1266,6 +1266,13 @@ impl Names for FileNames<'_> {
     fn tensor_parts(&self, _: Quantity) -> Vec<String> {
         ["ixx", "iyy", "izz"].map(String::from).to_vec()
     }
+
+    fn hint(&self, quantity: Quantity) -> String {
+        match quantity {
+            Quantity::LinkMass(..) => " (a massless frame belongs to a fixed joint)".into(),
+            _ => String::new(),
+        }
+    }
 }
 
 /// Names in the normalized resource file (messages of an FMU whose resource is bad).

@@ -129,6 +129,11 @@ pub trait Names {
     /// Which settable parameters make up an inertia tensor, for the advice in a refusal
     /// (e.g. `["base.I.xx", "base.I.yy", "base.I.zz"]`).
     fn tensor_parts(&self, quantity: Quantity) -> Vec<String>;
+    /// A hint to add to a refusal of `quantity` (e.g. where in the user's files it comes from);
+    /// none by default.
+    fn hint(&self, _quantity: Quantity) -> String {
+        String::new()
+    }
 }
 
 /// Names quantities after the robot's own joints: the cores' safety net (an FMU validates
@@ -227,6 +232,33 @@ impl Inertia {
             ));
         }
         Ok(())
+    }
+}
+
+/// How to mend a tensor that breaks the triangle inequality, in the names `parts` (`xx`, `yy`,
+/// `zz`, then the products if settable): the moment that exceeds the sum of the other two
+/// with those two, or the products when the moments alone are a rigid body's.
+fn triangle_fix(inertia: &Inertia, parts: &[String]) -> String {
+    let moments = [inertia.xx, inertia.yy, inertia.zz];
+    let sum: f64 = moments.iter().sum();
+    let excess = |i: usize| moments[i] - (sum - moments[i]);
+    let big = (0..3)
+        .max_by(|&a, &b| excess(a).total_cmp(&excess(b)))
+        .unwrap_or(2);
+    let [a, b] = match big {
+        0 => [1, 2],
+        1 => [0, 2],
+        _ => [0, 1],
+    };
+    if excess(big) > 0.0 {
+        format!(
+            "raise {} and {} with {}, or lower {}",
+            parts[a], parts[b], parts[big], parts[big]
+        )
+    } else if parts.len() > 3 {
+        format!("lower the products {}", parts[3..].join(", "))
+    } else {
+        format!("raise {} and {} with {}", parts[a], parts[b], parts[big])
     }
 }
 
@@ -340,7 +372,9 @@ impl Robot {
     pub fn planner_unsuitability(&self) -> Option<String> {
         if !self.is_planar() {
             return Some(
-                "the robot is not planar (every joint axis parallel to the base z axis)".into(),
+                "the robot is not planar: the paper's planner needs every joint axis parallel to \
+                 the base z axis and no xz, yz products of inertia"
+                    .into(),
             );
         }
         self.arms.iter().find_map(Arm::paper_planner_unsuitability)
@@ -385,12 +419,17 @@ impl Robot {
                 let advice = match parts.as_slice() {
                     [] => String::new(),
                     [only] => format!("; {only}"),
-                    [first, second, .., last] => format!(
-                        "; change {} together so that each principal moment is at most the sum of \
-                         the other two (e.g. raise {first} and {second} with {last})",
-                        parts.join(", ")
-                    ),
                     [first, last] => format!("; change {first} and {last} together"),
+                    // the moments xx, yy, zz first, then any products
+                    [moments @ .., _] if moments.len() >= 2 => {
+                        format!(
+                            "; change {} together so that each principal moment is at most the \
+                             sum of the other two (e.g. {})",
+                            parts.join(", "),
+                            triangle_fix(inertia, &parts)
+                        )
+                    }
+                    _ => String::new(),
                 };
                 format!("{} ({}): {rule}{advice}", names.name(q), values(inertia))
             })
@@ -425,7 +464,7 @@ impl Robot {
                 positive(
                     Quantity::LinkMass(a, j),
                     link.mass,
-                    " (a massless frame belongs to a fixed joint)",
+                    &names.hint(Quantity::LinkMass(a, j)),
                 )?;
                 finite(Quantity::LinkCm(a, j), &link.cm)?;
                 tensor(Quantity::LinkInertia(a, j), &link.inertia)?;
