@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{ef5f77cf-5152-5786-bac6-3c83a117bd8f}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PolynomialPlanner" guid="{6b3d3b5d-2825-5b18-8944-f1e4035e5f8b}" description="Polynomial path planner for the planar dual-arm free-floating robot (Rathee &amp; Pathak 2015 section 3, after Papadopoulos et al. 2005)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PolynomialPlanner" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="PolynomialPlanner" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -80,67 +80,67 @@
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="mission.m[1]" valueReference="4" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.m[1]" valueReference="4" description="link mass; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length: x of the next joint (or the tip) in the link frame; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="mission.l[1]" valueReference="6" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[1]" valueReference="6" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM about the joint axis; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="mission.m[2]" valueReference="8" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.m[2]" valueReference="8" description="link mass; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length: x of the next joint (or the tip) in the link frame; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="mission.l[2]" valueReference="10" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[2]" valueReference="10" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM about the joint axis; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="balance.m[1]" valueReference="12" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.m[1]" valueReference="12" description="link mass; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length: x of the next joint (or the tip) in the link frame; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="balance.l[1]" valueReference="14" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[1]" valueReference="14" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM about the joint axis; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="balance.m[2]" valueReference="16" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.m[2]" valueReference="16" description="link mass; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length: x of the next joint (or the tip) in the link frame; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="balance.l[2]" valueReference="18" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[2]" valueReference="18" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM about the joint axis; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 21 -->
@@ -164,35 +164,35 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="mission.motor.J[1]" valueReference="24" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.J[1]" valueReference="24" description="rotor moment of inertia about its axis; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="mission.motor.N[1]" valueReference="25" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.N[1]" valueReference="25" description="gear ratio: rotor rate / joint rate; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="mission.motor.J[2]" valueReference="26" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.J[2]" valueReference="26" description="rotor moment of inertia about its axis; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="mission.motor.N[2]" valueReference="27" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.N[2]" valueReference="27" description="gear ratio: rotor rate / joint rate; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="balance.motor.J[1]" valueReference="28" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.J[1]" valueReference="28" description="rotor moment of inertia about its axis; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="balance.motor.N[1]" valueReference="29" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.N[1]" valueReference="29" description="gear ratio: rotor rate / joint rate; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="balance.motor.J[2]" valueReference="30" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.J[2]" valueReference="30" description="rotor moment of inertia about its axis; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="balance.motor.N[2]" valueReference="31" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.N[2]" valueReference="31" description="gear ratio: rotor rate / joint rate; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 34 -->
@@ -216,19 +216,19 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="mission.theta_start[1]" valueReference="36" description="absolute link angle at the start" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.theta_start[1]" valueReference="36" description="absolute link angle at the start; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="mission.theta_start[2]" valueReference="37" description="absolute link angle at the start" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.theta_start[2]" valueReference="37" description="absolute link angle at the start; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="mission.theta_final[1]" valueReference="38" description="absolute link angle at the end" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.theta_final[1]" valueReference="38" description="absolute link angle at the end; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="mission.theta_final[2]" valueReference="39" description="absolute link angle at the end" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.theta_final[2]" valueReference="39" description="absolute link angle at the end; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
     </ScalarVariable>
     <!-- index 43 -->
@@ -244,19 +244,19 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="balance.theta_start[1]" valueReference="42" description="absolute link angle at the start" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.theta_start[1]" valueReference="42" description="absolute link angle at the start; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="balance.theta_start[2]" valueReference="43" description="absolute link angle at the start" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.theta_start[2]" valueReference="43" description="absolute link angle at the start; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="balance.theta_final[1]" valueReference="44" description="absolute link angle at the end" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.theta_final[1]" valueReference="44" description="absolute link angle at the end; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="2.443460952792061"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="balance.theta_final[2]" valueReference="45" description="absolute link angle at the end" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.theta_final[2]" valueReference="45" description="absolute link angle at the end; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="1.7453292519943295"/>
     </ScalarVariable>
     <!-- index 50 -->
@@ -296,99 +296,99 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="mission.q_ref[1]" valueReference="54" description="reference relative joint angle" causality="output" variability="continuous">
+    <ScalarVariable name="mission.q_ref[1]" valueReference="54" description="reference relative joint angle; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="mission.q_ref[2]" valueReference="55" description="reference relative joint angle" causality="output" variability="continuous">
+    <ScalarVariable name="mission.q_ref[2]" valueReference="55" description="reference relative joint angle; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="balance.q_ref[1]" valueReference="56" description="reference relative joint angle" causality="output" variability="continuous">
+    <ScalarVariable name="balance.q_ref[1]" valueReference="56" description="reference relative joint angle; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="balance.q_ref[2]" valueReference="57" description="reference relative joint angle" causality="output" variability="continuous">
+    <ScalarVariable name="balance.q_ref[2]" valueReference="57" description="reference relative joint angle; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="mission.dq_ref[1]" valueReference="58" description="reference relative joint rate" causality="output" variability="continuous">
+    <ScalarVariable name="mission.dq_ref[1]" valueReference="58" description="reference relative joint rate; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="mission.dq_ref[2]" valueReference="59" description="reference relative joint rate" causality="output" variability="continuous">
+    <ScalarVariable name="mission.dq_ref[2]" valueReference="59" description="reference relative joint rate; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="balance.dq_ref[1]" valueReference="60" description="reference relative joint rate" causality="output" variability="continuous">
+    <ScalarVariable name="balance.dq_ref[1]" valueReference="60" description="reference relative joint rate; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="balance.dq_ref[2]" valueReference="61" description="reference relative joint rate" causality="output" variability="continuous">
+    <ScalarVariable name="balance.dq_ref[2]" valueReference="61" description="reference relative joint rate; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="mission.ddq_ref[1]" valueReference="62" description="reference relative joint acceleration" causality="output" variability="continuous">
+    <ScalarVariable name="mission.ddq_ref[1]" valueReference="62" description="reference relative joint acceleration; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="mission.ddq_ref[2]" valueReference="63" description="reference relative joint acceleration" causality="output" variability="continuous">
+    <ScalarVariable name="mission.ddq_ref[2]" valueReference="63" description="reference relative joint acceleration; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="balance.ddq_ref[1]" valueReference="64" description="reference relative joint acceleration" causality="output" variability="continuous">
+    <ScalarVariable name="balance.ddq_ref[1]" valueReference="64" description="reference relative joint acceleration; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="balance.ddq_ref[2]" valueReference="65" description="reference relative joint acceleration" causality="output" variability="continuous">
+    <ScalarVariable name="balance.ddq_ref[2]" valueReference="65" description="reference relative joint acceleration; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="mission.dddq_ref[1]" valueReference="66" description="reference relative joint jerk" causality="output" variability="continuous">
+    <ScalarVariable name="mission.dddq_ref[1]" valueReference="66" description="reference relative joint jerk; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="mission.dddq_ref[2]" valueReference="67" description="reference relative joint jerk" causality="output" variability="continuous">
+    <ScalarVariable name="mission.dddq_ref[2]" valueReference="67" description="reference relative joint jerk; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="balance.dddq_ref[1]" valueReference="68" description="reference relative joint jerk" causality="output" variability="continuous">
+    <ScalarVariable name="balance.dddq_ref[1]" valueReference="68" description="reference relative joint jerk; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="balance.dddq_ref[2]" valueReference="69" description="reference relative joint jerk" causality="output" variability="continuous">
+    <ScalarVariable name="balance.dddq_ref[2]" valueReference="69" description="reference relative joint jerk; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="70" description="reference relative joint snap" causality="output" variability="continuous">
+    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="70" description="reference relative joint snap; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="71" description="reference relative joint snap" causality="output" variability="continuous">
+    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="71" description="reference relative joint snap; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="72" description="reference relative joint snap" causality="output" variability="continuous">
+    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="72" description="reference relative joint snap; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="73" description="reference relative joint snap" causality="output" variability="continuous">
+    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="73" description="reference relative joint snap; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="mission.theta_ref[1]" valueReference="74" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="mission.theta_ref[1]" valueReference="74" description="planned absolute link angle; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="mission.theta_ref[2]" valueReference="75" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="mission.theta_ref[2]" valueReference="75" description="planned absolute link angle; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="balance.theta_ref[1]" valueReference="76" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="balance.theta_ref[1]" valueReference="76" description="planned absolute link angle; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="balance.theta_ref[2]" valueReference="77" description="planned absolute link angle" causality="output" variability="continuous">
+    <ScalarVariable name="balance.theta_ref[2]" valueReference="77" description="planned absolute link angle; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 83 -->
@@ -420,67 +420,67 @@
       <Real unit="V" min="0.0" start="24.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="mission.motor.b[1]" valueReference="84" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.b[1]" valueReference="84" description="viscous friction on the rotor; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="mission.motor.K[1]" valueReference="85" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.K[1]" valueReference="85" description="torque constant = back-EMF constant; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="mission.motor.R[1]" valueReference="86" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.R[1]" valueReference="86" description="armature resistance; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="mission.motor.L[1]" valueReference="87" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.L[1]" valueReference="87" description="armature inductance; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="mission.motor.b[2]" valueReference="88" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.b[2]" valueReference="88" description="viscous friction on the rotor; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="mission.motor.K[2]" valueReference="89" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.K[2]" valueReference="89" description="torque constant = back-EMF constant; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="mission.motor.R[2]" valueReference="90" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.R[2]" valueReference="90" description="armature resistance; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="mission.motor.L[2]" valueReference="91" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.L[2]" valueReference="91" description="armature inductance; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="balance.motor.b[1]" valueReference="92" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.b[1]" valueReference="92" description="viscous friction on the rotor; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="balance.motor.K[1]" valueReference="93" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.K[1]" valueReference="93" description="torque constant = back-EMF constant; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="balance.motor.R[1]" valueReference="94" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.R[1]" valueReference="94" description="armature resistance; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="balance.motor.L[1]" valueReference="95" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.L[1]" valueReference="95" description="armature inductance; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="balance.motor.b[2]" valueReference="96" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.b[2]" valueReference="96" description="viscous friction on the rotor; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="balance.motor.K[2]" valueReference="97" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.K[2]" valueReference="97" description="torque constant = back-EMF constant; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="balance.motor.R[2]" valueReference="98" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.R[2]" valueReference="98" description="armature resistance; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="balance.motor.L[2]" valueReference="99" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.L[2]" valueReference="99" description="armature inductance; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 106 -->

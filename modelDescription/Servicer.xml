@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{39891a6b-e0e1-5d54-9900-6e47199b0b2a}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{5eca750d-c485-5c8a-8bff-a2b5a2d97c62}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -119,403 +119,403 @@
       <Real unit="kg.m2" start="-0.09471743412187339"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="grapple.m[1]" valueReference="7" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.m[1]" valueReference="7" description="link mass; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg" start="4.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="grapple.cm[1].x" valueReference="8" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[1].x" valueReference="8" description="link CM in the link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="m" start="0.05"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="grapple.cm[1].y" valueReference="9" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[1].y" valueReference="9" description="link CM in the link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="grapple.cm[1].z" valueReference="10" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[1].z" valueReference="10" description="link CM in the link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="m" start="0.04"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="grapple.I[1].xx" valueReference="11" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[1].xx" valueReference="11" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="grapple.I[1].yy" valueReference="12" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[1].yy" valueReference="12" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.025"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="grapple.I[1].zz" valueReference="13" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[1].zz" valueReference="13" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.018"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="grapple.I[1].xy" valueReference="14" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[1].xy" valueReference="14" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.001"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="grapple.I[1].xz" valueReference="15" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[1].xz" valueReference="15" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="grapple.I[1].yz" valueReference="16" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[1].yz" valueReference="16" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="grapple.m[2]" valueReference="17" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.m[2]" valueReference="17" description="link mass; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg" start="5.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="grapple.cm[2].x" valueReference="18" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[2].x" valueReference="18" description="link CM in the link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="grapple.cm[2].y" valueReference="19" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[2].y" valueReference="19" description="link CM in the link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="m" start="0.01"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="grapple.cm[2].z" valueReference="20" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[2].z" valueReference="20" description="link CM in the link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="grapple.I[2].xx" valueReference="21" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[2].xx" valueReference="21" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.010175020770854413"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="grapple.I[2].yy" valueReference="22" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[2].yy" valueReference="22" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.15982497922914563"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="grapple.I[2].zz" valueReference="23" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[2].zz" valueReference="23" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.16000000000000006"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="grapple.I[2].xy" valueReference="24" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[2].xy" valueReference="24" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="-0.00549749791795606"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="grapple.I[2].xz" valueReference="25" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[2].xz" valueReference="25" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0009987502603949667"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="grapple.I[2].yz" valueReference="26" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[2].yz" valueReference="26" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="4.997916927067834e-5"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="grapple.m[3]" valueReference="27" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.m[3]" valueReference="27" description="link mass; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg" start="4.3"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="grapple.cm[3].x" valueReference="28" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[3].x" valueReference="28" description="link CM in the link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2582027155100974"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="grapple.cm[3].y" valueReference="29" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[3].y" valueReference="29" description="link CM in the link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="grapple.cm[3].z" valueReference="30" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[3].z" valueReference="30" description="link CM in the link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.02285706600604877"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="grapple.I[3].xx" valueReference="31" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[3].xx" valueReference="31" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01209231781345674"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="grapple.I[3].yy" valueReference="32" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[3].yy" valueReference="32" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.08537557469344183"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="grapple.I[3].zz" valueReference="33" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[3].zz" valueReference="33" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.08208325687998509"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="grapple.I[3].xy" valueReference="34" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[3].xy" valueReference="34" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="grapple.I[3].xz" valueReference="35" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[3].xz" valueReference="35" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="-0.000927555707497409"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="grapple.I[3].yz" valueReference="36" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[3].yz" valueReference="36" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="grapple.m[4]" valueReference="37" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.m[4]" valueReference="37" description="link mass; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg" start="2.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="grapple.cm[4].x" valueReference="38" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[4].x" valueReference="38" description="link CM in the link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="m" start="0.08"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="grapple.cm[4].y" valueReference="39" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[4].y" valueReference="39" description="link CM in the link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="grapple.cm[4].z" valueReference="40" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.cm[4].z" valueReference="40" description="link CM in the link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="grapple.I[4].xx" valueReference="41" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[4].xx" valueReference="41" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.006"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="grapple.I[4].yy" valueReference="42" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[4].yy" valueReference="42" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.005"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="grapple.I[4].zz" valueReference="43" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[4].zz" valueReference="43" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.005"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="grapple.I[4].xy" valueReference="44" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[4].xy" valueReference="44" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="grapple.I[4].xz" valueReference="45" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[4].xz" valueReference="45" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="grapple.I[4].yz" valueReference="46" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.I[4].yz" valueReference="46" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0005"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="tool.m[1]" valueReference="47" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.m[1]" valueReference="47" description="link mass; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg" start="3.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="tool.cm[1].x" valueReference="48" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[1].x" valueReference="48" description="link CM in the link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="m" start="0.06"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="tool.cm[1].y" valueReference="49" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[1].y" valueReference="49" description="link CM in the link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="tool.cm[1].z" valueReference="50" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[1].z" valueReference="50" description="link CM in the link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="tool.I[1].xx" valueReference="51" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[1].xx" valueReference="51" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.012"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="tool.I[1].yy" valueReference="52" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[1].yy" valueReference="52" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="tool.I[1].zz" valueReference="53" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[1].zz" valueReference="53" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="tool.I[1].xy" valueReference="54" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[1].xy" valueReference="54" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="tool.I[1].xz" valueReference="55" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[1].xz" valueReference="55" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="tool.I[1].yz" valueReference="56" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[1].yz" valueReference="56" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="tool.m[2]" valueReference="57" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.m[2]" valueReference="57" description="link mass; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg" start="3.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="tool.cm[2].x" valueReference="58" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[2].x" valueReference="58" description="link CM in the link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="tool.cm[2].y" valueReference="59" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[2].y" valueReference="59" description="link CM in the link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="tool.cm[2].z" valueReference="60" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[2].z" valueReference="60" description="link CM in the link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="m" start="0.02"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="tool.I[2].xx" valueReference="61" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[2].xx" valueReference="61" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.006"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="tool.I[2].yy" valueReference="62" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[2].yy" valueReference="62" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.05"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="tool.I[2].zz" valueReference="63" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[2].zz" valueReference="63" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.05"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="tool.I[2].xy" valueReference="64" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[2].xy" valueReference="64" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="tool.I[2].xz" valueReference="65" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[2].xz" valueReference="65" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.002"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="tool.I[2].yz" valueReference="66" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[2].yz" valueReference="66" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="tool.m[3]" valueReference="67" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.m[3]" valueReference="67" description="link mass; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg" start="2.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="tool.cm[3].x" valueReference="68" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[3].x" valueReference="68" description="link CM in the link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="tool.cm[3].y" valueReference="69" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[3].y" valueReference="69" description="link CM in the link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="m" start="0.01"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="tool.cm[3].z" valueReference="70" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.cm[3].z" valueReference="70" description="link CM in the link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="tool.I[3].xx" valueReference="71" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[3].xx" valueReference="71" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.004"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="tool.I[3].yy" valueReference="72" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[3].yy" valueReference="72" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="tool.I[3].zz" valueReference="73" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[3].zz" valueReference="73" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.021"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="tool.I[3].xy" valueReference="74" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[3].xy" valueReference="74" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0005"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="tool.I[3].xz" valueReference="75" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[3].xz" valueReference="75" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="tool.I[3].yz" valueReference="76" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.I[3].yz" valueReference="76" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="boom.m[1]" valueReference="77" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m[1]" valueReference="77" description="link mass; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg" start="1.5"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="boom.cm[1].x" valueReference="78" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[1].x" valueReference="78" description="link CM in the link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="boom.cm[1].y" valueReference="79" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[1].y" valueReference="79" description="link CM in the link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="boom.cm[1].z" valueReference="80" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[1].z" valueReference="80" description="link CM in the link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="m" start="0.05"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="boom.I[1].xx" valueReference="81" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[1].xx" valueReference="81" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.004"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="boom.I[1].yy" valueReference="82" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[1].yy" valueReference="82" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.004"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="boom.I[1].zz" valueReference="83" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[1].zz" valueReference="83" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.003"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="boom.I[1].xy" valueReference="84" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[1].xy" valueReference="84" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="boom.I[1].xz" valueReference="85" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[1].xz" valueReference="85" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="boom.I[1].yz" valueReference="86" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[1].yz" valueReference="86" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="boom.m[2]" valueReference="87" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m[2]" valueReference="87" description="link mass; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg" start="2.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="boom.cm[2].x" valueReference="88" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[2].x" valueReference="88" description="link CM in the link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="boom.cm[2].y" valueReference="89" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[2].y" valueReference="89" description="link CM in the link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="boom.cm[2].z" valueReference="90" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[2].z" valueReference="90" description="link CM in the link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="m" start="0.35"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="boom.I[2].xx" valueReference="91" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[2].xx" valueReference="91" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.08"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="boom.I[2].yy" valueReference="92" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[2].yy" valueReference="92" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.08"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="boom.I[2].zz" valueReference="93" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[2].zz" valueReference="93" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.002"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="boom.I[2].xy" valueReference="94" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[2].xy" valueReference="94" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="boom.I[2].xz" valueReference="95" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[2].xz" valueReference="95" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="boom.I[2].yz" valueReference="96" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[2].yz" valueReference="96" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="boom.m[3]" valueReference="97" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.m[3]" valueReference="97" description="link mass; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg" start="1.2"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="boom.cm[3].x" valueReference="98" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[3].x" valueReference="98" description="link CM in the link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="m" start="0.03"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="boom.cm[3].y" valueReference="99" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[3].y" valueReference="99" description="link CM in the link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="boom.cm[3].z" valueReference="100" description="link CM in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.cm[3].z" valueReference="100" description="link CM in the link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="m" start="0.05"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="boom.I[3].xx" valueReference="101" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[3].xx" valueReference="101" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.003"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="boom.I[3].yy" valueReference="102" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[3].yy" valueReference="102" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.004"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="boom.I[3].zz" valueReference="103" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[3].zz" valueReference="103" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.002"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="boom.I[3].xy" valueReference="104" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[3].xy" valueReference="104" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="boom.I[3].xz" valueReference="105" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[3].xz" valueReference="105" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0003"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="boom.I[3].yz" valueReference="106" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.I[3].yz" valueReference="106" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 108 -->
@@ -591,283 +591,283 @@
       <Real unit="rad" displayUnit="deg" start="0.2"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="grapple.motor.J[1]" valueReference="125" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.J[1]" valueReference="125" description="rotor moment of inertia about its axis; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="grapple.motor.b[1]" valueReference="126" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.b[1]" valueReference="126" description="viscous friction on the rotor; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="grapple.motor.K[1]" valueReference="127" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.K[1]" valueReference="127" description="torque constant = back-EMF constant; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="grapple.motor.R[1]" valueReference="128" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.R[1]" valueReference="128" description="armature resistance; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="grapple.motor.L[1]" valueReference="129" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.L[1]" valueReference="129" description="armature inductance; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="grapple.motor.N[1]" valueReference="130" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.N[1]" valueReference="130" description="gear ratio: rotor rate / joint rate; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="grapple.motor.J[2]" valueReference="131" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.J[2]" valueReference="131" description="rotor moment of inertia about its axis; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="grapple.motor.b[2]" valueReference="132" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.b[2]" valueReference="132" description="viscous friction on the rotor; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="grapple.motor.K[2]" valueReference="133" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.K[2]" valueReference="133" description="torque constant = back-EMF constant; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="grapple.motor.R[2]" valueReference="134" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.R[2]" valueReference="134" description="armature resistance; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="grapple.motor.L[2]" valueReference="135" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.L[2]" valueReference="135" description="armature inductance; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="grapple.motor.N[2]" valueReference="136" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.N[2]" valueReference="136" description="gear ratio: rotor rate / joint rate; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="grapple.motor.J[3]" valueReference="137" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.J[3]" valueReference="137" description="rotor moment of inertia about its axis; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="grapple.motor.b[3]" valueReference="138" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.b[3]" valueReference="138" description="viscous friction on the rotor; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="grapple.motor.K[3]" valueReference="139" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.K[3]" valueReference="139" description="torque constant = back-EMF constant; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="grapple.motor.R[3]" valueReference="140" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.R[3]" valueReference="140" description="armature resistance; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="grapple.motor.L[3]" valueReference="141" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.L[3]" valueReference="141" description="armature inductance; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="grapple.motor.N[3]" valueReference="142" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.N[3]" valueReference="142" description="gear ratio: rotor rate / joint rate; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Real unit="1" start="100.0"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="grapple.motor.J[4]" valueReference="143" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.J[4]" valueReference="143" description="rotor moment of inertia about its axis; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="grapple.motor.b[4]" valueReference="144" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.b[4]" valueReference="144" description="viscous friction on the rotor; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="grapple.motor.K[4]" valueReference="145" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.K[4]" valueReference="145" description="torque constant = back-EMF constant; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="grapple.motor.R[4]" valueReference="146" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.R[4]" valueReference="146" description="armature resistance; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="grapple.motor.L[4]" valueReference="147" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.L[4]" valueReference="147" description="armature inductance; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="grapple.motor.N[4]" valueReference="148" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.motor.N[4]" valueReference="148" description="gear ratio: rotor rate / joint rate; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="tool.motor.J[1]" valueReference="149" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.J[1]" valueReference="149" description="rotor moment of inertia about its axis; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="tool.motor.b[1]" valueReference="150" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.b[1]" valueReference="150" description="viscous friction on the rotor; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="tool.motor.K[1]" valueReference="151" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.K[1]" valueReference="151" description="torque constant = back-EMF constant; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="tool.motor.R[1]" valueReference="152" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.R[1]" valueReference="152" description="armature resistance; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="tool.motor.L[1]" valueReference="153" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.L[1]" valueReference="153" description="armature inductance; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="tool.motor.N[1]" valueReference="154" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.N[1]" valueReference="154" description="gear ratio: rotor rate / joint rate; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="tool.motor.J[2]" valueReference="155" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.J[2]" valueReference="155" description="rotor moment of inertia about its axis; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="tool.motor.b[2]" valueReference="156" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.b[2]" valueReference="156" description="viscous friction on the rotor; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="tool.motor.K[2]" valueReference="157" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.K[2]" valueReference="157" description="torque constant = back-EMF constant; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="tool.motor.R[2]" valueReference="158" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.R[2]" valueReference="158" description="armature resistance; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="tool.motor.L[2]" valueReference="159" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.L[2]" valueReference="159" description="armature inductance; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="tool.motor.N[2]" valueReference="160" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.N[2]" valueReference="160" description="gear ratio: rotor rate / joint rate; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="tool.motor.J[3]" valueReference="161" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.J[3]" valueReference="161" description="rotor moment of inertia about its axis; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="tool.motor.b[3]" valueReference="162" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.b[3]" valueReference="162" description="viscous friction on the rotor; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="tool.motor.K[3]" valueReference="163" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.K[3]" valueReference="163" description="torque constant = back-EMF constant; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="tool.motor.R[3]" valueReference="164" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.R[3]" valueReference="164" description="armature resistance; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="tool.motor.L[3]" valueReference="165" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.L[3]" valueReference="165" description="armature inductance; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="tool.motor.N[3]" valueReference="166" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.motor.N[3]" valueReference="166" description="gear ratio: rotor rate / joint rate; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="boom.motor.J[1]" valueReference="167" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.J[1]" valueReference="167" description="rotor moment of inertia about its axis; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="boom.motor.b[1]" valueReference="168" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.b[1]" valueReference="168" description="viscous friction on the rotor; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="boom.motor.K[1]" valueReference="169" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.K[1]" valueReference="169" description="torque constant = back-EMF constant; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="boom.motor.R[1]" valueReference="170" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.R[1]" valueReference="170" description="armature resistance; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="boom.motor.L[1]" valueReference="171" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.L[1]" valueReference="171" description="armature inductance; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="boom.motor.N[1]" valueReference="172" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.N[1]" valueReference="172" description="gear ratio: rotor rate / joint rate; URDF joint boom_base" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="boom.motor.J[2]" valueReference="173" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.J[2]" valueReference="173" description="rotor moment of inertia about its axis; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="boom.motor.b[2]" valueReference="174" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.b[2]" valueReference="174" description="viscous friction on the rotor; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="boom.motor.K[2]" valueReference="175" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.K[2]" valueReference="175" description="torque constant = back-EMF constant; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.5"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="boom.motor.R[2]" valueReference="176" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.R[2]" valueReference="176" description="armature resistance; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="boom.motor.L[2]" valueReference="177" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.L[2]" valueReference="177" description="armature inductance; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="boom.motor.N[2]" valueReference="178" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.N[2]" valueReference="178" description="gear ratio: rotor rate / joint rate; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="boom.motor.J[3]" valueReference="179" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.J[3]" valueReference="179" description="rotor moment of inertia about its axis; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="5e-5"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="boom.motor.b[3]" valueReference="180" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.b[3]" valueReference="180" description="viscous friction on the rotor; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="1e-5"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="boom.motor.K[3]" valueReference="181" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.K[3]" valueReference="181" description="torque constant = back-EMF constant; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.05"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="boom.motor.R[3]" valueReference="182" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.R[3]" valueReference="182" description="armature resistance; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="1.0"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="boom.motor.L[3]" valueReference="183" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.L[3]" valueReference="183" description="armature inductance; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="H" start="0.01"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="boom.motor.N[3]" valueReference="184" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.motor.N[3]" valueReference="184" description="gear ratio: rotor rate / joint rate; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Real unit="1" start="50.0"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="grapple.lock[1]" valueReference="0" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.lock[1]" valueReference="0" description="hold this joint rigidly at its start angle; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="grapple.lock[2]" valueReference="1" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.lock[2]" valueReference="1" description="hold this joint rigidly at its start angle; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="grapple.lock[3]" valueReference="2" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.lock[3]" valueReference="2" description="hold this joint rigidly at its start angle; URDF joint grapple_elbow" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="grapple.lock[4]" valueReference="3" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="grapple.lock[4]" valueReference="3" description="hold this joint rigidly at its start angle; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="tool.lock[1]" valueReference="4" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.lock[1]" valueReference="4" description="hold this joint rigidly at its start angle; URDF joint tool_roll" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="tool.lock[2]" valueReference="5" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.lock[2]" valueReference="5" description="hold this joint rigidly at its start angle; URDF joint tool_pitch" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="tool.lock[3]" valueReference="6" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="tool.lock[3]" valueReference="6" description="hold this joint rigidly at its start angle; URDF joint tool_yaw" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="boom.lock[1]" valueReference="7" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.lock[1]" valueReference="7" description="hold this joint rigidly at its start angle; URDF joint boom_base" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="boom.lock[2]" valueReference="8" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.lock[2]" valueReference="8" description="hold this joint rigidly at its start angle; URDF joint boom_hinge" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="boom.lock[3]" valueReference="9" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="boom.lock[3]" valueReference="9" description="hold this joint rigidly at its start angle; URDF joint boom_pan" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 196 -->
@@ -923,323 +923,323 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="grapple.q[1]" valueReference="197" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.q[1]" valueReference="197" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="grapple.q[2]" valueReference="198" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.q[2]" valueReference="198" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.4"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="grapple.q[3]" valueReference="199" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.q[3]" valueReference="199" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="1.1"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="grapple.q[4]" valueReference="200" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.q[4]" valueReference="200" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="tool.q[1]" valueReference="201" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.q[1]" valueReference="201" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_roll" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="tool.q[2]" valueReference="202" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.q[2]" valueReference="202" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_pitch" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.6"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="tool.q[3]" valueReference="203" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.q[3]" valueReference="203" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_yaw" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.3"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="boom.q[1]" valueReference="204" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.q[1]" valueReference="204" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_base" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="boom.q[2]" valueReference="205" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.q[2]" valueReference="205" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_hinge" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.2"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="boom.q[3]" valueReference="206" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.q[3]" valueReference="206" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_pan" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="grapple.dq[1]" valueReference="207" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[1]" valueReference="207" description="joint rate; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="grapple.dq[2]" valueReference="208" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[2]" valueReference="208" description="joint rate; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="grapple.dq[3]" valueReference="209" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[3]" valueReference="209" description="joint rate; URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="grapple.dq[4]" valueReference="210" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[4]" valueReference="210" description="joint rate; URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="tool.dq[1]" valueReference="211" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.dq[1]" valueReference="211" description="joint rate; URDF joint tool_roll" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="tool.dq[2]" valueReference="212" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.dq[2]" valueReference="212" description="joint rate; URDF joint tool_pitch" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="tool.dq[3]" valueReference="213" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.dq[3]" valueReference="213" description="joint rate; URDF joint tool_yaw" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="boom.dq[1]" valueReference="214" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.dq[1]" valueReference="214" description="joint rate; URDF joint boom_base" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="boom.dq[2]" valueReference="215" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.dq[2]" valueReference="215" description="joint rate; URDF joint boom_hinge" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="boom.dq[3]" valueReference="216" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.dq[3]" valueReference="216" description="joint rate; URDF joint boom_pan" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="grapple.V[1]" valueReference="217" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[1]" valueReference="217" description="motor voltage (voltage drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="grapple.V[2]" valueReference="218" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[2]" valueReference="218" description="motor voltage (voltage drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="grapple.V[3]" valueReference="219" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[3]" valueReference="219" description="motor voltage (voltage drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="grapple.V[4]" valueReference="220" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[4]" valueReference="220" description="motor voltage (voltage drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="tool.V[1]" valueReference="221" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.V[1]" valueReference="221" description="motor voltage (voltage drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="tool.V[2]" valueReference="222" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.V[2]" valueReference="222" description="motor voltage (voltage drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="tool.V[3]" valueReference="223" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.V[3]" valueReference="223" description="motor voltage (voltage drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="boom.V[1]" valueReference="224" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.V[1]" valueReference="224" description="motor voltage (voltage drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="boom.V[2]" valueReference="225" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.V[2]" valueReference="225" description="motor voltage (voltage drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="boom.V[3]" valueReference="226" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.V[3]" valueReference="226" description="motor voltage (voltage drive); URDF joint boom_pan" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="grapple.q_ref[1]" valueReference="227" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.q_ref[1]" valueReference="227" description="reference joint angle (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="grapple.q_ref[2]" valueReference="228" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.q_ref[2]" valueReference="228" description="reference joint angle (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="-0.4"/>
     </ScalarVariable>
     <!-- index 241 -->
-    <ScalarVariable name="grapple.q_ref[3]" valueReference="229" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.q_ref[3]" valueReference="229" description="reference joint angle (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="1.1"/>
     </ScalarVariable>
     <!-- index 242 -->
-    <ScalarVariable name="grapple.q_ref[4]" valueReference="230" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.q_ref[4]" valueReference="230" description="reference joint angle (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="tool.q_ref[1]" valueReference="231" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.q_ref[1]" valueReference="231" description="reference joint angle (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="tool.q_ref[2]" valueReference="232" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.q_ref[2]" valueReference="232" description="reference joint angle (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.6"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="tool.q_ref[3]" valueReference="233" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.q_ref[3]" valueReference="233" description="reference joint angle (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="-0.3"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="boom.q_ref[1]" valueReference="234" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.q_ref[1]" valueReference="234" description="reference joint angle (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="boom.q_ref[2]" valueReference="235" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.q_ref[2]" valueReference="235" description="reference joint angle (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.2"/>
     </ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="boom.q_ref[3]" valueReference="236" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.q_ref[3]" valueReference="236" description="reference joint angle (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="grapple.dq_ref[1]" valueReference="237" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[1]" valueReference="237" description="reference joint rate (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="grapple.dq_ref[2]" valueReference="238" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[2]" valueReference="238" description="reference joint rate (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="grapple.dq_ref[3]" valueReference="239" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[3]" valueReference="239" description="reference joint rate (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="grapple.dq_ref[4]" valueReference="240" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[4]" valueReference="240" description="reference joint rate (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="tool.dq_ref[1]" valueReference="241" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dq_ref[1]" valueReference="241" description="reference joint rate (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="tool.dq_ref[2]" valueReference="242" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dq_ref[2]" valueReference="242" description="reference joint rate (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="tool.dq_ref[3]" valueReference="243" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dq_ref[3]" valueReference="243" description="reference joint rate (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="boom.dq_ref[1]" valueReference="244" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dq_ref[1]" valueReference="244" description="reference joint rate (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="boom.dq_ref[2]" valueReference="245" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dq_ref[2]" valueReference="245" description="reference joint rate (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="boom.dq_ref[3]" valueReference="246" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dq_ref[3]" valueReference="246" description="reference joint rate (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="grapple.ddq_ref[1]" valueReference="247" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[1]" valueReference="247" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="grapple.ddq_ref[2]" valueReference="248" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[2]" valueReference="248" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="grapple.ddq_ref[3]" valueReference="249" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[3]" valueReference="249" description="reference joint acceleration (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="grapple.ddq_ref[4]" valueReference="250" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[4]" valueReference="250" description="reference joint acceleration (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="tool.ddq_ref[1]" valueReference="251" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddq_ref[1]" valueReference="251" description="reference joint acceleration (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="tool.ddq_ref[2]" valueReference="252" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddq_ref[2]" valueReference="252" description="reference joint acceleration (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="tool.ddq_ref[3]" valueReference="253" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddq_ref[3]" valueReference="253" description="reference joint acceleration (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="boom.ddq_ref[1]" valueReference="254" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddq_ref[1]" valueReference="254" description="reference joint acceleration (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="boom.ddq_ref[2]" valueReference="255" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddq_ref[2]" valueReference="255" description="reference joint acceleration (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="boom.ddq_ref[3]" valueReference="256" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddq_ref[3]" valueReference="256" description="reference joint acceleration (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="grapple.dddq_ref[1]" valueReference="257" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[1]" valueReference="257" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="grapple.dddq_ref[2]" valueReference="258" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[2]" valueReference="258" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="grapple.dddq_ref[3]" valueReference="259" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[3]" valueReference="259" description="reference joint jerk (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="grapple.dddq_ref[4]" valueReference="260" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[4]" valueReference="260" description="reference joint jerk (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="tool.dddq_ref[1]" valueReference="261" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dddq_ref[1]" valueReference="261" description="reference joint jerk (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="tool.dddq_ref[2]" valueReference="262" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dddq_ref[2]" valueReference="262" description="reference joint jerk (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="tool.dddq_ref[3]" valueReference="263" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dddq_ref[3]" valueReference="263" description="reference joint jerk (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="boom.dddq_ref[1]" valueReference="264" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dddq_ref[1]" valueReference="264" description="reference joint jerk (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="boom.dddq_ref[2]" valueReference="265" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dddq_ref[2]" valueReference="265" description="reference joint jerk (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="boom.dddq_ref[3]" valueReference="266" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dddq_ref[3]" valueReference="266" description="reference joint jerk (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="grapple.ddddq_ref[1]" valueReference="267" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[1]" valueReference="267" description="reference joint snap (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="grapple.ddddq_ref[2]" valueReference="268" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[2]" valueReference="268" description="reference joint snap (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="grapple.ddddq_ref[3]" valueReference="269" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[3]" valueReference="269" description="reference joint snap (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="grapple.ddddq_ref[4]" valueReference="270" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[4]" valueReference="270" description="reference joint snap (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="tool.ddddq_ref[1]" valueReference="271" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddddq_ref[1]" valueReference="271" description="reference joint snap (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="tool.ddddq_ref[2]" valueReference="272" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddddq_ref[2]" valueReference="272" description="reference joint snap (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="tool.ddddq_ref[3]" valueReference="273" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddddq_ref[3]" valueReference="273" description="reference joint snap (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="boom.ddddq_ref[1]" valueReference="274" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddddq_ref[1]" valueReference="274" description="reference joint snap (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="boom.ddddq_ref[2]" valueReference="275" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddddq_ref[2]" valueReference="275" description="reference joint snap (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="boom.ddddq_ref[3]" valueReference="276" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddddq_ref[3]" valueReference="276" description="reference joint snap (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 289 -->
@@ -1311,123 +1311,123 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="grapple.current[1]" valueReference="294" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[1]" valueReference="294" description="armature current; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="grapple.current[2]" valueReference="295" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[2]" valueReference="295" description="armature current; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="grapple.current[3]" valueReference="296" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[3]" valueReference="296" description="armature current; URDF joint grapple_elbow" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="grapple.current[4]" valueReference="297" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[4]" valueReference="297" description="armature current; URDF joint grapple_wrist_roll" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="tool.current[1]" valueReference="298" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="tool.current[1]" valueReference="298" description="armature current; URDF joint tool_roll" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="tool.current[2]" valueReference="299" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="tool.current[2]" valueReference="299" description="armature current; URDF joint tool_pitch" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="tool.current[3]" valueReference="300" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="tool.current[3]" valueReference="300" description="armature current; URDF joint tool_yaw" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="boom.current[1]" valueReference="301" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="boom.current[1]" valueReference="301" description="armature current; URDF joint boom_base" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="boom.current[2]" valueReference="302" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="boom.current[2]" valueReference="302" description="armature current; URDF joint boom_hinge" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="boom.current[3]" valueReference="303" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="boom.current[3]" valueReference="303" description="armature current; URDF joint boom_pan" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="grapple.torque[1]" valueReference="304" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[1]" valueReference="304" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="grapple.torque[2]" valueReference="305" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[2]" valueReference="305" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="grapple.torque[3]" valueReference="306" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[3]" valueReference="306" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_elbow" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="grapple.torque[4]" valueReference="307" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[4]" valueReference="307" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_wrist_roll" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="tool.torque[1]" valueReference="308" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="tool.torque[1]" valueReference="308" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_roll" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="tool.torque[2]" valueReference="309" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="tool.torque[2]" valueReference="309" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_pitch" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="tool.torque[3]" valueReference="310" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="tool.torque[3]" valueReference="310" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_yaw" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="boom.torque[1]" valueReference="311" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="boom.torque[1]" valueReference="311" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_base" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="boom.torque[2]" valueReference="312" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="boom.torque[2]" valueReference="312" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_hinge" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="boom.torque[3]" valueReference="313" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="boom.torque[3]" valueReference="313" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_pan" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="grapple.voltage[1]" valueReference="314" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[1]" valueReference="314" description="voltage applied to the motor; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="grapple.voltage[2]" valueReference="315" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[2]" valueReference="315" description="voltage applied to the motor; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="grapple.voltage[3]" valueReference="316" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[3]" valueReference="316" description="voltage applied to the motor; URDF joint grapple_elbow" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="grapple.voltage[4]" valueReference="317" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[4]" valueReference="317" description="voltage applied to the motor; URDF joint grapple_wrist_roll" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="tool.voltage[1]" valueReference="318" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="tool.voltage[1]" valueReference="318" description="voltage applied to the motor; URDF joint tool_roll" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="tool.voltage[2]" valueReference="319" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="tool.voltage[2]" valueReference="319" description="voltage applied to the motor; URDF joint tool_pitch" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="tool.voltage[3]" valueReference="320" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="tool.voltage[3]" valueReference="320" description="voltage applied to the motor; URDF joint tool_yaw" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="boom.voltage[1]" valueReference="321" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="boom.voltage[1]" valueReference="321" description="voltage applied to the motor; URDF joint boom_base" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="boom.voltage[2]" valueReference="322" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="boom.voltage[2]" valueReference="322" description="voltage applied to the motor; URDF joint boom_hinge" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="boom.voltage[3]" valueReference="323" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="boom.voltage[3]" valueReference="323" description="voltage applied to the motor; URDF joint boom_pan" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 336 -->

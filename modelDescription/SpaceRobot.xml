@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{a13153ff-8b1c-57e8-896a-2d9e38a08df8}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{71cd4550-e5b0-5518-80d6-b0f0b3289ef9}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -107,67 +107,67 @@
       <Real unit="kg.m2" start="0.4"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="mission.m[1]" valueReference="4" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.m[1]" valueReference="4" description="link mass; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[1]" valueReference="5" description="link length: x of the next joint (or the tip) in the link frame; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="mission.l[1]" valueReference="6" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[1]" valueReference="6" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[1]" valueReference="7" description="link moment of inertia about its CM about the joint axis; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="mission.m[2]" valueReference="8" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.m[2]" valueReference="8" description="link mass; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.a[2]" valueReference="9" description="link length: x of the next joint (or the tip) in the link frame; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="mission.l[2]" valueReference="10" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.l[2]" valueReference="10" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.I[2]" valueReference="11" description="link moment of inertia about its CM about the joint axis; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="balance.m[1]" valueReference="12" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.m[1]" valueReference="12" description="link mass; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[1]" valueReference="13" description="link length: x of the next joint (or the tip) in the link frame; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="balance.l[1]" valueReference="14" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[1]" valueReference="14" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[1]" valueReference="15" description="link moment of inertia about its CM about the joint axis; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.03"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="balance.m[2]" valueReference="16" description="link mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.m[2]" valueReference="16" description="link mass; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.2942"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.a[2]" valueReference="17" description="link length: x of the next joint (or the tip) in the link frame; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="balance.l[2]" valueReference="18" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.l[2]" valueReference="18" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.I[2]" valueReference="19" description="link moment of inertia about its CM about the joint axis; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.02"/>
     </ScalarVariable>
     <!-- index 21 -->
@@ -187,115 +187,115 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="mission.motor.J[1]" valueReference="24" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.J[1]" valueReference="24" description="rotor moment of inertia about its axis; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="mission.motor.b[1]" valueReference="25" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.b[1]" valueReference="25" description="viscous friction on the rotor; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="mission.motor.K[1]" valueReference="26" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.K[1]" valueReference="26" description="torque constant = back-EMF constant; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="mission.motor.R[1]" valueReference="27" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.R[1]" valueReference="27" description="armature resistance; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="mission.motor.L[1]" valueReference="28" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.L[1]" valueReference="28" description="armature inductance; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="mission.motor.N[1]" valueReference="29" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.N[1]" valueReference="29" description="gear ratio: rotor rate / joint rate; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="mission.motor.J[2]" valueReference="30" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.J[2]" valueReference="30" description="rotor moment of inertia about its axis; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="mission.motor.b[2]" valueReference="31" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.b[2]" valueReference="31" description="viscous friction on the rotor; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="mission.motor.K[2]" valueReference="32" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.K[2]" valueReference="32" description="torque constant = back-EMF constant; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="mission.motor.R[2]" valueReference="33" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.R[2]" valueReference="33" description="armature resistance; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="mission.motor.L[2]" valueReference="34" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.L[2]" valueReference="34" description="armature inductance; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="mission.motor.N[2]" valueReference="35" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.motor.N[2]" valueReference="35" description="gear ratio: rotor rate / joint rate; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="balance.motor.J[1]" valueReference="36" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.J[1]" valueReference="36" description="rotor moment of inertia about its axis; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="balance.motor.b[1]" valueReference="37" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.b[1]" valueReference="37" description="viscous friction on the rotor; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="balance.motor.K[1]" valueReference="38" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.K[1]" valueReference="38" description="torque constant = back-EMF constant; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="balance.motor.R[1]" valueReference="39" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.R[1]" valueReference="39" description="armature resistance; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="balance.motor.L[1]" valueReference="40" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.L[1]" valueReference="40" description="armature inductance; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="balance.motor.N[1]" valueReference="41" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.N[1]" valueReference="41" description="gear ratio: rotor rate / joint rate; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="balance.motor.J[2]" valueReference="42" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.J[2]" valueReference="42" description="rotor moment of inertia about its axis; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="0.01"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="balance.motor.b[2]" valueReference="43" description="viscous friction on the rotor" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.b[2]" valueReference="43" description="viscous friction on the rotor; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="0.0001"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="balance.motor.K[2]" valueReference="44" description="torque constant = back-EMF constant" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.K[2]" valueReference="44" description="torque constant = back-EMF constant; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="N.m/A" start="0.01"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="balance.motor.R[2]" valueReference="45" description="armature resistance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.R[2]" valueReference="45" description="armature resistance; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="Ohm" start="0.1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="balance.motor.L[2]" valueReference="46" description="armature inductance" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.L[2]" valueReference="46" description="armature inductance; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="H" start="0.5"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="balance.motor.N[2]" valueReference="47" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.motor.N[2]" valueReference="47" description="gear ratio: rotor rate / joint rate; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="mission.lock[1]" valueReference="0" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.lock[1]" valueReference="0" description="hold this joint rigidly at its start angle; URDF joint mission_shoulder" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="mission.lock[2]" valueReference="1" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="mission.lock[2]" valueReference="1" description="hold this joint rigidly at its start angle; URDF joint mission_elbow" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="balance.lock[1]" valueReference="2" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.lock[1]" valueReference="2" description="hold this joint rigidly at its start angle; URDF joint balance_shoulder" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="balance.lock[2]" valueReference="3" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed">
+    <ScalarVariable name="balance.lock[2]" valueReference="3" description="hold this joint rigidly at its start angle; URDF joint balance_elbow" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 53 -->
@@ -339,131 +339,131 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="mission.q[1]" valueReference="57" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.q[1]" valueReference="57" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="mission.q[2]" valueReference="58" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.q[2]" valueReference="58" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="balance.q[1]" valueReference="59" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.q[1]" valueReference="59" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="balance.q[2]" valueReference="60" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.q[2]" valueReference="60" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="mission.dq[1]" valueReference="61" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.dq[1]" valueReference="61" description="joint rate; URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="mission.dq[2]" valueReference="62" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.dq[2]" valueReference="62" description="joint rate; URDF joint mission_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="balance.dq[1]" valueReference="63" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.dq[1]" valueReference="63" description="joint rate; URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="balance.dq[2]" valueReference="64" description="joint rate" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.dq[2]" valueReference="64" description="joint rate; URDF joint balance_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="mission.V[1]" valueReference="65" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.V[1]" valueReference="65" description="motor voltage (voltage drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="mission.V[2]" valueReference="66" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.V[2]" valueReference="66" description="motor voltage (voltage drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="balance.V[1]" valueReference="67" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.V[1]" valueReference="67" description="motor voltage (voltage drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="balance.V[2]" valueReference="68" description="motor voltage (voltage drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.V[2]" valueReference="68" description="motor voltage (voltage drive); URDF joint balance_elbow" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="mission.q_ref[1]" valueReference="69" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.q_ref[1]" valueReference="69" description="reference joint angle (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="mission.q_ref[2]" valueReference="70" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.q_ref[2]" valueReference="70" description="reference joint angle (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="balance.q_ref[1]" valueReference="71" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.q_ref[1]" valueReference="71" description="reference joint angle (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="balance.q_ref[2]" valueReference="72" description="reference joint angle (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.q_ref[2]" valueReference="72" description="reference joint angle (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="mission.dq_ref[1]" valueReference="73" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dq_ref[1]" valueReference="73" description="reference joint rate (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="mission.dq_ref[2]" valueReference="74" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dq_ref[2]" valueReference="74" description="reference joint rate (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="balance.dq_ref[1]" valueReference="75" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.dq_ref[1]" valueReference="75" description="reference joint rate (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="balance.dq_ref[2]" valueReference="76" description="reference joint rate (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.dq_ref[2]" valueReference="76" description="reference joint rate (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="mission.ddq_ref[1]" valueReference="77" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddq_ref[1]" valueReference="77" description="reference joint acceleration (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="mission.ddq_ref[2]" valueReference="78" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddq_ref[2]" valueReference="78" description="reference joint acceleration (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="balance.ddq_ref[1]" valueReference="79" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.ddq_ref[1]" valueReference="79" description="reference joint acceleration (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="balance.ddq_ref[2]" valueReference="80" description="reference joint acceleration (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.ddq_ref[2]" valueReference="80" description="reference joint acceleration (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="mission.dddq_ref[1]" valueReference="81" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dddq_ref[1]" valueReference="81" description="reference joint jerk (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="mission.dddq_ref[2]" valueReference="82" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dddq_ref[2]" valueReference="82" description="reference joint jerk (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="balance.dddq_ref[1]" valueReference="83" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.dddq_ref[1]" valueReference="83" description="reference joint jerk (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="balance.dddq_ref[2]" valueReference="84" description="reference joint jerk (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.dddq_ref[2]" valueReference="84" description="reference joint jerk (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="85" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="85" description="reference joint snap (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="86" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="86" description="reference joint snap (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="87" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="87" description="reference joint snap (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="88" description="reference joint snap (servo drive)" causality="input" variability="continuous">
+    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="88" description="reference joint snap (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
@@ -499,67 +499,67 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="mission.theta[1]" valueReference="97" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+    <ScalarVariable name="mission.theta[1]" valueReference="97" description="absolute link angle from the inertial x axis; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="mission.theta[2]" valueReference="98" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+    <ScalarVariable name="mission.theta[2]" valueReference="98" description="absolute link angle from the inertial x axis; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="balance.theta[1]" valueReference="99" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+    <ScalarVariable name="balance.theta[1]" valueReference="99" description="absolute link angle from the inertial x axis; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="balance.theta[2]" valueReference="100" description="absolute link angle from the inertial x axis" causality="output" variability="continuous">
+    <ScalarVariable name="balance.theta[2]" valueReference="100" description="absolute link angle from the inertial x axis; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="mission.current[1]" valueReference="101" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="mission.current[1]" valueReference="101" description="armature current; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="mission.current[2]" valueReference="102" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="mission.current[2]" valueReference="102" description="armature current; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="balance.current[1]" valueReference="103" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="balance.current[1]" valueReference="103" description="armature current; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="balance.current[2]" valueReference="104" description="armature current" causality="output" variability="continuous">
+    <ScalarVariable name="balance.current[2]" valueReference="104" description="armature current; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="mission.torque[1]" valueReference="105" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="mission.torque[1]" valueReference="105" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="mission.torque[2]" valueReference="106" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="mission.torque[2]" valueReference="106" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="balance.torque[1]" valueReference="107" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="balance.torque[1]" valueReference="107" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="balance.torque[2]" valueReference="108" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous">
+    <ScalarVariable name="balance.torque[2]" valueReference="108" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="mission.voltage[1]" valueReference="109" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="mission.voltage[1]" valueReference="109" description="voltage applied to the motor; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="mission.voltage[2]" valueReference="110" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="mission.voltage[2]" valueReference="110" description="voltage applied to the motor; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="balance.voltage[1]" valueReference="111" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="balance.voltage[1]" valueReference="111" description="voltage applied to the motor; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="balance.voltage[2]" valueReference="112" description="voltage applied to the motor" causality="output" variability="continuous">
+    <ScalarVariable name="balance.voltage[2]" valueReference="112" description="voltage applied to the motor; URDF joint balance_elbow" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 119 -->

@@ -29,6 +29,9 @@ pub struct Exported {
     pub written: Vec<PathBuf>,
     /// The FMI 3.0 FMUs, `DIR/fmi3/<model>.fmu`.
     pub written_fmi3: Vec<PathBuf>,
+    /// `(<arm>[i], URDF joint)` for every joint, in the FMUs' order: which variable index is
+    /// which joint.
+    pub joints: Vec<(String, String)>,
 }
 
 /// One FMU to write: its description, introduction and resources.
@@ -108,6 +111,17 @@ pub fn export(toml: &Path, out_dir: &Path, cdylib: &Path) -> Result<Exported, St
     Ok(Exported {
         written,
         written_fmi3,
+        joints: desc
+            .robot
+            .joint_indices()
+            .map(|(a, j)| {
+                let arm = &desc.robot.arms[a];
+                (
+                    format!("{}[{}]", arm.name, j + 1),
+                    arm.joints[j].name.clone(),
+                )
+            })
+            .collect(),
     })
 }
 

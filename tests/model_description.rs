@@ -263,3 +263,47 @@ fn rust_fmi_schema_reads_every_fmi3_description_back() {
         );
     }
 }
+
+/// Every per-joint variable (`<arm>.<key>[i]`) of every FMU of the shipped robots names its
+/// URDF joint in its description, and only the right one (a `der(...)` names its state).
+#[test]
+fn every_per_joint_variable_names_its_urdf_joint() {
+    for file in GOLDEN_ROBOTS {
+        let desc = load(&shipped(file)).unwrap();
+        let mut checked = 0;
+        for md in fmu_descriptions(&desc) {
+            for v in &md.variables {
+                if v.name.starts_with("der(") {
+                    assert!(
+                        v.description.starts_with("time derivative of "),
+                        "{}",
+                        v.name
+                    );
+                    continue;
+                }
+                let Some((arm, rest)) = v.name.split_once('.') else {
+                    continue;
+                };
+                let Some(arm) = desc.robot.arms.iter().find(|a| a.name == arm) else {
+                    continue;
+                };
+                let Some((_, tail)) = rest.split_once('[') else {
+                    continue;
+                };
+                let i: usize = tail.split_once(']').unwrap().0.parse().unwrap();
+                let joint = &arm.joints[i - 1].name;
+                let expected = format!("URDF joint {joint}");
+                assert!(
+                    v.description.ends_with(&expected),
+                    "{}: {} of {}: {:?}",
+                    file,
+                    v.name,
+                    md.model_identifier,
+                    v.description
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 50, "{file}: {checked} per-joint variables");
+    }
+}

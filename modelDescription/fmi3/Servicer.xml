@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{39891a6b-e0e1-5d54-9900-6e47199b0b2a}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{5eca750d-c485-5c8a-8bff-a2b5a2d97c62}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -124,106 +124,106 @@
     <Float64 name="base.I.xy" valueReference="5" description="base product of inertia about its CM, base frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.2906833211247397"/>
     <Float64 name="base.I.xz" valueReference="6" description="base product of inertia about its CM, base frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.11250903544967383"/>
     <Float64 name="base.I.yz" valueReference="7" description="base product of inertia about its CM, base frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="-0.09471743412187339"/>
-    <Float64 name="grapple.m[1]" valueReference="8" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="4.0"/>
-    <Float64 name="grapple.cm[1].x" valueReference="9" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.05"/>
-    <Float64 name="grapple.cm[1].y" valueReference="10" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="grapple.cm[1].z" valueReference="11" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.04"/>
-    <Float64 name="grapple.I[1].xx" valueReference="12" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
-    <Float64 name="grapple.I[1].yy" valueReference="13" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.025"/>
-    <Float64 name="grapple.I[1].zz" valueReference="14" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.018"/>
-    <Float64 name="grapple.I[1].xy" valueReference="15" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.001"/>
-    <Float64 name="grapple.I[1].xz" valueReference="16" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="grapple.I[1].yz" valueReference="17" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="grapple.m[2]" valueReference="18" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="5.0"/>
-    <Float64 name="grapple.cm[2].x" valueReference="19" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.3"/>
-    <Float64 name="grapple.cm[2].y" valueReference="20" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.01"/>
-    <Float64 name="grapple.cm[2].z" valueReference="21" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="grapple.I[2].xx" valueReference="22" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.010175020770854413"/>
-    <Float64 name="grapple.I[2].yy" valueReference="23" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.15982497922914563"/>
-    <Float64 name="grapple.I[2].zz" valueReference="24" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.16000000000000006"/>
-    <Float64 name="grapple.I[2].xy" valueReference="25" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="-0.00549749791795606"/>
-    <Float64 name="grapple.I[2].xz" valueReference="26" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0009987502603949667"/>
-    <Float64 name="grapple.I[2].yz" valueReference="27" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="4.997916927067834e-5"/>
-    <Float64 name="grapple.m[3]" valueReference="28" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="4.3"/>
-    <Float64 name="grapple.cm[3].x" valueReference="29" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.2582027155100974"/>
-    <Float64 name="grapple.cm[3].y" valueReference="30" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="grapple.cm[3].z" valueReference="31" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.02285706600604877"/>
-    <Float64 name="grapple.I[3].xx" valueReference="32" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01209231781345674"/>
-    <Float64 name="grapple.I[3].yy" valueReference="33" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08537557469344183"/>
-    <Float64 name="grapple.I[3].zz" valueReference="34" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08208325687998509"/>
-    <Float64 name="grapple.I[3].xy" valueReference="35" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="grapple.I[3].xz" valueReference="36" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="-0.000927555707497409"/>
-    <Float64 name="grapple.I[3].yz" valueReference="37" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="grapple.m[4]" valueReference="38" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="2.0"/>
-    <Float64 name="grapple.cm[4].x" valueReference="39" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.08"/>
-    <Float64 name="grapple.cm[4].y" valueReference="40" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="grapple.cm[4].z" valueReference="41" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="grapple.I[4].xx" valueReference="42" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.006"/>
-    <Float64 name="grapple.I[4].yy" valueReference="43" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.005"/>
-    <Float64 name="grapple.I[4].zz" valueReference="44" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.005"/>
-    <Float64 name="grapple.I[4].xy" valueReference="45" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="grapple.I[4].xz" valueReference="46" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="grapple.I[4].yz" valueReference="47" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0005"/>
-    <Float64 name="tool.m[1]" valueReference="48" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="3.0"/>
-    <Float64 name="tool.cm[1].x" valueReference="49" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.06"/>
-    <Float64 name="tool.cm[1].y" valueReference="50" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="tool.cm[1].z" valueReference="51" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="tool.I[1].xx" valueReference="52" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.012"/>
-    <Float64 name="tool.I[1].yy" valueReference="53" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
-    <Float64 name="tool.I[1].zz" valueReference="54" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
-    <Float64 name="tool.I[1].xy" valueReference="55" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="tool.I[1].xz" valueReference="56" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="tool.I[1].yz" valueReference="57" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="tool.m[2]" valueReference="58" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="3.0"/>
-    <Float64 name="tool.cm[2].x" valueReference="59" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.2"/>
-    <Float64 name="tool.cm[2].y" valueReference="60" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="tool.cm[2].z" valueReference="61" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.02"/>
-    <Float64 name="tool.I[2].xx" valueReference="62" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.006"/>
-    <Float64 name="tool.I[2].yy" valueReference="63" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.05"/>
-    <Float64 name="tool.I[2].zz" valueReference="64" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.05"/>
-    <Float64 name="tool.I[2].xy" valueReference="65" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="tool.I[2].xz" valueReference="66" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.002"/>
-    <Float64 name="tool.I[2].yz" valueReference="67" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="tool.m[3]" valueReference="68" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="2.0"/>
-    <Float64 name="tool.cm[3].x" valueReference="69" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.15"/>
-    <Float64 name="tool.cm[3].y" valueReference="70" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.01"/>
-    <Float64 name="tool.cm[3].z" valueReference="71" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="tool.I[3].xx" valueReference="72" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
-    <Float64 name="tool.I[3].yy" valueReference="73" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
-    <Float64 name="tool.I[3].zz" valueReference="74" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.021"/>
-    <Float64 name="tool.I[3].xy" valueReference="75" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0005"/>
-    <Float64 name="tool.I[3].xz" valueReference="76" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="tool.I[3].yz" valueReference="77" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.m[1]" valueReference="78" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="1.5"/>
-    <Float64 name="boom.cm[1].x" valueReference="79" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="boom.cm[1].y" valueReference="80" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="boom.cm[1].z" valueReference="81" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.05"/>
-    <Float64 name="boom.I[1].xx" valueReference="82" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
-    <Float64 name="boom.I[1].yy" valueReference="83" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
-    <Float64 name="boom.I[1].zz" valueReference="84" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.003"/>
-    <Float64 name="boom.I[1].xy" valueReference="85" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.I[1].xz" valueReference="86" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.I[1].yz" valueReference="87" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.m[2]" valueReference="88" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="2.0"/>
-    <Float64 name="boom.cm[2].x" valueReference="89" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="boom.cm[2].y" valueReference="90" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="boom.cm[2].z" valueReference="91" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.35"/>
-    <Float64 name="boom.I[2].xx" valueReference="92" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08"/>
-    <Float64 name="boom.I[2].yy" valueReference="93" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08"/>
-    <Float64 name="boom.I[2].zz" valueReference="94" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.002"/>
-    <Float64 name="boom.I[2].xy" valueReference="95" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.I[2].xz" valueReference="96" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.I[2].yz" valueReference="97" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.m[3]" valueReference="98" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="1.2"/>
-    <Float64 name="boom.cm[3].x" valueReference="99" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.03"/>
-    <Float64 name="boom.cm[3].y" valueReference="100" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="boom.cm[3].z" valueReference="101" description="link CM in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.05"/>
-    <Float64 name="boom.I[3].xx" valueReference="102" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.003"/>
-    <Float64 name="boom.I[3].yy" valueReference="103" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
-    <Float64 name="boom.I[3].zz" valueReference="104" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.002"/>
-    <Float64 name="boom.I[3].xy" valueReference="105" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.I[3].xz" valueReference="106" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0003"/>
-    <Float64 name="boom.I[3].yz" valueReference="107" description="link inertia tensor about its CM, link frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="grapple.m[1]" valueReference="8" description="link mass; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg" start="4.0"/>
+    <Float64 name="grapple.cm[1].x" valueReference="9" description="link CM in the link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="m" start="0.05"/>
+    <Float64 name="grapple.cm[1].y" valueReference="10" description="link CM in the link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="grapple.cm[1].z" valueReference="11" description="link CM in the link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="m" start="0.04"/>
+    <Float64 name="grapple.I[1].xx" valueReference="12" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
+    <Float64 name="grapple.I[1].yy" valueReference="13" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.025"/>
+    <Float64 name="grapple.I[1].zz" valueReference="14" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.018"/>
+    <Float64 name="grapple.I[1].xy" valueReference="15" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.001"/>
+    <Float64 name="grapple.I[1].xz" valueReference="16" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="grapple.I[1].yz" valueReference="17" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="grapple.m[2]" valueReference="18" description="link mass; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg" start="5.0"/>
+    <Float64 name="grapple.cm[2].x" valueReference="19" description="link CM in the link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="m" start="0.3"/>
+    <Float64 name="grapple.cm[2].y" valueReference="20" description="link CM in the link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="m" start="0.01"/>
+    <Float64 name="grapple.cm[2].z" valueReference="21" description="link CM in the link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="grapple.I[2].xx" valueReference="22" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.010175020770854413"/>
+    <Float64 name="grapple.I[2].yy" valueReference="23" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.15982497922914563"/>
+    <Float64 name="grapple.I[2].zz" valueReference="24" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.16000000000000006"/>
+    <Float64 name="grapple.I[2].xy" valueReference="25" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="-0.00549749791795606"/>
+    <Float64 name="grapple.I[2].xz" valueReference="26" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0009987502603949667"/>
+    <Float64 name="grapple.I[2].yz" valueReference="27" description="link inertia tensor about its CM, link frame; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="4.997916927067834e-5"/>
+    <Float64 name="grapple.m[3]" valueReference="28" description="link mass; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg" start="4.3"/>
+    <Float64 name="grapple.cm[3].x" valueReference="29" description="link CM in the link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="m" start="0.2582027155100974"/>
+    <Float64 name="grapple.cm[3].y" valueReference="30" description="link CM in the link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="grapple.cm[3].z" valueReference="31" description="link CM in the link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="m" start="0.02285706600604877"/>
+    <Float64 name="grapple.I[3].xx" valueReference="32" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01209231781345674"/>
+    <Float64 name="grapple.I[3].yy" valueReference="33" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08537557469344183"/>
+    <Float64 name="grapple.I[3].zz" valueReference="34" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08208325687998509"/>
+    <Float64 name="grapple.I[3].xy" valueReference="35" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="grapple.I[3].xz" valueReference="36" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="-0.000927555707497409"/>
+    <Float64 name="grapple.I[3].yz" valueReference="37" description="link inertia tensor about its CM, link frame; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="grapple.m[4]" valueReference="38" description="link mass; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg" start="2.0"/>
+    <Float64 name="grapple.cm[4].x" valueReference="39" description="link CM in the link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="m" start="0.08"/>
+    <Float64 name="grapple.cm[4].y" valueReference="40" description="link CM in the link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="grapple.cm[4].z" valueReference="41" description="link CM in the link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="grapple.I[4].xx" valueReference="42" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.006"/>
+    <Float64 name="grapple.I[4].yy" valueReference="43" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.005"/>
+    <Float64 name="grapple.I[4].zz" valueReference="44" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.005"/>
+    <Float64 name="grapple.I[4].xy" valueReference="45" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="grapple.I[4].xz" valueReference="46" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="grapple.I[4].yz" valueReference="47" description="link inertia tensor about its CM, link frame; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0005"/>
+    <Float64 name="tool.m[1]" valueReference="48" description="link mass; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg" start="3.0"/>
+    <Float64 name="tool.cm[1].x" valueReference="49" description="link CM in the link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="m" start="0.06"/>
+    <Float64 name="tool.cm[1].y" valueReference="50" description="link CM in the link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="tool.cm[1].z" valueReference="51" description="link CM in the link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="tool.I[1].xx" valueReference="52" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.012"/>
+    <Float64 name="tool.I[1].yy" valueReference="53" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
+    <Float64 name="tool.I[1].zz" valueReference="54" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
+    <Float64 name="tool.I[1].xy" valueReference="55" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="tool.I[1].xz" valueReference="56" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="tool.I[1].yz" valueReference="57" description="link inertia tensor about its CM, link frame; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="tool.m[2]" valueReference="58" description="link mass; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg" start="3.0"/>
+    <Float64 name="tool.cm[2].x" valueReference="59" description="link CM in the link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="m" start="0.2"/>
+    <Float64 name="tool.cm[2].y" valueReference="60" description="link CM in the link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="tool.cm[2].z" valueReference="61" description="link CM in the link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="m" start="0.02"/>
+    <Float64 name="tool.I[2].xx" valueReference="62" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.006"/>
+    <Float64 name="tool.I[2].yy" valueReference="63" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.05"/>
+    <Float64 name="tool.I[2].zz" valueReference="64" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.05"/>
+    <Float64 name="tool.I[2].xy" valueReference="65" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="tool.I[2].xz" valueReference="66" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.002"/>
+    <Float64 name="tool.I[2].yz" valueReference="67" description="link inertia tensor about its CM, link frame; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="tool.m[3]" valueReference="68" description="link mass; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg" start="2.0"/>
+    <Float64 name="tool.cm[3].x" valueReference="69" description="link CM in the link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="m" start="0.15"/>
+    <Float64 name="tool.cm[3].y" valueReference="70" description="link CM in the link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="m" start="0.01"/>
+    <Float64 name="tool.cm[3].z" valueReference="71" description="link CM in the link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="tool.I[3].xx" valueReference="72" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
+    <Float64 name="tool.I[3].yy" valueReference="73" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
+    <Float64 name="tool.I[3].zz" valueReference="74" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.021"/>
+    <Float64 name="tool.I[3].xy" valueReference="75" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0005"/>
+    <Float64 name="tool.I[3].xz" valueReference="76" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="tool.I[3].yz" valueReference="77" description="link inertia tensor about its CM, link frame; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.m[1]" valueReference="78" description="link mass; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg" start="1.5"/>
+    <Float64 name="boom.cm[1].x" valueReference="79" description="link CM in the link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="boom.cm[1].y" valueReference="80" description="link CM in the link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="boom.cm[1].z" valueReference="81" description="link CM in the link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="m" start="0.05"/>
+    <Float64 name="boom.I[1].xx" valueReference="82" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
+    <Float64 name="boom.I[1].yy" valueReference="83" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
+    <Float64 name="boom.I[1].zz" valueReference="84" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.003"/>
+    <Float64 name="boom.I[1].xy" valueReference="85" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.I[1].xz" valueReference="86" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.I[1].yz" valueReference="87" description="link inertia tensor about its CM, link frame; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.m[2]" valueReference="88" description="link mass; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg" start="2.0"/>
+    <Float64 name="boom.cm[2].x" valueReference="89" description="link CM in the link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="boom.cm[2].y" valueReference="90" description="link CM in the link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="boom.cm[2].z" valueReference="91" description="link CM in the link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="m" start="0.35"/>
+    <Float64 name="boom.I[2].xx" valueReference="92" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08"/>
+    <Float64 name="boom.I[2].yy" valueReference="93" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.08"/>
+    <Float64 name="boom.I[2].zz" valueReference="94" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.002"/>
+    <Float64 name="boom.I[2].xy" valueReference="95" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.I[2].xz" valueReference="96" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.I[2].yz" valueReference="97" description="link inertia tensor about its CM, link frame; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.m[3]" valueReference="98" description="link mass; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg" start="1.2"/>
+    <Float64 name="boom.cm[3].x" valueReference="99" description="link CM in the link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="m" start="0.03"/>
+    <Float64 name="boom.cm[3].y" valueReference="100" description="link CM in the link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
+    <Float64 name="boom.cm[3].z" valueReference="101" description="link CM in the link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="m" start="0.05"/>
+    <Float64 name="boom.I[3].xx" valueReference="102" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.003"/>
+    <Float64 name="boom.I[3].yy" valueReference="103" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.004"/>
+    <Float64 name="boom.I[3].zz" valueReference="104" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.002"/>
+    <Float64 name="boom.I[3].xy" valueReference="105" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.I[3].xz" valueReference="106" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0003"/>
+    <Float64 name="boom.I[3].yz" valueReference="107" description="link inertia tensor about its CM, link frame; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
     <Float64 name="grapple.mount.x" valueReference="108" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.5848529298863899"/>
     <Float64 name="grapple.mount.y" valueReference="109" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.10327868852459017"/>
     <Float64 name="grapple.mount.z" valueReference="110" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.14272329298205708"/>
@@ -242,76 +242,76 @@
     <Float64 name="boom.mount.roll" valueReference="123" description="shoulder joint frame orientation in the base frame (URDF rpy)" causality="parameter" variability="fixed" declaredType="rad" start="-1.5707963267948966"/>
     <Float64 name="boom.mount.pitch" valueReference="124" description="shoulder joint frame orientation in the base frame (URDF rpy)" causality="parameter" variability="fixed" declaredType="rad" start="0.0"/>
     <Float64 name="boom.mount.yaw" valueReference="125" description="shoulder joint frame orientation in the base frame (URDF rpy)" causality="parameter" variability="fixed" declaredType="rad" start="0.2"/>
-    <Float64 name="grapple.motor.J[1]" valueReference="126" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="grapple.motor.b[1]" valueReference="127" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="grapple.motor.K[1]" valueReference="128" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="grapple.motor.R[1]" valueReference="129" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="grapple.motor.L[1]" valueReference="130" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="grapple.motor.N[1]" valueReference="131" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Float64 name="grapple.motor.J[2]" valueReference="132" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="grapple.motor.b[2]" valueReference="133" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="grapple.motor.K[2]" valueReference="134" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="grapple.motor.R[2]" valueReference="135" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="grapple.motor.L[2]" valueReference="136" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="grapple.motor.N[2]" valueReference="137" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Float64 name="grapple.motor.J[3]" valueReference="138" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="grapple.motor.b[3]" valueReference="139" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="grapple.motor.K[3]" valueReference="140" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="grapple.motor.R[3]" valueReference="141" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="grapple.motor.L[3]" valueReference="142" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="grapple.motor.N[3]" valueReference="143" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="100.0"/>
-    <Float64 name="grapple.motor.J[4]" valueReference="144" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="grapple.motor.b[4]" valueReference="145" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="grapple.motor.K[4]" valueReference="146" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="grapple.motor.R[4]" valueReference="147" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="grapple.motor.L[4]" valueReference="148" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="grapple.motor.N[4]" valueReference="149" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Float64 name="tool.motor.J[1]" valueReference="150" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="tool.motor.b[1]" valueReference="151" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="tool.motor.K[1]" valueReference="152" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="tool.motor.R[1]" valueReference="153" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="tool.motor.L[1]" valueReference="154" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="tool.motor.N[1]" valueReference="155" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Float64 name="tool.motor.J[2]" valueReference="156" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="tool.motor.b[2]" valueReference="157" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="tool.motor.K[2]" valueReference="158" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="tool.motor.R[2]" valueReference="159" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="tool.motor.L[2]" valueReference="160" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="tool.motor.N[2]" valueReference="161" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Float64 name="tool.motor.J[3]" valueReference="162" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="tool.motor.b[3]" valueReference="163" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="tool.motor.K[3]" valueReference="164" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="tool.motor.R[3]" valueReference="165" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="tool.motor.L[3]" valueReference="166" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="tool.motor.N[3]" valueReference="167" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Float64 name="boom.motor.J[1]" valueReference="168" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="boom.motor.b[1]" valueReference="169" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="boom.motor.K[1]" valueReference="170" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="boom.motor.R[1]" valueReference="171" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="boom.motor.L[1]" valueReference="172" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="boom.motor.N[1]" valueReference="173" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Float64 name="boom.motor.J[2]" valueReference="174" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
-    <Float64 name="boom.motor.b[2]" valueReference="175" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="boom.motor.K[2]" valueReference="176" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.5"/>
-    <Float64 name="boom.motor.R[2]" valueReference="177" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="boom.motor.L[2]" valueReference="178" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="boom.motor.N[2]" valueReference="179" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
-    <Float64 name="boom.motor.J[3]" valueReference="180" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
-    <Float64 name="boom.motor.b[3]" valueReference="181" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
-    <Float64 name="boom.motor.K[3]" valueReference="182" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
-    <Float64 name="boom.motor.R[3]" valueReference="183" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
-    <Float64 name="boom.motor.L[3]" valueReference="184" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
-    <Float64 name="boom.motor.N[3]" valueReference="185" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
-    <Boolean name="grapple.lock[1]" valueReference="186" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="grapple.lock[2]" valueReference="187" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="grapple.lock[3]" valueReference="188" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="grapple.lock[4]" valueReference="189" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="tool.lock[1]" valueReference="190" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="tool.lock[2]" valueReference="191" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="tool.lock[3]" valueReference="192" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="boom.lock[1]" valueReference="193" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="boom.lock[2]" valueReference="194" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="boom.lock[3]" valueReference="195" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="grapple.motor.J[1]" valueReference="126" description="rotor moment of inertia about its axis; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="grapple.motor.b[1]" valueReference="127" description="viscous friction on the rotor; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="grapple.motor.K[1]" valueReference="128" description="torque constant = back-EMF constant; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="grapple.motor.R[1]" valueReference="129" description="armature resistance; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="grapple.motor.L[1]" valueReference="130" description="armature inductance; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="grapple.motor.N[1]" valueReference="131" description="gear ratio: rotor rate / joint rate; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Float64 name="grapple.motor.J[2]" valueReference="132" description="rotor moment of inertia about its axis; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="grapple.motor.b[2]" valueReference="133" description="viscous friction on the rotor; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="grapple.motor.K[2]" valueReference="134" description="torque constant = back-EMF constant; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="grapple.motor.R[2]" valueReference="135" description="armature resistance; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="grapple.motor.L[2]" valueReference="136" description="armature inductance; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="grapple.motor.N[2]" valueReference="137" description="gear ratio: rotor rate / joint rate; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Float64 name="grapple.motor.J[3]" valueReference="138" description="rotor moment of inertia about its axis; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="grapple.motor.b[3]" valueReference="139" description="viscous friction on the rotor; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="grapple.motor.K[3]" valueReference="140" description="torque constant = back-EMF constant; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="grapple.motor.R[3]" valueReference="141" description="armature resistance; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="grapple.motor.L[3]" valueReference="142" description="armature inductance; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="grapple.motor.N[3]" valueReference="143" description="gear ratio: rotor rate / joint rate; URDF joint grapple_elbow" causality="parameter" variability="fixed" declaredType="1" start="100.0"/>
+    <Float64 name="grapple.motor.J[4]" valueReference="144" description="rotor moment of inertia about its axis; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="grapple.motor.b[4]" valueReference="145" description="viscous friction on the rotor; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="grapple.motor.K[4]" valueReference="146" description="torque constant = back-EMF constant; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="grapple.motor.R[4]" valueReference="147" description="armature resistance; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="grapple.motor.L[4]" valueReference="148" description="armature inductance; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="grapple.motor.N[4]" valueReference="149" description="gear ratio: rotor rate / joint rate; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Float64 name="tool.motor.J[1]" valueReference="150" description="rotor moment of inertia about its axis; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="tool.motor.b[1]" valueReference="151" description="viscous friction on the rotor; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="tool.motor.K[1]" valueReference="152" description="torque constant = back-EMF constant; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="tool.motor.R[1]" valueReference="153" description="armature resistance; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="tool.motor.L[1]" valueReference="154" description="armature inductance; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="tool.motor.N[1]" valueReference="155" description="gear ratio: rotor rate / joint rate; URDF joint tool_roll" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Float64 name="tool.motor.J[2]" valueReference="156" description="rotor moment of inertia about its axis; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="tool.motor.b[2]" valueReference="157" description="viscous friction on the rotor; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="tool.motor.K[2]" valueReference="158" description="torque constant = back-EMF constant; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="tool.motor.R[2]" valueReference="159" description="armature resistance; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="tool.motor.L[2]" valueReference="160" description="armature inductance; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="tool.motor.N[2]" valueReference="161" description="gear ratio: rotor rate / joint rate; URDF joint tool_pitch" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Float64 name="tool.motor.J[3]" valueReference="162" description="rotor moment of inertia about its axis; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="tool.motor.b[3]" valueReference="163" description="viscous friction on the rotor; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="tool.motor.K[3]" valueReference="164" description="torque constant = back-EMF constant; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="tool.motor.R[3]" valueReference="165" description="armature resistance; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="tool.motor.L[3]" valueReference="166" description="armature inductance; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="tool.motor.N[3]" valueReference="167" description="gear ratio: rotor rate / joint rate; URDF joint tool_yaw" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Float64 name="boom.motor.J[1]" valueReference="168" description="rotor moment of inertia about its axis; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="boom.motor.b[1]" valueReference="169" description="viscous friction on the rotor; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="boom.motor.K[1]" valueReference="170" description="torque constant = back-EMF constant; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="boom.motor.R[1]" valueReference="171" description="armature resistance; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="boom.motor.L[1]" valueReference="172" description="armature inductance; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="boom.motor.N[1]" valueReference="173" description="gear ratio: rotor rate / joint rate; URDF joint boom_base" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Float64 name="boom.motor.J[2]" valueReference="174" description="rotor moment of inertia about its axis; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.0"/>
+    <Float64 name="boom.motor.b[2]" valueReference="175" description="viscous friction on the rotor; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="boom.motor.K[2]" valueReference="176" description="torque constant = back-EMF constant; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.5"/>
+    <Float64 name="boom.motor.R[2]" valueReference="177" description="armature resistance; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="boom.motor.L[2]" valueReference="178" description="armature inductance; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="boom.motor.N[2]" valueReference="179" description="gear ratio: rotor rate / joint rate; URDF joint boom_hinge" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
+    <Float64 name="boom.motor.J[3]" valueReference="180" description="rotor moment of inertia about its axis; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="kg.m2" start="5e-5"/>
+    <Float64 name="boom.motor.b[3]" valueReference="181" description="viscous friction on the rotor; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="1e-5"/>
+    <Float64 name="boom.motor.K[3]" valueReference="182" description="torque constant = back-EMF constant; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.05"/>
+    <Float64 name="boom.motor.R[3]" valueReference="183" description="armature resistance; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="Ohm" start="1.0"/>
+    <Float64 name="boom.motor.L[3]" valueReference="184" description="armature inductance; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="H" start="0.01"/>
+    <Float64 name="boom.motor.N[3]" valueReference="185" description="gear ratio: rotor rate / joint rate; URDF joint boom_pan" causality="parameter" variability="fixed" declaredType="1" start="50.0"/>
+    <Boolean name="grapple.lock[1]" valueReference="186" description="hold this joint rigidly at its start angle; URDF joint grapple_shoulder_yaw" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="grapple.lock[2]" valueReference="187" description="hold this joint rigidly at its start angle; URDF joint grapple_shoulder_pitch" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="grapple.lock[3]" valueReference="188" description="hold this joint rigidly at its start angle; URDF joint grapple_elbow" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="grapple.lock[4]" valueReference="189" description="hold this joint rigidly at its start angle; URDF joint grapple_wrist_roll" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="tool.lock[1]" valueReference="190" description="hold this joint rigidly at its start angle; URDF joint tool_roll" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="tool.lock[2]" valueReference="191" description="hold this joint rigidly at its start angle; URDF joint tool_pitch" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="tool.lock[3]" valueReference="192" description="hold this joint rigidly at its start angle; URDF joint tool_yaw" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="boom.lock[1]" valueReference="193" description="hold this joint rigidly at its start angle; URDF joint boom_base" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="boom.lock[2]" valueReference="194" description="hold this joint rigidly at its start angle; URDF joint boom_hinge" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="boom.lock[3]" valueReference="195" description="hold this joint rigidly at its start angle; URDF joint boom_pan" causality="parameter" variability="fixed" start="false"/>
     <Int32 name="drive" valueReference="196" description="1 = voltage drive (inputs V), 2 = servo drive (inputs q_ref, dq_ref, ddq_ref)" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
     <Float64 name="servo.kp" valueReference="197" description="servo position gain" causality="parameter" variability="fixed" declaredType="1/s2" min="0.0" start="25.0"/>
     <Float64 name="servo.kd" valueReference="198" description="servo rate gain" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="10.0"/>
@@ -325,86 +325,86 @@
     <Float64 name="base.roll" valueReference="206" description="base attitude: roll of the ZYX angles" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
     <Float64 name="base.pitch" valueReference="207" description="base attitude: pitch of the ZYX angles" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
     <Float64 name="base.theta" valueReference="208" description="base attitude: yaw of the ZYX angles (about z)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.q[1]" valueReference="209" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.q[2]" valueReference="210" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.4"/>
-    <Float64 name="grapple.q[3]" valueReference="211" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="1.1"/>
-    <Float64 name="grapple.q[4]" valueReference="212" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q[1]" valueReference="213" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q[2]" valueReference="214" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.6"/>
-    <Float64 name="tool.q[3]" valueReference="215" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.3"/>
-    <Float64 name="boom.q[1]" valueReference="216" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="boom.q[2]" valueReference="217" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.2"/>
-    <Float64 name="boom.q[3]" valueReference="218" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.dq[1]" valueReference="219" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq[2]" valueReference="220" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq[3]" valueReference="221" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq[4]" valueReference="222" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq[1]" valueReference="223" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq[2]" valueReference="224" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq[3]" valueReference="225" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq[1]" valueReference="226" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq[2]" valueReference="227" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq[3]" valueReference="228" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.V[1]" valueReference="229" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.V[2]" valueReference="230" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.V[3]" valueReference="231" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.V[4]" valueReference="232" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="tool.V[1]" valueReference="233" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="tool.V[2]" valueReference="234" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="tool.V[3]" valueReference="235" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="boom.V[1]" valueReference="236" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="boom.V[2]" valueReference="237" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="boom.V[3]" valueReference="238" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.q_ref[1]" valueReference="239" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.q_ref[2]" valueReference="240" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="-0.4"/>
-    <Float64 name="grapple.q_ref[3]" valueReference="241" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="1.1"/>
-    <Float64 name="grapple.q_ref[4]" valueReference="242" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q_ref[1]" valueReference="243" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q_ref[2]" valueReference="244" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.6"/>
-    <Float64 name="tool.q_ref[3]" valueReference="245" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="-0.3"/>
-    <Float64 name="boom.q_ref[1]" valueReference="246" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="boom.q_ref[2]" valueReference="247" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.2"/>
-    <Float64 name="boom.q_ref[3]" valueReference="248" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.dq_ref[1]" valueReference="249" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq_ref[2]" valueReference="250" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq_ref[3]" valueReference="251" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq_ref[4]" valueReference="252" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq_ref[1]" valueReference="253" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq_ref[2]" valueReference="254" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq_ref[3]" valueReference="255" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq_ref[1]" valueReference="256" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq_ref[2]" valueReference="257" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq_ref[3]" valueReference="258" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[1]" valueReference="259" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[2]" valueReference="260" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[3]" valueReference="261" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[4]" valueReference="262" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="tool.ddq_ref[1]" valueReference="263" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="tool.ddq_ref[2]" valueReference="264" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="tool.ddq_ref[3]" valueReference="265" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="boom.ddq_ref[1]" valueReference="266" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="boom.ddq_ref[2]" valueReference="267" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="boom.ddq_ref[3]" valueReference="268" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[1]" valueReference="269" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[2]" valueReference="270" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[3]" valueReference="271" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[4]" valueReference="272" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="tool.dddq_ref[1]" valueReference="273" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="tool.dddq_ref[2]" valueReference="274" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="tool.dddq_ref[3]" valueReference="275" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="boom.dddq_ref[1]" valueReference="276" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="boom.dddq_ref[2]" valueReference="277" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="boom.dddq_ref[3]" valueReference="278" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[1]" valueReference="279" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[2]" valueReference="280" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[3]" valueReference="281" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[4]" valueReference="282" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="tool.ddddq_ref[1]" valueReference="283" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="tool.ddddq_ref[2]" valueReference="284" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="tool.ddddq_ref[3]" valueReference="285" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="boom.ddddq_ref[1]" valueReference="286" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="boom.ddddq_ref[2]" valueReference="287" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="boom.ddddq_ref[3]" valueReference="288" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.q[1]" valueReference="209" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.q[2]" valueReference="210" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.4"/>
+    <Float64 name="grapple.q[3]" valueReference="211" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad" start="1.1"/>
+    <Float64 name="grapple.q[4]" valueReference="212" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q[1]" valueReference="213" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_roll" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q[2]" valueReference="214" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.6"/>
+    <Float64 name="tool.q[3]" valueReference="215" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.3"/>
+    <Float64 name="boom.q[1]" valueReference="216" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_base" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="boom.q[2]" valueReference="217" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_hinge" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.2"/>
+    <Float64 name="boom.q[3]" valueReference="218" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_pan" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.dq[1]" valueReference="219" description="joint rate; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq[2]" valueReference="220" description="joint rate; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq[3]" valueReference="221" description="joint rate; URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq[4]" valueReference="222" description="joint rate; URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq[1]" valueReference="223" description="joint rate; URDF joint tool_roll" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq[2]" valueReference="224" description="joint rate; URDF joint tool_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq[3]" valueReference="225" description="joint rate; URDF joint tool_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq[1]" valueReference="226" description="joint rate; URDF joint boom_base" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq[2]" valueReference="227" description="joint rate; URDF joint boom_hinge" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq[3]" valueReference="228" description="joint rate; URDF joint boom_pan" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.V[1]" valueReference="229" description="motor voltage (voltage drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.V[2]" valueReference="230" description="motor voltage (voltage drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.V[3]" valueReference="231" description="motor voltage (voltage drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.V[4]" valueReference="232" description="motor voltage (voltage drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="tool.V[1]" valueReference="233" description="motor voltage (voltage drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="tool.V[2]" valueReference="234" description="motor voltage (voltage drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="tool.V[3]" valueReference="235" description="motor voltage (voltage drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="boom.V[1]" valueReference="236" description="motor voltage (voltage drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="boom.V[2]" valueReference="237" description="motor voltage (voltage drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="boom.V[3]" valueReference="238" description="motor voltage (voltage drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.q_ref[1]" valueReference="239" description="reference joint angle (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.q_ref[2]" valueReference="240" description="reference joint angle (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad" start="-0.4"/>
+    <Float64 name="grapple.q_ref[3]" valueReference="241" description="reference joint angle (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad" start="1.1"/>
+    <Float64 name="grapple.q_ref[4]" valueReference="242" description="reference joint angle (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q_ref[1]" valueReference="243" description="reference joint angle (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q_ref[2]" valueReference="244" description="reference joint angle (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad" start="0.6"/>
+    <Float64 name="tool.q_ref[3]" valueReference="245" description="reference joint angle (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad" start="-0.3"/>
+    <Float64 name="boom.q_ref[1]" valueReference="246" description="reference joint angle (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="boom.q_ref[2]" valueReference="247" description="reference joint angle (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad" start="0.2"/>
+    <Float64 name="boom.q_ref[3]" valueReference="248" description="reference joint angle (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.dq_ref[1]" valueReference="249" description="reference joint rate (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq_ref[2]" valueReference="250" description="reference joint rate (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq_ref[3]" valueReference="251" description="reference joint rate (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq_ref[4]" valueReference="252" description="reference joint rate (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq_ref[1]" valueReference="253" description="reference joint rate (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq_ref[2]" valueReference="254" description="reference joint rate (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq_ref[3]" valueReference="255" description="reference joint rate (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq_ref[1]" valueReference="256" description="reference joint rate (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq_ref[2]" valueReference="257" description="reference joint rate (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq_ref[3]" valueReference="258" description="reference joint rate (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[1]" valueReference="259" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[2]" valueReference="260" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[3]" valueReference="261" description="reference joint acceleration (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[4]" valueReference="262" description="reference joint acceleration (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="tool.ddq_ref[1]" valueReference="263" description="reference joint acceleration (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="tool.ddq_ref[2]" valueReference="264" description="reference joint acceleration (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="tool.ddq_ref[3]" valueReference="265" description="reference joint acceleration (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="boom.ddq_ref[1]" valueReference="266" description="reference joint acceleration (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="boom.ddq_ref[2]" valueReference="267" description="reference joint acceleration (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="boom.ddq_ref[3]" valueReference="268" description="reference joint acceleration (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[1]" valueReference="269" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[2]" valueReference="270" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[3]" valueReference="271" description="reference joint jerk (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[4]" valueReference="272" description="reference joint jerk (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="tool.dddq_ref[1]" valueReference="273" description="reference joint jerk (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="tool.dddq_ref[2]" valueReference="274" description="reference joint jerk (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="tool.dddq_ref[3]" valueReference="275" description="reference joint jerk (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="boom.dddq_ref[1]" valueReference="276" description="reference joint jerk (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="boom.dddq_ref[2]" valueReference="277" description="reference joint jerk (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="boom.dddq_ref[3]" valueReference="278" description="reference joint jerk (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[1]" valueReference="279" description="reference joint snap (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[2]" valueReference="280" description="reference joint snap (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[3]" valueReference="281" description="reference joint snap (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[4]" valueReference="282" description="reference joint snap (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[1]" valueReference="283" description="reference joint snap (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[2]" valueReference="284" description="reference joint snap (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[3]" valueReference="285" description="reference joint snap (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[1]" valueReference="286" description="reference joint snap (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[2]" valueReference="287" description="reference joint snap (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[3]" valueReference="288" description="reference joint snap (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
     <Float64 name="base.quaternion.w" valueReference="289" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous" declaredType="1"/>
     <Float64 name="base.quaternion.x" valueReference="290" description="base attitude quaternion, x" causality="output" variability="continuous" declaredType="1"/>
     <Float64 name="base.quaternion.y" valueReference="291" description="base attitude quaternion, y" causality="output" variability="continuous" declaredType="1"/>
@@ -422,36 +422,36 @@
     <Float64 name="system.L.y" valueReference="303" description="angular momentum about the system CM, y" causality="output" variability="continuous" declaredType="kg.m2/s"/>
     <Float64 name="system.L.z" valueReference="304" description="angular momentum about the system CM, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
     <Float64 name="system.energy" valueReference="305" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
-    <Float64 name="grapple.current[1]" valueReference="306" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[2]" valueReference="307" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[3]" valueReference="308" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[4]" valueReference="309" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[1]" valueReference="310" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[2]" valueReference="311" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[3]" valueReference="312" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[1]" valueReference="313" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[2]" valueReference="314" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[3]" valueReference="315" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.torque[1]" valueReference="316" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[2]" valueReference="317" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[3]" valueReference="318" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[4]" valueReference="319" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[1]" valueReference="320" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[2]" valueReference="321" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[3]" valueReference="322" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[1]" valueReference="323" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[2]" valueReference="324" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[3]" valueReference="325" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.voltage[1]" valueReference="326" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[2]" valueReference="327" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[3]" valueReference="328" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[4]" valueReference="329" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[1]" valueReference="330" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[2]" valueReference="331" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[3]" valueReference="332" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[1]" valueReference="333" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[2]" valueReference="334" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[3]" valueReference="335" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.current[1]" valueReference="306" description="armature current; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[2]" valueReference="307" description="armature current; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[3]" valueReference="308" description="armature current; URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[4]" valueReference="309" description="armature current; URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[1]" valueReference="310" description="armature current; URDF joint tool_roll" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[2]" valueReference="311" description="armature current; URDF joint tool_pitch" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[3]" valueReference="312" description="armature current; URDF joint tool_yaw" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[1]" valueReference="313" description="armature current; URDF joint boom_base" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[2]" valueReference="314" description="armature current; URDF joint boom_hinge" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[3]" valueReference="315" description="armature current; URDF joint boom_pan" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.torque[1]" valueReference="316" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[2]" valueReference="317" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[3]" valueReference="318" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[4]" valueReference="319" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[1]" valueReference="320" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_roll" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[2]" valueReference="321" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_pitch" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[3]" valueReference="322" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_yaw" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[1]" valueReference="323" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_base" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[2]" valueReference="324" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_hinge" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[3]" valueReference="325" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_pan" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.voltage[1]" valueReference="326" description="voltage applied to the motor; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[2]" valueReference="327" description="voltage applied to the motor; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[3]" valueReference="328" description="voltage applied to the motor; URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[4]" valueReference="329" description="voltage applied to the motor; URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[1]" valueReference="330" description="voltage applied to the motor; URDF joint tool_roll" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[2]" valueReference="331" description="voltage applied to the motor; URDF joint tool_pitch" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[3]" valueReference="332" description="voltage applied to the motor; URDF joint tool_yaw" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[1]" valueReference="333" description="voltage applied to the motor; URDF joint boom_base" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[2]" valueReference="334" description="voltage applied to the motor; URDF joint boom_hinge" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[3]" valueReference="335" description="voltage applied to the motor; URDF joint boom_pan" causality="output" variability="continuous" declaredType="V"/>
     <Float64 name="grapple.tip.x" valueReference="336" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="grapple.tip.y" valueReference="337" description="tip y" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="grapple.tip.z" valueReference="338" description="tip z" causality="output" variability="continuous" declaredType="m"/>

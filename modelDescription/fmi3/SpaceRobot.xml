@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{a13153ff-8b1c-57e8-896a-2d9e38a08df8}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{71cd4550-e5b0-5518-80d6-b0f0b3289ef9}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -121,54 +121,54 @@
     <Float64 name="base.I.xx" valueReference="2" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.4"/>
     <Float64 name="base.I.yy" valueReference="3" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.4"/>
     <Float64 name="base.I.zz" valueReference="4" description="base moment of inertia about its CM, base frame" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.4"/>
-    <Float64 name="mission.m[1]" valueReference="5" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
-    <Float64 name="mission.a[1]" valueReference="6" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.4"/>
-    <Float64 name="mission.l[1]" valueReference="7" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed" declaredType="m" start="0.2"/>
-    <Float64 name="mission.I[1]" valueReference="8" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.03"/>
-    <Float64 name="mission.m[2]" valueReference="9" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
-    <Float64 name="mission.a[2]" valueReference="10" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.3"/>
-    <Float64 name="mission.l[2]" valueReference="11" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed" declaredType="m" start="0.15"/>
-    <Float64 name="mission.I[2]" valueReference="12" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
-    <Float64 name="balance.m[1]" valueReference="13" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
-    <Float64 name="balance.a[1]" valueReference="14" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.4"/>
-    <Float64 name="balance.l[1]" valueReference="15" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed" declaredType="m" start="0.2"/>
-    <Float64 name="balance.I[1]" valueReference="16" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.03"/>
-    <Float64 name="balance.m[2]" valueReference="17" description="link mass" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
-    <Float64 name="balance.a[2]" valueReference="18" description="link length: x of the next joint (or the tip) in the link frame" causality="parameter" variability="fixed" declaredType="m" start="0.3"/>
-    <Float64 name="balance.l[2]" valueReference="19" description="x of the link CM in the link frame (distance from its proximal joint)" causality="parameter" variability="fixed" declaredType="m" start="0.15"/>
-    <Float64 name="balance.I[2]" valueReference="20" description="link moment of inertia about its CM about the joint axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
+    <Float64 name="mission.m[1]" valueReference="5" description="link mass; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
+    <Float64 name="mission.a[1]" valueReference="6" description="link length: x of the next joint (or the tip) in the link frame; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="m" start="0.4"/>
+    <Float64 name="mission.l[1]" valueReference="7" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="m" start="0.2"/>
+    <Float64 name="mission.I[1]" valueReference="8" description="link moment of inertia about its CM about the joint axis; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.03"/>
+    <Float64 name="mission.m[2]" valueReference="9" description="link mass; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
+    <Float64 name="mission.a[2]" valueReference="10" description="link length: x of the next joint (or the tip) in the link frame; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="m" start="0.3"/>
+    <Float64 name="mission.l[2]" valueReference="11" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="m" start="0.15"/>
+    <Float64 name="mission.I[2]" valueReference="12" description="link moment of inertia about its CM about the joint axis; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
+    <Float64 name="balance.m[1]" valueReference="13" description="link mass; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
+    <Float64 name="balance.a[1]" valueReference="14" description="link length: x of the next joint (or the tip) in the link frame; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="m" start="0.4"/>
+    <Float64 name="balance.l[1]" valueReference="15" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="m" start="0.2"/>
+    <Float64 name="balance.I[1]" valueReference="16" description="link moment of inertia about its CM about the joint axis; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.03"/>
+    <Float64 name="balance.m[2]" valueReference="17" description="link mass; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="kg" start="0.2942"/>
+    <Float64 name="balance.a[2]" valueReference="18" description="link length: x of the next joint (or the tip) in the link frame; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="m" start="0.3"/>
+    <Float64 name="balance.l[2]" valueReference="19" description="x of the link CM in the link frame (distance from its proximal joint); URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="m" start="0.15"/>
+    <Float64 name="balance.I[2]" valueReference="20" description="link moment of inertia about its CM about the joint axis; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.02"/>
     <Float64 name="mission.mount.x" valueReference="21" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.5"/>
     <Float64 name="mission.mount.y" valueReference="22" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
     <Float64 name="balance.mount.x" valueReference="23" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="-0.5"/>
     <Float64 name="balance.mount.y" valueReference="24" description="shoulder joint position in the base frame, from the base CM" causality="parameter" variability="fixed" declaredType="m" start="0.0"/>
-    <Float64 name="mission.motor.J[1]" valueReference="25" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
-    <Float64 name="mission.motor.b[1]" valueReference="26" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
-    <Float64 name="mission.motor.K[1]" valueReference="27" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
-    <Float64 name="mission.motor.R[1]" valueReference="28" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
-    <Float64 name="mission.motor.L[1]" valueReference="29" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
-    <Float64 name="mission.motor.N[1]" valueReference="30" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
-    <Float64 name="mission.motor.J[2]" valueReference="31" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
-    <Float64 name="mission.motor.b[2]" valueReference="32" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
-    <Float64 name="mission.motor.K[2]" valueReference="33" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
-    <Float64 name="mission.motor.R[2]" valueReference="34" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
-    <Float64 name="mission.motor.L[2]" valueReference="35" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
-    <Float64 name="mission.motor.N[2]" valueReference="36" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
-    <Float64 name="balance.motor.J[1]" valueReference="37" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
-    <Float64 name="balance.motor.b[1]" valueReference="38" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
-    <Float64 name="balance.motor.K[1]" valueReference="39" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
-    <Float64 name="balance.motor.R[1]" valueReference="40" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
-    <Float64 name="balance.motor.L[1]" valueReference="41" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
-    <Float64 name="balance.motor.N[1]" valueReference="42" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
-    <Float64 name="balance.motor.J[2]" valueReference="43" description="rotor moment of inertia about its axis" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
-    <Float64 name="balance.motor.b[2]" valueReference="44" description="viscous friction on the rotor" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
-    <Float64 name="balance.motor.K[2]" valueReference="45" description="torque constant = back-EMF constant" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
-    <Float64 name="balance.motor.R[2]" valueReference="46" description="armature resistance" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
-    <Float64 name="balance.motor.L[2]" valueReference="47" description="armature inductance" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
-    <Float64 name="balance.motor.N[2]" valueReference="48" description="gear ratio: rotor rate / joint rate" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
-    <Boolean name="mission.lock[1]" valueReference="49" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="mission.lock[2]" valueReference="50" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="balance.lock[1]" valueReference="51" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
-    <Boolean name="balance.lock[2]" valueReference="52" description="hold this joint rigidly at its start angle" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="mission.motor.J[1]" valueReference="25" description="rotor moment of inertia about its axis; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
+    <Float64 name="mission.motor.b[1]" valueReference="26" description="viscous friction on the rotor; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="mission.motor.K[1]" valueReference="27" description="torque constant = back-EMF constant; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="mission.motor.R[1]" valueReference="28" description="armature resistance; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="mission.motor.L[1]" valueReference="29" description="armature inductance; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="mission.motor.N[1]" valueReference="30" description="gear ratio: rotor rate / joint rate; URDF joint mission_shoulder" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
+    <Float64 name="mission.motor.J[2]" valueReference="31" description="rotor moment of inertia about its axis; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
+    <Float64 name="mission.motor.b[2]" valueReference="32" description="viscous friction on the rotor; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="mission.motor.K[2]" valueReference="33" description="torque constant = back-EMF constant; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="mission.motor.R[2]" valueReference="34" description="armature resistance; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="mission.motor.L[2]" valueReference="35" description="armature inductance; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="mission.motor.N[2]" valueReference="36" description="gear ratio: rotor rate / joint rate; URDF joint mission_elbow" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
+    <Float64 name="balance.motor.J[1]" valueReference="37" description="rotor moment of inertia about its axis; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
+    <Float64 name="balance.motor.b[1]" valueReference="38" description="viscous friction on the rotor; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="balance.motor.K[1]" valueReference="39" description="torque constant = back-EMF constant; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="balance.motor.R[1]" valueReference="40" description="armature resistance; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="balance.motor.L[1]" valueReference="41" description="armature inductance; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="balance.motor.N[1]" valueReference="42" description="gear ratio: rotor rate / joint rate; URDF joint balance_shoulder" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
+    <Float64 name="balance.motor.J[2]" valueReference="43" description="rotor moment of inertia about its axis; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="kg.m2" start="0.01"/>
+    <Float64 name="balance.motor.b[2]" valueReference="44" description="viscous friction on the rotor; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="N.m.s/rad" start="0.0001"/>
+    <Float64 name="balance.motor.K[2]" valueReference="45" description="torque constant = back-EMF constant; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="N.m/A" start="0.01"/>
+    <Float64 name="balance.motor.R[2]" valueReference="46" description="armature resistance; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="Ohm" start="0.1"/>
+    <Float64 name="balance.motor.L[2]" valueReference="47" description="armature inductance; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="H" start="0.5"/>
+    <Float64 name="balance.motor.N[2]" valueReference="48" description="gear ratio: rotor rate / joint rate; URDF joint balance_elbow" causality="parameter" variability="fixed" declaredType="1" start="1.0"/>
+    <Boolean name="mission.lock[1]" valueReference="49" description="hold this joint rigidly at its start angle; URDF joint mission_shoulder" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="mission.lock[2]" valueReference="50" description="hold this joint rigidly at its start angle; URDF joint mission_elbow" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="balance.lock[1]" valueReference="51" description="hold this joint rigidly at its start angle; URDF joint balance_shoulder" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="balance.lock[2]" valueReference="52" description="hold this joint rigidly at its start angle; URDF joint balance_elbow" causality="parameter" variability="fixed" start="false"/>
     <Int32 name="drive" valueReference="53" description="1 = voltage drive (inputs V), 2 = servo drive (inputs q_ref, dq_ref, ddq_ref)" causality="parameter" variability="fixed" min="1" max="2" start="1"/>
     <Float64 name="servo.kp" valueReference="54" description="servo position gain" causality="parameter" variability="fixed" declaredType="1/s2" min="0.0" start="100.0"/>
     <Float64 name="servo.kd" valueReference="55" description="servo rate gain" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="20.0"/>
@@ -179,38 +179,38 @@
     <Float64 name="base.x" valueReference="60" description="base CM x (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
     <Float64 name="base.y" valueReference="61" description="base CM y (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
     <Float64 name="base.theta" valueReference="62" description="base attitude about z" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="mission.q[1]" valueReference="63" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="mission.q[2]" valueReference="64" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.5235987755982988"/>
-    <Float64 name="balance.q[1]" valueReference="65" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="3.141592653589793"/>
-    <Float64 name="balance.q[2]" valueReference="66" description="joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.5235987755982988"/>
-    <Float64 name="mission.dq[1]" valueReference="67" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="mission.dq[2]" valueReference="68" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="balance.dq[1]" valueReference="69" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="balance.dq[2]" valueReference="70" description="joint rate" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="mission.V[1]" valueReference="71" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="mission.V[2]" valueReference="72" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="balance.V[1]" valueReference="73" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="balance.V[2]" valueReference="74" description="motor voltage (voltage drive)" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="mission.q_ref[1]" valueReference="75" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="mission.q_ref[2]" valueReference="76" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="0.5235987755982988"/>
-    <Float64 name="balance.q_ref[1]" valueReference="77" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="3.141592653589793"/>
-    <Float64 name="balance.q_ref[2]" valueReference="78" description="reference joint angle (servo drive)" causality="input" variability="continuous" declaredType="rad" start="-0.5235987755982988"/>
-    <Float64 name="mission.dq_ref[1]" valueReference="79" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="mission.dq_ref[2]" valueReference="80" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="balance.dq_ref[1]" valueReference="81" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="balance.dq_ref[2]" valueReference="82" description="reference joint rate (servo drive)" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="mission.ddq_ref[1]" valueReference="83" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="mission.ddq_ref[2]" valueReference="84" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="balance.ddq_ref[1]" valueReference="85" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="balance.ddq_ref[2]" valueReference="86" description="reference joint acceleration (servo drive)" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="mission.dddq_ref[1]" valueReference="87" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="mission.dddq_ref[2]" valueReference="88" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="balance.dddq_ref[1]" valueReference="89" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="balance.dddq_ref[2]" valueReference="90" description="reference joint jerk (servo drive)" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="mission.ddddq_ref[1]" valueReference="91" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="mission.ddddq_ref[2]" valueReference="92" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="balance.ddddq_ref[1]" valueReference="93" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="balance.ddddq_ref[2]" valueReference="94" description="reference joint snap (servo drive)" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="mission.q[1]" valueReference="63" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="mission.q[2]" valueReference="64" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.5235987755982988"/>
+    <Float64 name="balance.q[1]" valueReference="65" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact" declaredType="rad" start="3.141592653589793"/>
+    <Float64 name="balance.q[2]" valueReference="66" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.5235987755982988"/>
+    <Float64 name="mission.dq[1]" valueReference="67" description="joint rate; URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="mission.dq[2]" valueReference="68" description="joint rate; URDF joint mission_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="balance.dq[1]" valueReference="69" description="joint rate; URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="balance.dq[2]" valueReference="70" description="joint rate; URDF joint balance_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="mission.V[1]" valueReference="71" description="motor voltage (voltage drive); URDF joint mission_shoulder" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="mission.V[2]" valueReference="72" description="motor voltage (voltage drive); URDF joint mission_elbow" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="balance.V[1]" valueReference="73" description="motor voltage (voltage drive); URDF joint balance_shoulder" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="balance.V[2]" valueReference="74" description="motor voltage (voltage drive); URDF joint balance_elbow" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="mission.q_ref[1]" valueReference="75" description="reference joint angle (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="mission.q_ref[2]" valueReference="76" description="reference joint angle (servo drive); URDF joint mission_elbow" causality="input" variability="continuous" declaredType="rad" start="0.5235987755982988"/>
+    <Float64 name="balance.q_ref[1]" valueReference="77" description="reference joint angle (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous" declaredType="rad" start="3.141592653589793"/>
+    <Float64 name="balance.q_ref[2]" valueReference="78" description="reference joint angle (servo drive); URDF joint balance_elbow" causality="input" variability="continuous" declaredType="rad" start="-0.5235987755982988"/>
+    <Float64 name="mission.dq_ref[1]" valueReference="79" description="reference joint rate (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="mission.dq_ref[2]" valueReference="80" description="reference joint rate (servo drive); URDF joint mission_elbow" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="balance.dq_ref[1]" valueReference="81" description="reference joint rate (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="balance.dq_ref[2]" valueReference="82" description="reference joint rate (servo drive); URDF joint balance_elbow" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="mission.ddq_ref[1]" valueReference="83" description="reference joint acceleration (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="mission.ddq_ref[2]" valueReference="84" description="reference joint acceleration (servo drive); URDF joint mission_elbow" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="balance.ddq_ref[1]" valueReference="85" description="reference joint acceleration (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="balance.ddq_ref[2]" valueReference="86" description="reference joint acceleration (servo drive); URDF joint balance_elbow" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="mission.dddq_ref[1]" valueReference="87" description="reference joint jerk (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="mission.dddq_ref[2]" valueReference="88" description="reference joint jerk (servo drive); URDF joint mission_elbow" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="balance.dddq_ref[1]" valueReference="89" description="reference joint jerk (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="balance.dddq_ref[2]" valueReference="90" description="reference joint jerk (servo drive); URDF joint balance_elbow" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="mission.ddddq_ref[1]" valueReference="91" description="reference joint snap (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="mission.ddddq_ref[2]" valueReference="92" description="reference joint snap (servo drive); URDF joint mission_elbow" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="balance.ddddq_ref[1]" valueReference="93" description="reference joint snap (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="balance.ddddq_ref[2]" valueReference="94" description="reference joint snap (servo drive); URDF joint balance_elbow" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
     <Float64 name="base.z" valueReference="95" description="base CM z (inertial)" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="base.omega" valueReference="96" description="base angular rate about z" causality="output" variability="continuous" declaredType="rad/s"/>
     <Float64 name="system.cm.x" valueReference="97" description="system CM x" causality="output" variability="continuous" declaredType="m"/>
@@ -219,22 +219,22 @@
     <Float64 name="system.p.y" valueReference="100" description="linear momentum y" causality="output" variability="continuous" declaredType="kg.m/s"/>
     <Float64 name="system.L.z" valueReference="101" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
     <Float64 name="system.energy" valueReference="102" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
-    <Float64 name="mission.theta[1]" valueReference="103" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="mission.theta[2]" valueReference="104" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="balance.theta[1]" valueReference="105" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="balance.theta[2]" valueReference="106" description="absolute link angle from the inertial x axis" causality="output" variability="continuous" declaredType="rad"/>
-    <Float64 name="mission.current[1]" valueReference="107" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="mission.current[2]" valueReference="108" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="balance.current[1]" valueReference="109" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="balance.current[2]" valueReference="110" description="armature current" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="mission.torque[1]" valueReference="111" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="mission.torque[2]" valueReference="112" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="balance.torque[1]" valueReference="113" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="balance.torque[2]" valueReference="114" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked)" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="mission.voltage[1]" valueReference="115" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="mission.voltage[2]" valueReference="116" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="balance.voltage[1]" valueReference="117" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="balance.voltage[2]" valueReference="118" description="voltage applied to the motor" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="mission.theta[1]" valueReference="103" description="absolute link angle from the inertial x axis; URDF joint mission_shoulder" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="mission.theta[2]" valueReference="104" description="absolute link angle from the inertial x axis; URDF joint mission_elbow" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="balance.theta[1]" valueReference="105" description="absolute link angle from the inertial x axis; URDF joint balance_shoulder" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="balance.theta[2]" valueReference="106" description="absolute link angle from the inertial x axis; URDF joint balance_elbow" causality="output" variability="continuous" declaredType="rad"/>
+    <Float64 name="mission.current[1]" valueReference="107" description="armature current; URDF joint mission_shoulder" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="mission.current[2]" valueReference="108" description="armature current; URDF joint mission_elbow" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="balance.current[1]" valueReference="109" description="armature current; URDF joint balance_shoulder" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="balance.current[2]" valueReference="110" description="armature current; URDF joint balance_elbow" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="mission.torque[1]" valueReference="111" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_shoulder" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="mission.torque[2]" valueReference="112" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_elbow" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="balance.torque[1]" valueReference="113" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_shoulder" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="balance.torque[2]" valueReference="114" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_elbow" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="mission.voltage[1]" valueReference="115" description="voltage applied to the motor; URDF joint mission_shoulder" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="mission.voltage[2]" valueReference="116" description="voltage applied to the motor; URDF joint mission_elbow" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="balance.voltage[1]" valueReference="117" description="voltage applied to the motor; URDF joint balance_shoulder" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="balance.voltage[2]" valueReference="118" description="voltage applied to the motor; URDF joint balance_elbow" causality="output" variability="continuous" declaredType="V"/>
     <Float64 name="mission.tip.x" valueReference="119" description="tip (distal end of the last link) x" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="mission.tip.y" valueReference="120" description="tip y" causality="output" variability="continuous" declaredType="m"/>
     <Float64 name="mission.tip.vx" valueReference="121" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>

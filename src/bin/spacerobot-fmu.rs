@@ -82,6 +82,10 @@ fn run(cli: Cli) -> Result<(), String> {
             for path in exported.written.iter().chain(&exported.written_fmi3) {
                 println!("wrote {}", path.display());
             }
+            println!("joints (<arm>.q[i] and every other <arm>.<name>[i] -> URDF joint):");
+            for (index, joint) in &exported.joints {
+                println!("  {index:<16} {joint}");
+            }
             Ok(())
         }
         Command::Oscillator { out, lib } => {

@@ -187,7 +187,9 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<GeneralPlanner
         plan: None,
         sample: GeneralSample::default(),
     };
-    Ok(DeclaredFactory::new(meta, declarations(&desc.robot), make))
+    let mut variables = declarations(&desc.robot);
+    robot_parameters::name_joints(&desc.robot, &mut variables);
+    Ok(DeclaredFactory::new(meta, variables, make))
 }
 
 fn robot(m: &mut GeneralPlanner) -> &mut Robot {

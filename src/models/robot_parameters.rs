@@ -17,6 +17,27 @@ pub const ROTOR: &[&str] = &["J", "N"];
 use crate::fmi::Declaration;
 use crate::robot::{Inertia, Names, Quantity, Robot};
 
+/// Appends to the description of every per-joint variable (`<arm>.<key>[i]...`) the URDF joint
+/// it belongs to, so that a tool's variable browser says which joint `grapple.q[2]` is.
+pub fn name_joints<M>(robot: &Robot, declarations: &mut [Declaration<M>]) {
+    for d in declarations {
+        let Some((arm, rest)) = d.name.split_once('.') else {
+            continue;
+        };
+        let Some(arm) = robot.arms.iter().find(|a| a.name == arm) else {
+            continue;
+        };
+        let index = rest
+            .split_once('[')
+            .and_then(|(_, tail)| tail.split_once(']'))
+            .and_then(|(i, _)| i.parse::<usize>().ok());
+        if let Some(joint) = index.and_then(|i| arm.joints.get(i.checked_sub(1)?)) {
+            let sep = if d.description.is_empty() { "" } else { "; " };
+            d.description = format!("{}{sep}URDF joint {}", d.description, joint.name);
+        }
+    }
+}
+
 /// A lens from a model to its robot.
 pub type Lens<M> = fn(&mut M) -> &mut Robot;
 

@@ -441,9 +441,9 @@ pub fn factory(desc: &RobotDescription) -> DeclaredFactory<SpaceRobot> {
         identity: desc.to_resource(),
     };
     let owned = desc.clone();
-    DeclaredFactory::new(meta, declarations(&desc.robot), move || {
-        SpaceRobot::new(&owned)
-    })
+    let mut variables = declarations(&desc.robot);
+    robot_parameters::name_joints(&desc.robot, &mut variables);
+    DeclaredFactory::new(meta, variables, move || SpaceRobot::new(&owned))
 }
 
 /// Position (0..3) or ZYX angle (3..6) of a base pose.
@@ -621,7 +621,11 @@ fn declarations(robot_desc: &Robot) -> Vec<Declaration<SpaceRobot>> {
             move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].q),
         )
         .unit("rad")
-        .describe("joint angle (URDF joint coordinate; planar: link 1 to the base x axis, link 2 to link 1)");
+        .describe(if planar {
+            "joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint's coordinate)"
+        } else {
+            "joint angle (the URDF joint's coordinate)"
+        });
         v.push(state_if(d, states.q[k]));
     }
     for (k, pattern) in &joints {
