@@ -121,6 +121,20 @@ fn malformed_files_are_refused_with_their_line() {
         |t| t.replace("urdf = \"paper.urdf\"", "urdf = [\"paper.urdf\""),
         &["paper.toml:5:", "expected `,`"],
     );
+    refuses_toml(
+        "toml-unquoted",
+        |t| {
+            t.replace(
+                "mission = \"mission_shoulder\"",
+                "mission = mission_shoulder",
+            )
+        },
+        &[
+            "string values must be quoted",
+            "(a valid line is `key = value`: numbers as 0.5 or 1e-3, text in quotes as \"name\", \
+             lists as [0.1, 0.2], tables as [motor])",
+        ],
+    );
     refuses_urdf(
         "urdf-syntax",
         |u| {
@@ -202,7 +216,8 @@ fn unknown_joint_and_arm_names_are_refused() {
             "paper.toml:",
             "arms.mission",
             "\"mision_shoulder\"",
-            "no joint of that name",
+            "no joint of that name; the moving joints on the base, where an arm can start: \
+             mission_shoulder, balance_shoulder",
         ],
     );
     refuses_toml(

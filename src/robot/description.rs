@@ -473,7 +473,13 @@ fn toml_error(file: &str, text: &str, e: &toml::de::Error) -> String {
     let line = e
         .span()
         .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
-    let message = e.message().replace('\n', " ");
+    let mut message = e.message().replace('\n', " ");
+    if message.contains("expected") || message.contains("invalid") {
+        message.push_str(
+            " (a valid line is `key = value`: numbers as 0.5 or 1e-3, text in quotes as \"name\", \
+             lists as [0.1, 0.2], tables as [motor])",
+        );
+    }
     match line {
         Some(l) => format!("{file}:{l}: {message}"),
         None => format!("{file}: {message}"),
@@ -865,9 +871,17 @@ fn build_robot(
                      revolute or continuous joint"
                 )
             } else {
+                let on_base: Vec<&str> = tree
+                    .joints
+                    .iter()
+                    .filter(|j| j.parent_body == 0)
+                    .map(|j| j.name.as_str())
+                    .collect();
                 format!(
-                    "{here}: arms.{arm_name} = {start:?}: {} has no joint of that name",
-                    urdf.file
+                    "{here}: arms.{arm_name} = {start:?}: {} has no joint of that name; the moving \
+                     joints on the base, where an arm can start: {}",
+                    urdf.file,
+                    on_base.join(", ")
                 )
             });
         };
