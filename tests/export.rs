@@ -152,6 +152,42 @@ fn malformed_files_are_refused_with_their_line() {
     );
 }
 
+/// Every `<inertial>` is checked as typed, before fixed joints merge it: a negative mass on a
+/// fixed child (merged into its parent) and a non-physical tensor on a moving link.
+#[test]
+fn inertials_are_checked_as_typed_before_merging() {
+    refuses_urdf(
+        "merged-negative-mass",
+        |u| {
+            u.replace(
+                "<link name=\"mission_gripper\"/>",
+                "<link name=\"mission_gripper\"><inertial><mass value=\"-0.1\"/>\
+                 <inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>\
+                 </inertial></link>",
+            )
+        },
+        &[
+            "paper.urdf:48:",
+            "link mission_gripper: <mass value=\"-0.1\">: must be finite and >= 0",
+        ],
+    );
+    refuses_urdf(
+        "moving-bad-tensor",
+        |u| {
+            u.replacen(
+                "<inertia ixx=\"0.03\" iyy=\"0.03\" izz=\"0.03\"",
+                "<inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.03\"",
+                1,
+            )
+        },
+        &[
+            "paper.urdf:22:",
+            "link mission_link1: <inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.03\"",
+            "triangle inequality",
+        ],
+    );
+}
+
 #[test]
 fn missing_files_are_refused() {
     let dir = TempDir::new("missing");
@@ -362,9 +398,9 @@ fn non_physical_inertia_is_refused_with_the_fix() {
         },
         &[
             "paper.urdf:",
-            "base link base",
+            "link base: <inertia ixx=\"0.4\" iyy=\"0.4\" izz=\"300\"",
             "triangle inequality",
-            "raise ixx and iyy",
+            "raise ixx and iyy with izz, or lower izz",
         ],
     );
     refuses_urdf(

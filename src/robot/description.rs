@@ -651,6 +651,44 @@ fn inertial_mass(link: &urdf_rs::Link, in_body: &Isometry3<f64>, identity: bool)
     }
 }
 
+/// Every link's `<inertial>` as typed, before any merging: a fixed child's mass or tensor
+/// would otherwise hide inside its parent's.
+fn check_inertial(link: &urdf_rs::Link, urdf: &Place) -> Result<(), String> {
+    let i = &link.inertial;
+    let here = urdf.element("link", &link.name);
+    let m = i.mass.value;
+    if !(m.is_finite() && m >= 0.0) {
+        return Err(format!(
+            "{here}: link {}: <mass value=\"{m}\">: must be finite and >= 0",
+            link.name
+        ));
+    }
+    let t = &i.inertia;
+    let typed = Inertia {
+        xx: t.ixx,
+        yy: t.iyy,
+        zz: t.izz,
+        xy: t.ixy,
+        xz: t.ixz,
+        yz: t.iyz,
+    };
+    typed.check().map_err(|rule| {
+        let parts = ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"].map(String::from);
+        format!(
+            "{here}: link {}: <inertia ixx=\"{}\" iyy=\"{}\" izz=\"{}\" ixy=\"{}\" ixz=\"{}\" \
+             iyz=\"{}\">: {rule}; e.g. {}",
+            link.name,
+            t.ixx,
+            t.iyy,
+            t.izz,
+            t.ixy,
+            t.ixz,
+            t.iyz,
+            super::triangle_fix(&typed, &parts)
+        )
+    })
+}
+
 /// Mass, CM and inertia about the CM of several inertials in one frame.
 fn combine(masses: &[Mass]) -> (f64, [f64; 3], Inertia) {
     let present: Vec<&Mass> = masses
@@ -693,6 +731,7 @@ impl Tree {
                     link.name
                 ));
             }
+            check_inertial(link, urdf)?;
         }
         let mut children: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
         let mut parent_of: HashMap<&str, &str> = HashMap::new();

@@ -211,7 +211,7 @@ impl Inertia {
 
     /// `Ok` for a physical tensor: finite, principal moments `>= 0` and each at most the sum
     /// of the other two (to rounding); otherwise what is wrong.
-    fn check(&self) -> Result<(), String> {
+    pub(crate) fn check(&self) -> Result<(), String> {
         let all = [self.xx, self.yy, self.zz, self.xy, self.xz, self.yz];
         if !all.iter().all(|v| v.is_finite()) {
             return Err("must be finite".into());
@@ -238,7 +238,7 @@ impl Inertia {
 /// How to mend a tensor that breaks the triangle inequality, in the names `parts` (`xx`, `yy`,
 /// `zz`, then the products if settable): the moment that exceeds the sum of the other two
 /// with those two, or the products when the moments alone are a rigid body's.
-fn triangle_fix(inertia: &Inertia, parts: &[String]) -> String {
+pub(crate) fn triangle_fix(inertia: &Inertia, parts: &[String]) -> String {
     let moments = [inertia.xx, inertia.yy, inertia.zz];
     let sum: f64 = moments.iter().sum();
     let excess = |i: usize| moments[i] - (sum - moments[i]);
