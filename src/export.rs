@@ -92,6 +92,14 @@ pub fn model_descriptions(
 /// unless every FMU is.
 pub fn export(toml: &Path, out_dir: &Path, cdylib: &Path) -> Result<Exported, String> {
     let desc = load(toml)?;
+    space_robot::check_defaults(&desc).map_err(|e| {
+        format!(
+            "{}: the robot FMU would refuse its own defaults: {e}; check the [motor] and \
+             [joint.*] constants and the URDF inertials (finite and physical: e.g. N² J must \
+             stay finite)",
+            toml.display()
+        )
+    })?;
     let packages = packages(&desc)?;
     for p in &packages {
         for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {

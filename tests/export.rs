@@ -188,6 +188,30 @@ fn inertials_are_checked_as_typed_before_merging() {
     );
 }
 
+/// Motor constants that overflow the model (`N² J`) are refused at export with the FMU's own
+/// message, not at the FMU's `fmi2DoStep` (a huge `K` alone overflows nothing at rest: the FMU
+/// runs its defaults, and export accepts it).
+#[test]
+fn overflowing_motor_constants_are_refused_at_export() {
+    for key in ["J", "N"] {
+        refuses_toml(
+            &format!("overflow-{key}"),
+            |t| {
+                let start = t.find("[motor]").unwrap();
+                let line = t[start..]
+                    .lines()
+                    .find(|l| l.starts_with(&format!("{key} =")))
+                    .unwrap();
+                t.replacen(line, &format!("{key} = 1e308"), 1)
+            },
+            &[
+                "paper.toml: the robot FMU would refuse its own defaults:",
+                "N² J must stay finite",
+            ],
+        );
+    }
+}
+
 #[test]
 fn missing_files_are_refused() {
     let dir = TempDir::new("missing");

@@ -136,7 +136,7 @@ struct Dynamics {
 }
 
 impl SpaceRobot {
-    fn new(desc: &RobotDescription) -> Self {
+    pub(crate) fn new(desc: &RobotDescription) -> Self {
         let robot = desc.robot.clone();
         let q: Vec<f64> = robot.joints().map(|j| j.q0).collect();
         let n = q.len();
@@ -444,6 +444,24 @@ pub fn factory(desc: &RobotDescription) -> DeclaredFactory<SpaceRobot> {
     let mut variables = declarations(&desc.robot);
     robot_parameters::name_joints(&desc.robot, &mut variables);
     DeclaredFactory::new(meta, variables, move || SpaceRobot::new(&owned))
+}
+
+/// The robot FMU's model on the description's defaults, initialized and stepped 0.1 s in both
+/// drives: `Err` with the FMU's own message if the FMU would refuse its defaults (what the
+/// exporter checks before it writes anything).
+pub fn check_defaults(desc: &RobotDescription) -> Result<(), String> {
+    struct Quiet;
+    impl Log for Quiet {
+        fn log(&mut self, _: Severity, _: &str, _: &str) {}
+    }
+    for drive in [DRIVE_VOLTAGE, DRIVE_SERVO] {
+        let mut model = SpaceRobot::new(desc);
+        model.drive = drive;
+        model.setup_experiment(None, desc.experiment.start);
+        model.exit_initialization(&mut Quiet)?;
+        model.do_step(desc.experiment.start, 0.1, &mut Quiet)?;
+    }
+    Ok(())
 }
 
 /// Position (0..3) or ZYX angle (3..6) of a base pose.
