@@ -86,6 +86,10 @@ fn run(cli: Cli) -> Result<(), String> {
             for (index, joint) in &exported.joints {
                 println!("  {index:<16} {joint}");
             }
+            println!(
+                "not modelled: joint <limit>s in the dynamics (no joint stops; the planner's paths \
+                 keep them), <visual> and <collision> geometry, gravity, contact"
+            );
             Ok(())
         }
         Command::Oscillator { out, lib } => {
