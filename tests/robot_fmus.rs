@@ -249,3 +249,66 @@ fn a_state_saved_inside_an_integrator_step_continues_bit_identically() {
     }
     assert_eq!(run(&b, 33, 100), continued);
 }
+
+/// Whatever `export` accepts, the FMU takes: random mutations of the paper robot's TOML (each
+/// number replaced by an extreme, a negative, a zero or a tiny value) either are refused at
+/// export or give an FMU that instantiates, initializes and steps 0.1 s on its defaults.
+#[test]
+fn whatever_export_accepts_the_fmu_initializes_and_steps() {
+    use common::{TempDir, cdylib};
+    use spacerobot_fmu::export::export;
+    use spacerobot_fmu::robot::description::{load, shipped};
+    let toml = std::fs::read_to_string(shipped("paper.toml")).unwrap();
+    let urdf = std::fs::read_to_string(shipped("paper.urdf")).unwrap();
+    let numbers: Vec<(usize, usize)> = {
+        let bytes = toml.as_bytes();
+        let mut out = Vec::new();
+        let mut i = 0;
+        while i < bytes.len() {
+            let line_start = bytes[..i]
+                .iter()
+                .rposition(|&c| c == b'\n')
+                .map_or(0, |p| p + 1);
+            let in_comment = bytes[line_start..i].contains(&b'#');
+            if !in_comment
+                && bytes[i].is_ascii_digit()
+                && (i == 0 || b" =[,-".contains(&bytes[i - 1]))
+            {
+                let end = (i..bytes.len())
+                    .find(|&k| !(bytes[k].is_ascii_digit() || b".e-".contains(&bytes[k])))
+                    .unwrap_or(bytes.len());
+                out.push((i, end));
+                i = end;
+            } else {
+                i += 1;
+            }
+        }
+        out
+    };
+    assert!(numbers.len() > 15, "{numbers:?}");
+    let extremes = ["1e308", "-1.0", "0.0", "1e-300", "1e30"];
+    let (mut accepted, mut refused) = (0, 0);
+    for (n, &(a, b)) in numbers.iter().enumerate() {
+        let value = extremes[n % extremes.len()];
+        let mutated = format!("{}{value}{}", &toml[..a], &toml[b..]);
+        let dir = TempDir::new(&format!("mutant-{n}"));
+        std::fs::write(dir.0.join("paper.toml"), &mutated).unwrap();
+        std::fs::write(dir.0.join("paper.urdf"), &urdf).unwrap();
+        let path = dir.0.join("paper.toml");
+        if export(&path, &dir.0.join("out"), &cdylib()).is_err() {
+            refused += 1;
+            continue;
+        }
+        accepted += 1;
+        let desc = load(&path).unwrap();
+        let f = Fmu::new(&desc, Kind::Robot, &format!("mutant-fmu-{n}"));
+        let line = &mutated[mutated[..a].rfind('\n').map_or(0, |p| p + 1)..];
+        let line = line.lines().next().unwrap();
+        assert_eq!(f.init(), Status::OK, "{line:?}: {}", f.log());
+        assert_eq!(f.step(0.0, 0.1), Status::OK, "{line:?}: {}", f.log());
+    }
+    assert!(
+        accepted > 0 && refused > 0,
+        "{accepted} accepted, {refused} refused"
+    );
+}
