@@ -20,10 +20,10 @@ mod voltage;
 use nalgebra::{DMatrix, DVector, UnitQuaternion};
 
 use crate::dynamics::MomentumMap;
-use crate::robot::{JointNames, Robot};
-pub use attitude::Trajectory;
+use crate::robot::Robot;
+use attitude::Trajectory;
 use path::{Column, JointPaths, chain, rest_to_rest, shape, time_law};
-pub use polynomial::Poly;
+use polynomial::Poly;
 
 /// Fewest and most shape terms per joint.
 pub const TERMS: std::ops::RangeInclusive<usize> = 2..=4;
@@ -288,7 +288,6 @@ pub fn plan_general(robot: &Robot, spec: &GeneralSpec) -> Result<GeneralPlan, Re
     let n = robot.n_joints();
     check(robot, spec)?;
     let mut map = MomentumMap::new(robot).map_err(Refusal::Model)?;
-    robot.validate(&JointNames(robot)).map_err(Refusal::Model)?;
     let locked: Vec<bool> = robot.joints().map(|j| j.lock).collect();
     let limits: Vec<Option<[f64; 2]>> = robot.joints().map(|j| j.limits).collect();
     let moves = (0..n).any(|k| spec.free[k] || spec.q_final[k] != spec.q_start[k])

@@ -12,7 +12,7 @@ impl Poly {
         Poly(vec![c])
     }
 
-    /// `x − root` scaled: `a + b x`.
+    /// `a + b x`.
     pub fn linear(a: f64, b: f64) -> Poly {
         Poly(vec![a, b])
     }
