@@ -71,7 +71,7 @@ python-test: setup
 	$(VENV)/bin/pytest -q tests/python
 
 demo: setup fmus
-	$(VENV)/bin/python -m spacerobot_fmu.demo
+	$(VENV)/bin/python -m spacerobot_fmu.paper.demo
 
 # A small default study of each kind on a LocalCluster (one worker per core): dist/studies/.
 # The same command takes --scheduler ADDRESS (or SPACEROBOT_DASK_SCHEDULER) for a cluster.

@@ -1,6 +1,6 @@
-"""The paper's scenario, `make demo`: see spacerobot_fmu.demo (python -m spacerobot_fmu.demo)."""
+"""The paper's scenario, `make demo`: see spacerobot_fmu.paper.demo (python -m spacerobot_fmu.paper.demo)."""
 
-from spacerobot_fmu.demo import cli
+from spacerobot_fmu.paper.demo import cli
 
 if __name__ == "__main__":
     cli()

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from spacerobot_fmu.fmu import callbacks_for
+from spacerobot_fmu.fmu_log import callbacks_for
 
 ROOT = Path(__file__).resolve().parents[2]
 DIST = ROOT / "dist"

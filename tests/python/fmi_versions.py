@@ -26,7 +26,7 @@ APPLIED = [f"{arm}.voltage[{i}]" for arm in ARMS for i in JOINTS]
 ANGLES = ["base.theta"] + [f"{arm}.q[{i}]" for arm in ARMS for i in JOINTS]
 MOMENTUM = ["system.p.x", "system.p.y", "system.L.z"]
 
-# The paper's scenario (python/src/spacerobot_fmu/scenario.py: planner_parameters,
+# The paper's scenario (python/src/spacerobot_fmu/paper/scenario.py: planner_parameters,
 # robot_parameters).
 THETA_START = {"mission": (0.0, 30.0), "balance": (180.0, 150.0)}
 THETA_FINAL = {"mission": (30.0, 60.0), "balance": (140.0, 100.0)}

@@ -33,7 +33,7 @@ FMI2_ERROR = 3
 ARMS, JOINTS = ("mission", "balance"), (1, 2)
 COUPLED = [f"{arm}.{kind}[{i}]" for kind in ("q_ref", "dq_ref", "ddq_ref", "dddq_ref", "ddddq_ref") for arm in ARMS for i in JOINTS]
 
-# The paper's scenario (spacerobot_fmu.scenario: planner_parameters, robot_parameters).
+# The paper's scenario (spacerobot_fmu.paper.scenario: planner_parameters, robot_parameters).
 THETA_START = {"mission": (0.0, 30.0), "balance": (180.0, 150.0)}
 THETA_FINAL = {"mission": (30.0, 60.0), "balance": (140.0, 100.0)}
 PLANNER_PARAMETERS = {

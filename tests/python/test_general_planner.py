@@ -35,7 +35,8 @@ from conftest import DIST, export_robot
 from interfaces import DIST3
 from pinocchio_reference import ReferenceModel
 from robots import load_robot, write_random_robot
-from spacerobot_fmu.fmu import callbacks_for, claim_logger, extracted, model_description
+from spacerobot_fmu.fmu_file import extracted, model_description
+from spacerobot_fmu.fmu_log import callbacks_for, claim_logger
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE_3D = ROOT / "robots" / "example3d.toml"

@@ -12,7 +12,7 @@ import pytest
 
 from conftest import DIST
 from spacerobot_fmu.fmu import Slave
-from spacerobot_fmu.servicer_scenario import rotation_angle, zyx_quaternion
+from spacerobot_fmu.paper.servicer_scenario import rotation_angle, zyx_quaternion
 
 STEP = 1e-3
 

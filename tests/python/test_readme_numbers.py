@@ -14,11 +14,11 @@ What is computed (once per session, about 3 s):
 - the accepted plan (automatic b4 and split) in each planning model: the planner's summary log at
   fmi2ExitInitializationMode and its calculated parameters;
 - the demo's co-simulations (PolynomialPlanner -> SpaceRobot in servo drive, 1 ms, Jacobi, as
-  spacerobot_fmu.cosim and spacerobot_fmu.scenario do it): the Table 2 case and the heavy-base
+  spacerobot_fmu.cosim and spacerobot_fmu.paper.scenario do it): the Table 2 case and the heavy-base
   case (Fig. 9) with each planning model, 10 s each, and the Fig. 2 validation case (SpaceRobot
   alone, voltage drive).
 Only the FMPy slave wrapper (spacerobot_fmu.Slave) and ctypes are used, not the package's master
-or scenario: the scenario's constants are repeated here from spacerobot_fmu.scenario (the
+or scenario: the scenario's constants are repeated here from spacerobot_fmu.paper.scenario (the
 README's "What make demo shows" describes them).
 
 Figures left out: wall times and benchmarks (machine-dependent), the paper's own claims (60 deg,
@@ -42,7 +42,7 @@ README = ROOT / "README.md"
 DEG = math.pi / 180.0
 ARMS, JOINTS = ("mission", "balance"), (1, 2)
 
-# ---- the scenario (spacerobot_fmu.scenario) ----------------------------------------------
+# ---- the scenario (spacerobot_fmu.paper.scenario) ----------------------------------------------
 T_MOTION, STEP_NS = 10.0, 1_000_000
 PAPER_BASE_TARGET = 5.0 * DEG
 PAPER_PRINTED_B4 = 20.0

@@ -1,5 +1,5 @@
-"""The paper's scenario co-simulated with the fmpy master (spacerobot_fmu.scenario), its
-SSP run by libcosim (spacerobot_fmu.ssp), and the demo's output files (spacerobot_fmu.demo). One demo run is shared by
+"""The paper's scenario co-simulated with the fmpy master (spacerobot_fmu.paper.scenario), its
+SSP run by libcosim (spacerobot_fmu.ssp), and the demo's output files (spacerobot_fmu.paper.demo). One demo run is shared by
 the session (scenario fixture)."""
 
 import math
@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from spacerobot_fmu import analysis, cosim, demo, plots, ssp
-from spacerobot_fmu import scenario as ps
+from spacerobot_fmu import cosim, ssp
+from spacerobot_fmu.paper import analysis, demo, plots
+from spacerobot_fmu.paper import scenario as ps
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = Path(os.environ.get("COSIM_FMU_DIR", ROOT / "dist"))
@@ -71,7 +72,7 @@ def test_the_exact_plan_puts_the_real_base_on_the_target_and_follows_it(scenario
     within the servo's tracking error (observed 1.6e-12 rad against a tracking error of
     1.3e-10 rad)."""
     case = getattr(scenario, name)
-    assert case.planning_model == ps.EXACT_MODEL
+    assert case.planning_model == ps.PlanningModel.EXACT
     lo, hi = case.reachable
     assert lo < case.target < hi
     actual, plan = case["robot.base.theta"], case["planner.base.theta_plan"]
@@ -87,7 +88,7 @@ def test_the_papers_model_misses_the_target_and_the_summary_reports_it(scenario,
     paper's model leaves out the mounts, the arms' coupling and the rotors)."""
     case = getattr(scenario, name)
     exact = getattr(scenario, name.removesuffix("_paper"))
-    assert case.planning_model == ps.PAPER_MODEL and case.target == exact.target
+    assert case.planning_model == ps.PlanningModel.PAPER and case.target == exact.target
     plan_end, actual_end = case["planner.base.theta_plan"][-1], case["robot.base.theta"][-1]
     assert plan_end == pytest.approx(case.target, abs=1e-12)
     miss = actual_end - case.target
@@ -108,7 +109,7 @@ def test_the_planning_model_becomes_exact_without_offsets_balance_arm_and_rotors
         for arm in ps.ARMS:
             overrides[f"{arm}.motor.J[{i}]"] = 0.0
     case = ps.run_planned_case("reduced", FMU_DIR, robot_overrides=overrides, progress=False,
-                               planning_model=ps.PAPER_MODEL)
+                               planning_model=ps.PlanningModel.PAPER)
     # the negligible balance arm reached both FMUs
     assert case.parameters["planner"]["balance.m[1]"] == 1e-9
     assert case.parameters["robot"]["balance.m[1]"] == 1e-9

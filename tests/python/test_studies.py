@@ -16,7 +16,7 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from spacerobot_fmu import scenario
+from spacerobot_fmu.paper import scenario
 from spacerobot_fmu.studies import engine, reachability, runner, uncertainty
 from spacerobot_fmu.studies.__main__ import main as studies_main
 
@@ -179,7 +179,7 @@ def test_an_existing_cluster_from_the_environment_variable(study, serial, tmp_pa
 
 
 def test_command_line_values_take_the_declared_types_and_unknown_names_are_refused():
-    from spacerobot_fmu.studies.__main__ import assignments, grid
+    from spacerobot_fmu.studies.arguments import assignments, grid
 
     planner = scenario.fmu_paths(FMU_DIR)["planner"]
     values = assignments(["split_auto=false", "T=8", "mission.b4=0.25"], planner, "--planner-param")

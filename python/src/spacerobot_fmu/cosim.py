@@ -41,7 +41,8 @@ from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
-from .fmu import EXCHANGE_TYPE, Slave, claim_logger
+from .fmu import FMU2CoSimulationSlave, Slave
+from .fmu_log import claim_logger
 
 _VALUE_TYPES = {
     # exchange type -> (numpy dtype of the exchange buffer, ctypes element, getter, setter)
@@ -49,8 +50,9 @@ _VALUE_TYPES = {
     "Integer": (np.int32, ctypes.c_int32, "fmi2GetInteger", "fmi2SetInteger"),
     "Boolean": (np.int32, ctypes.c_int32, "fmi2GetBoolean", "fmi2SetBoolean"),
 }
-# the FMI types that can be exchanged every step (Enumerations travel with Integers)
-_EXCHANGE_TYPE = {k: v for k, v in EXCHANGE_TYPE.items() if v != "String"}
+# FMI 2.0 type of a variable -> the type it is exchanged as every step (Enumerations travel with
+# Integers; Strings are not exchanged)
+_EXCHANGE_TYPE = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean"}
 
 VariableRef = str | tuple[str, str]
 
@@ -199,9 +201,9 @@ class CoSimulation:
         output reads and input writes between them (a planner FMU plans in there: at the first
         read of its outputs, or at exit).
 
-    The instances are spacerobot_fmu.fmu.Slave objects (components[name]); reset() returns the
-    whole system to a new initialization with other parameters without instantiating again,
-    which is how a study reuses one system for many samples.
+    The instances are spacerobot_fmu.fmu.FMU2CoSimulationSlave objects (components[name]);
+    reset() returns the whole system to a new initialization with other parameters without
+    instantiating again, which is how a study reuses one system for many samples.
     """
 
     def __init__(
@@ -226,7 +228,7 @@ class CoSimulation:
             for name, path in fmus.items():
                 if "." in name:
                     raise ValueError(f"instance name {name!r} must not contain '.'")
-                self.components[name] = Slave(path, name)
+                self.components[name] = FMU2CoSimulationSlave(path, name)  # the FMI 2.0 calls below
             self.connections = resolve_connections(
                 {n: c.model_description for n, c in self.components.items()}, connections, connect_by_name
             )

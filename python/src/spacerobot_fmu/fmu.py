@@ -1,73 +1,36 @@
-"""One FMPy slave wrapper for every FMI 2.0 Co-Simulation FMU the project runs.
+"""One FMPy slave wrapper for every FMU the project runs: FMI 2.0 and 3.0, Co-Simulation and
+Model Exchange.
 
     from spacerobot_fmu.fmu import Slave
     with Slave("dist/PolynomialPlanner.fmu", logging_on=True) as planner:
-        planner.setupExperiment(startTime=0.0)
-        planner.set("base.theta_final", 0.05)     # by name, converted to the variable's type
-        planner.initialize()                      # enter + exit initialization mode
+        planner.initialize({"base.theta_final": 0.05})   # by name, converted to the variable's type
         lo, hi = planner.get_many(["base.theta_final_min", "base.theta_final_max"])
-        print(planner.messages)                   # what the FMU logged, this instance only
+        print(planner.messages)                           # what the FMU logged, this instance only
 
-Slave is an fmpy FMU2Slave (every FMPy method is there) that also extracts the FMU (once per
-process and file), instantiates itself, sets and gets variables by name with their FMI type,
-keeps the FMU's log messages of this instance in `messages`, and raises FMUError (an
-FMICallException carrying the FMU's error messages) when a call fails.
-
-The logger. FMPy formats the FMU's printf-style messages in a native proxy that keeps ONE
-process-wide pointer to the last Python logger it was handed (fmpy.logging.addLoggerProxy): a
-short-lived Python logger that is garbage-collected leaves every later FMU that logs calling
-freed memory. So this module makes one logger for the life of the process, hands it to the
-proxy, and routes each message to the instance it came from by the callbacks'
-componentEnvironment (a per-instance key). It reclaims the proxy before every FMPy-wrapped call
-and every CoSimulation run, in case other code (fmpy.simulate_fmu with a logger of its own, since
-collected) took it meanwhile. Messages from instances this
-module did not create (fmpy's default callbacks go through the same proxy) are printed as FMPy
-prints them.
+Slave(...) is an instance of the FMPy class of the FMU's version and interface (every FMPy
+method is there) that also extracts the FMU (once per process and file), instantiates itself,
+sets and gets variables by name with their FMI type, keeps the FMU's log messages of this
+instance in `messages`, and raises FMUError (an FMICallException carrying the FMU's error
+messages) when a call fails. A Model Exchange FMU steps like a Co-Simulation one: doStep(t, h)
+integrates it with FMPy's CVODE (ModelExchangeSlave). The FMU file's extraction and description:
+fmu_file; the log messages' routing: fmu_log. Imports FMPy, fmu_file and fmu_log.
 """
 
 from __future__ import annotations
 
-import atexit
-import ctypes
-import hashlib
-import itertools
-import shutil
-import tempfile
-import threading
+import math
 from collections import deque
-from ctypes import byref
 from pathlib import Path
-from typing import Iterable, Mapping, NamedTuple
+from typing import Iterable, Mapping
 
-from fmpy import extract, read_model_description
-from fmpy.fmi1 import FMICallException, calloc, free
-from fmpy.fmi2 import (
-    FMU2Slave,
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy.logging import addLoggerProxy
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 
-STATUS_NAMES = ("OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING")
-FMI2_ERROR = 3
+from .fmu_file import PYTHON_TYPE, extracted, model_description
+from .fmu_log import ERROR_STATUS, STATUS_NAMES, claim_logger, fmi3_logger, route, unroute
 
-#: FMI type of a variable -> the type its values travel as (Enumerations are Integers).
-EXCHANGE_TYPE = {"Real": "Real", "Integer": "Integer", "Enumeration": "Integer", "Boolean": "Boolean",
-                 "String": "String"}
-
-
-class LogMessage(NamedTuple):
-    """One message an FMU logged (unpacks as (status, category, text))."""
-
-    status: int
-    category: str
-    text: str
-
-    def __str__(self) -> str:
-        label = STATUS_NAMES[self.status] if 0 <= self.status < len(STATUS_NAMES) else str(self.status)
-        return f"[{label}] {self.text}"
+_MAX_MESSAGES = 2000  # per instance; a long-lived worker instance must not grow without bound
 
 
 class FMUError(FMICallException):
@@ -87,217 +50,105 @@ class FMUError(FMICallException):
         return "\n".join(m.strip() for m in self.messages) or str(self)
 
 
-# ---- the process-wide logger ------------------------------------------------------------------
-
-_SINKS: dict[int, deque] = {}  # componentEnvironment key -> that instance's messages
-_KEYS = itertools.count(1)
-_MAX_MESSAGES = 2000  # per instance; a long-lived worker instance must not grow without bound
-
-
-def _log(env, instance_name, status, category, message):
-    entry = LogMessage(int(status), (category or b"").decode("utf-8", "replace"),
-                       (message or b"").decode("utf-8", "replace"))
-    sink = _SINKS.get(env or 0)
-    if sink is None:
-        print(entry)  # not one of ours: behave as FMPy's default logger
-    else:
-        sink.append(entry)
-
-
-# Module globals: they live as long as the process, so the native proxy never calls freed code.
-_LOGGER = fmi2CallbackLoggerTYPE(_log)
-_ALLOCATE = fmi2CallbackAllocateMemoryTYPE(calloc)
-_FREE = fmi2CallbackFreeMemoryTYPE(free)
-_PROXY_LOCK = threading.Lock()
-
-
-def claim_logger() -> None:
-    """Make this module's logger the one FMPy's native proxy calls (idempotent, a few us)."""
-    # a fresh struct each time: addLoggerProxy replaces its logger by the proxy itself, and a
-    # struct handed in twice would make the proxy call itself
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = _LOGGER
-    with _PROXY_LOCK:
-        addLoggerProxy(byref(callbacks))
-
-
-def callbacks_for(sink) -> fmi2CallbackFunctions:
-    """FMI callbacks whose log messages go to `sink` (anything with append; LogMessage tuples)
-    through this module's one logger: for importers that call an FMU's C functions themselves.
-    Keep the returned struct alive while instances use it."""
-    key = next(_KEYS)
-    _SINKS[key] = sink
-    return _callbacks(key)
-
-
-def _callbacks(key: int) -> fmi2CallbackFunctions:
-    """Callbacks for one instance: the native proxy as logger, `key` as environment."""
-    probe = fmi2CallbackFunctions()
-    probe.logger = _LOGGER
-    with _PROXY_LOCK:
-        addLoggerProxy(byref(probe))  # targets _LOGGER again; probe.logger is now the proxy
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = probe.logger
-    callbacks.allocateMemory = _ALLOCATE
-    callbacks.freeMemory = _FREE
-    callbacks.componentEnvironment = key
-    return callbacks
-
-
-# ---- extraction --------------------------------------------------------------------------------
-
-_EXTRACT_ROOT: Path | None = None
-_EXTRACTED: dict[tuple, Path] = {}
-_EXTRACT_LOCK = threading.Lock()
-
-
-def _cleanup() -> None:
-    if _EXTRACT_ROOT is not None:
-        shutil.rmtree(_EXTRACT_ROOT, ignore_errors=True)
-
-
-atexit.register(_cleanup)
-
-
-def file_digest(path: str | Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
-def extracted(fmu: str | Path) -> Path:
-    """The FMU unpacked once per process (keyed by path, size and mtime: a rebuilt FMU is
-    unpacked anew); removed when the process exits. A directory is taken as extracted."""
-    global _EXTRACT_ROOT
-    p = Path(fmu).resolve()
-    if p.is_dir():
-        return p
-    st = p.stat()
-    key = (str(p), st.st_size, st.st_mtime_ns)
-    with _EXTRACT_LOCK:
-        if key not in _EXTRACTED:
-            if _EXTRACT_ROOT is None:
-                _EXTRACT_ROOT = Path(tempfile.mkdtemp(prefix="spacerobot-fmu-"))
-            target = _EXTRACT_ROOT / f"{p.stem}-{len(_EXTRACTED)}"
-            _EXTRACTED[key] = Path(extract(str(p), unzipdir=str(target)))
-        return _EXTRACTED[key]
-
-
-_DESCRIPTIONS: dict[tuple, object] = {}
-
-
-def model_description(fmu: str | Path):
-    """fmpy's ModelDescription, read once per process and file version."""
-    p = Path(fmu).resolve()
-    st = p.stat()
-    key = (str(p), st.st_size, st.st_mtime_ns)
-    if key not in _DESCRIPTIONS:
-        _DESCRIPTIONS[key] = read_model_description(str(p))
-    return _DESCRIPTIONS[key]
-
-
-def variables(fmu: str | Path) -> dict:
-    """Variable name -> fmpy ScalarVariable."""
-    return {v.name: v for v in model_description(fmu).modelVariables}
-
-
-def start_value(variable):
-    """A variable's declared start value in its Python type (None if it has none)."""
-    s = variable.start
-    if s is None or not isinstance(s, str):
-        return s
-    t = EXCHANGE_TYPE.get(variable.type, variable.type)
-    if t == "Real":
-        return float(s)
-    if t == "Integer":
-        return int(s)
-    if t == "Boolean":
-        return s.strip().lower() in ("true", "1")
-    return s
-
-
-def parse_value(variable, text: str):
-    """A command-line value for this variable, converted to its FMI type."""
-    t = EXCHANGE_TYPE.get(variable.type, variable.type)
-    if t == "Boolean":
-        low = text.strip().lower()
-        if low not in ("true", "false", "1", "0"):
-            raise ValueError(f"{variable.name} is Boolean: give true or false, not {text!r}")
-        return low in ("true", "1")
-    if t == "Integer":
-        return int(text)
-    if t == "Real":
-        return float(text)
-    return text
-
-
 # ---- the slave ---------------------------------------------------------------------------------
 
+#: FMI 2.0: the type of a variable -> FMPy's get and set methods. ACCESS3: the same for FMI 3.0.
+ACCESS = {
+    "Real": ("getReal", "setReal"),
+    "Integer": ("getInteger", "setInteger"),
+    "Enumeration": ("getInteger", "setInteger"),
+    "Boolean": ("getBoolean", "setBoolean"),
+    "String": ("getString", "setString"),
+}
+ACCESS3 = {
+    "Float64": ("getFloat64", "setFloat64"),
+    "Float32": ("getFloat32", "setFloat32"),
+    "Int32": ("getInt32", "setInt32"),
+    "Int64": ("getInt64", "setInt64"),
+    "UInt32": ("getUInt32", "setUInt32"),
+    "UInt64": ("getUInt64", "setUInt64"),
+    "Enumeration": ("getInt64", "setInt64"),
+    "Boolean": ("getBoolean", "setBoolean"),
+    "String": ("getString", "setString"),
+}
 
-class Slave(FMU2Slave):
-    """One FMI 2.0 Co-Simulation instance of an FMU file, instantiated on construction.
+CO_SIMULATION, MODEL_EXCHANGE = "CoSimulation", "ModelExchange"
+
+#: CVODE's relative tolerance for a Model Exchange slave when initialize() names none.
+MODEL_EXCHANGE_TOLERANCE = 1e-10
+
+
+class Slave:
+    """One instance of an FMU file, FMI 2.0 or 3.0, Co-Simulation or Model Exchange, instantiated
+    on construction; the same calls for all four: initialize(), set/get by name, doStep(t, h).
+
+    Slave(...) makes the class of the FMU's version and interface (FMU2CoSimulationSlave,
+    FMU3CoSimulationSlave, FMU2ModelExchangeSlave, FMU3ModelExchangeSlave), each an FMPy FMU
+    class as well, so every FMPy method of that class is there. A Model Exchange slave's doStep
+    integrates the model with FMPy's CVODE (see ModelExchangeSlave).
 
     fmu: path of the .fmu (or of an extracted FMU's directory); instance_name: defaults to the
-    model identifier; unzip_dir: an already extracted copy (default: extracted once per
-    process); logging_on: the FMU's loggingOn, every category (errors reach the messages either
-    way; never stdout); messages: where this instance's messages go (default: a deque of the
-    last 2000, self.messages)."""
+    model identifier; interface: CO_SIMULATION or MODEL_EXCHANGE (default: Co-Simulation if the
+    FMU has it); unzip_dir: an already extracted copy (default: extracted once per process);
+    logging_on: the FMU's loggingOn, every category (errors reach the messages either way; never
+    stdout); messages: where this instance's messages go (default: a deque of the last 2000,
+    self.messages). interface is read by Slave(...) alone, to pick the class."""
 
-    def __init__(self, fmu: str | Path, instance_name: str | None = None, *, unzip_dir: str | Path | None = None,
-                 logging_on: bool = False, instantiate: bool = True, messages=None):
+    # set by the version's and the interface's classes
+    fmi_version: int
+    interface: str
+    access: dict  # ACCESS or ACCESS3
+    FLOAT: str  # the type of get_many's variables
+
+    def __new__(cls, fmu, *args, interface: str | None = None, **kwargs):
+        if cls is Slave:
+            md = model_description(fmu)
+            cls = _SLAVE_CLASSES[(int(md.fmiVersion[0]), interface or _default_interface(md, fmu))]
+        return object.__new__(cls)
+
+    def __init__(self, fmu: str | Path, instance_name: str | None = None, *, interface: str | None = None,
+                 unzip_dir: str | Path | None = None, logging_on: bool = False, instantiate: bool = True,
+                 messages=None):
         self.fmu = Path(fmu)
         md = model_description(self.fmu)
-        if md.coSimulation is None:
-            raise ValueError(f"{self.fmu}: not a Co-Simulation FMU")
-        if not md.fmiVersion.startswith("2."):
-            raise ValueError(f"{self.fmu}: FMI {md.fmiVersion}, need 2.0")
+        if md.fmiVersion[0] != str(self.fmi_version):
+            raise ValueError(f"{self.fmu}: FMI {md.fmiVersion}, this class runs FMI {self.fmi_version}")
+        kind = md.coSimulation if self.interface == CO_SIMULATION else md.modelExchange
+        if kind is None:
+            raise ValueError(f"{self.fmu}: not a {self.interface} FMU")
         self.model_description = md
         self.variables = {v.name: v for v in md.modelVariables}
         self.logging_on = logging_on
-        self._key = next(_KEYS)
+        self._route = None  # the FMI 2.0 logger's key for this instance while it is instantiated
         self.messages = deque(maxlen=_MAX_MESSAGES) if messages is None else messages
         super().__init__(
             guid=md.guid,
             unzipDirectory=str(unzip_dir if unzip_dir is not None else extracted(self.fmu)),
-            modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName=instance_name or md.coSimulation.modelIdentifier,
+            modelIdentifier=kind.modelIdentifier,
+            instanceName=instance_name or kind.modelIdentifier,
         )
-        self.can_get_set_state = bool(md.coSimulation.canGetAndSetFMUstate)
+        self.can_get_set_state = bool(kind.canGetAndSetFMUstate)
         self.instantiated = False
         if instantiate:
             self.instantiate()
 
-    def _loadFunctions(self) -> None:
-        # FMPy picks the API prefix from the class name (FMU2... -> fmi2): load as FMU2Slave
-        cls = self.__class__
-        self.__class__ = FMU2Slave
-        try:
-            FMU2Slave._loadFunctions(self)
-        finally:
-            self.__class__ = cls
-
     # -- life cycle --
-
-    def instantiate(self, visible=False, callbacks=None, loggingOn=None):
-        """fmi2Instantiate with this module's logger (callbacks=None) routed to self.messages."""
-        if callbacks is None:
-            callbacks = _callbacks(self._key)
-            _SINKS[self._key] = self.messages
-        super().instantiate(visible=visible, callbacks=callbacks,
-                            loggingOn=self.logging_on if loggingOn is None else loggingOn)
-        self.instantiated = True
 
     def freeInstance(self):
         try:
             super().freeInstance()
         finally:
             self.instantiated = False
-            _SINKS.pop(self._key, None)
+            if self._route is not None:
+                unroute(self._route)
+                self._route = None
 
     def close(self) -> None:
         """Terminate if possible and free the instance (safe to call twice)."""
         if not self.instantiated:
             return
         try:
-            self.fmi2Terminate(self.component)  # refused unless initialized: fine
+            self.terminate()  # refused unless initialized: fine
         except FMICallException:
             pass
         self.freeInstance()
@@ -310,11 +161,9 @@ class Slave(FMU2Slave):
 
     def initialize(self, parameters: Mapping[str, object] | None = None, *, start_time: float = 0.0,
                    stop_time: float | None = None, tolerance: float | None = None, setup: bool = True) -> None:
-        """setupExperiment (unless setup=False), set parameters, enter and exit initialization."""
-        if setup:
-            self.setupExperiment(tolerance=tolerance, startTime=start_time, stopTime=stop_time)
-        self.set_values(parameters or {})
-        self.enterInitializationMode()
+        """Set parameters, enter and exit initialization (FMI 2.0: after setupExperiment unless
+        setup=False, the caller having made it)."""
+        self._enter_initialization(parameters or {}, start_time, stop_time, tolerance, setup)
         self.exitInitializationMode()
 
     # -- values by name --
@@ -328,41 +177,32 @@ class Slave(FMU2Slave):
     def names(self, causality: str) -> list[str]:
         return [v.name for v in self.model_description.modelVariables if v.causality == causality]
 
+    def _accessor(self, name: str) -> tuple[int, str, str, type]:
+        """value reference, FMPy's get and set methods, Python type"""
+        v = self.variable(name)
+        try:
+            getter, setter = self.access[v.type]
+        except KeyError:
+            raise TypeError(f"{name}: unsupported type {v.type}") from None
+        return v.valueReference, getter, setter, PYTHON_TYPE[v.type]
+
     def set(self, name: str, value) -> None:
         """Set one variable by name, converting the value to its FMI type."""
-        v = self.variable(name)
-        t = EXCHANGE_TYPE.get(v.type, v.type)
-        vr = [v.valueReference]
-        if t == "Real":
-            self.setReal(vr, [float(value)])
-        elif t == "Integer":
-            self.setInteger(vr, [int(value)])
-        elif t == "Boolean":
-            self.setBoolean(vr, [bool(value)])
-        elif t == "String":
-            self.setString(vr, [str(value)])
-        else:
-            raise TypeError(f"{name}: unsupported type {v.type}")
+        vr, _, setter, python_type = self._accessor(name)
+        getattr(self, setter)([vr], [python_type(value)])
 
     def set_values(self, values: Mapping[str, object]) -> None:
         for name, value in values.items():
             self.set(name, value)
 
     def get(self, name: str):
-        v = self.variable(name)
-        t = EXCHANGE_TYPE.get(v.type, v.type)
-        vr = [v.valueReference]
-        if t == "Real":
-            return self.getReal(vr)[0]
-        if t == "Integer":
-            return self.getInteger(vr)[0]
-        if t == "Boolean":
-            return bool(self.getBoolean(vr)[0])
-        return self.getString(vr)[0]
+        vr, getter, _, python_type = self._accessor(name)
+        value = getattr(self, getter)([vr])[0]
+        return bool(value) if python_type is bool else value
 
     def get_many(self, names: Iterable[str]) -> list[float]:
-        """Real variables by name, one fmi2GetReal call."""
-        return self.getReal([self.variable(n).valueReference for n in names])
+        """Float variables (FMI 2.0 Real, 3.0 Float64) by name, one get call."""
+        return getattr(self, self.access[self.FLOAT][0])(self.value_references(names))
 
     def value_references(self, names: Iterable[str]) -> list[int]:
         return [self.variable(n).valueReference for n in names]
@@ -373,7 +213,7 @@ class Slave(FMU2Slave):
         self.messages.clear()
 
     def error_messages(self) -> list[str]:
-        return [m.text for m in self.messages if m.status >= FMI2_ERROR]
+        return [m.text for m in self.messages if m.status >= ERROR_STATUS]
 
     def raw(self, function: str):
         """The bare ctypes function (no FMPy wrapper): for hot loops that check the status
@@ -395,6 +235,163 @@ class Slave(FMU2Slave):
             raise FMUError(self.instanceName, fname, e.status, self.error_messages()) from None
 
 
-def c_array(ctype, values) -> ctypes.Array:
-    values = list(values)
-    return (ctype * len(values))(*values)
+def _default_interface(md, fmu) -> str:
+    if md.coSimulation is not None:
+        return CO_SIMULATION
+    if md.modelExchange is not None:
+        return MODEL_EXCHANGE
+    raise ValueError(f"{fmu}: neither Co-Simulation nor Model Exchange")
+
+
+class _FMI2(Slave):
+    """What FMI 2.0 does its own way: callbacks with this module's logger, setupExperiment."""
+
+    fmi_version = 2
+    access = ACCESS
+    FLOAT = "Real"
+
+    def instantiate(self, visible=False, callbacks=None, loggingOn=None):
+        """fmi2Instantiate with this module's logger (callbacks=None) routed to self.messages."""
+        if callbacks is None:
+            self._route, callbacks = route(self.messages)
+        super().instantiate(visible=visible, callbacks=callbacks,
+                            loggingOn=self.logging_on if loggingOn is None else loggingOn)
+        self.instantiated = True
+
+    def _enter_initialization(self, parameters, start_time, stop_time, tolerance, setup) -> None:
+        if setup:
+            self.setupExperiment(tolerance=tolerance, startTime=start_time, stopTime=stop_time)
+        self.set_values(parameters)
+        self.enterInitializationMode()
+
+
+class _FMI3(Slave):
+    """What FMI 3.0 does its own way: a logMessage callback per instance, the experiment in
+    fmi3EnterInitializationMode."""
+
+    fmi_version = 3
+    access = ACCESS3
+    FLOAT = "Float64"
+
+    def instantiate(self, visible=False, loggingOn=None):
+        """fmi3Instantiate* with a logger that appends to self.messages."""
+        super().instantiate(visible=visible, loggingOn=self.logging_on if loggingOn is None else loggingOn,
+                            logMessage=fmi3_logger(self.messages))
+        self.instantiated = True
+
+    def _enter_initialization(self, parameters, start_time, stop_time, tolerance, setup) -> None:
+        self.set_values(parameters)
+        self.enterInitializationMode(tolerance=tolerance, startTime=start_time, stopTime=stop_time)
+
+
+class _HeldInputs:
+    """FMPy's CVODE wrapper re-applies an input table at its root checks; a slave's inputs are
+    what the master set before the step, held over it."""
+
+    def apply(self, *args, **kwargs) -> None:
+        pass
+
+
+class ModelExchangeSlave(Slave):
+    """A Model Exchange FMU behind the Co-Simulation calls: doStep(t, h) integrates it from t to
+    t + h with FMPy's CVODE (BDF, dense Newton; relative tolerance initialize()'s tolerance,
+    default MODEL_EXCHANGE_TOLERANCE, absolute tolerance that times the states' nominals).
+
+    Every communication point is an input event: doStep enters Event Mode, updates the
+    discrete states and restarts CVODE there, so inputs set between steps act from t on, held
+    over the step (as a Co-Simulation FMU holds them). Inside the step CVODE stops at the FMU's
+    state events (event indicators), time events and completed-integrator-step events, which
+    are handled the same way. Since CVODE restarts at each communication point, an FMU state
+    restored there (setFMUstate) continues as a Co-Simulation FMU's would. The version's class
+    supplies _new_discrete_states and _get_derivatives."""
+
+    interface = MODEL_EXCHANGE
+
+    def initialize(self, parameters: Mapping[str, object] | None = None, *, start_time: float = 0.0,
+                   stop_time: float | None = None, tolerance: float | None = None, setup: bool = True) -> None:
+        """As Slave.initialize; the instance stays in Event Mode until the first doStep."""
+        super().initialize(parameters, start_time=start_time, stop_time=stop_time, tolerance=tolerance, setup=setup)
+        self._tolerance = MODEL_EXCHANGE_TOLERANCE if tolerance is None else tolerance
+        self._solver = None  # made at the first doStep
+        self._in_event_mode = True  # where exitInitializationMode leaves Model Exchange
+        self._next_event_time = math.inf
+
+    def _update_discrete_states(self) -> float:
+        """The event iteration; returns the next time event (inf if none)."""
+        needed, terminate = True, False
+        while needed and not terminate:
+            needed, terminate, _, _, time_defined, next_time = self._new_discrete_states()
+        if terminate:
+            raise RuntimeError(f"{self.instanceName}: the model requested termination in Event Mode")
+        return next_time if time_defined else math.inf
+
+    def _handle_event(self, time: float) -> None:
+        """Event Mode at `time`, the event iteration, back to Continuous-Time Mode, CVODE restarted."""
+        if not self._in_event_mode:
+            self.enterEventMode()
+        self._next_event_time = self._update_discrete_states()
+        self.enterContinuousTimeMode()
+        self._in_event_mode = False
+        if self._solver is None:
+            self._solver = self._make_solver(time)
+        else:
+            self._solver.reset(time)
+
+    def _make_solver(self, start_time: float):
+        from fmpy.sundials import CVodeSolver
+
+        md = self.model_description
+        return CVodeSolver(nx=md.numberOfContinuousStates, nz=md.numberOfEventIndicators,
+                           get_x=self.getContinuousStates, set_x=self.setContinuousStates,
+                           get_dx=self._get_derivatives, get_z=self.getEventIndicators,
+                           get_nominals=self.getNominalsOfContinuousStates, set_time=self.setTime,
+                           input=_HeldInputs(), startTime=start_time, relativeTolerance=self._tolerance)
+
+    def doStep(self, currentCommunicationPoint: float, communicationStepSize: float,
+               noSetFMUStatePriorToCurrentPoint: bool = True) -> None:
+        """Integrate from the communication point over the step (see the class); the last
+        argument is there for the Co-Simulation signature."""
+        t_end = currentCommunicationPoint + communicationStepSize
+        self._handle_event(currentCommunicationPoint)
+        time = currentCommunicationPoint
+        needs_completed_step = self.model_description.modelExchange.needsCompletedIntegratorStep
+        while time < t_end and not math.isclose(time, t_end, rel_tol=1e-15, abs_tol=1e-15):
+            target = min(t_end, self._next_event_time)
+            state_event, _, time = self._solver.step(time, target)
+            self.setTime(time)
+            step_event = False
+            if needs_completed_step:
+                step_event, terminate = self.completedIntegratorStep()
+                if terminate:
+                    raise RuntimeError(f"{self.instanceName}: the model requested termination at t = {time}")
+            if state_event or step_event or time >= self._next_event_time:
+                self._handle_event(time)
+
+
+# FMPy picks the C API's prefix (fmi2, fmi3) from the class name: these names start with FMU2 / FMU3.
+
+
+class FMU2CoSimulationSlave(_FMI2, FMU2Slave):
+    interface = CO_SIMULATION
+
+
+class FMU3CoSimulationSlave(_FMI3, FMU3Slave):
+    interface = CO_SIMULATION
+
+
+class FMU2ModelExchangeSlave(ModelExchangeSlave, _FMI2, FMU2Model):
+    _new_discrete_states = FMU2Model.newDiscreteStates
+    _get_derivatives = FMU2Model.getDerivatives
+
+
+class FMU3ModelExchangeSlave(ModelExchangeSlave, _FMI3, FMU3Model):
+    _new_discrete_states = FMU3Model.updateDiscreteStates
+    _get_derivatives = FMU3Model.getContinuousStateDerivatives
+
+
+_SLAVE_CLASSES = {
+    (2, CO_SIMULATION): FMU2CoSimulationSlave,
+    (3, CO_SIMULATION): FMU3CoSimulationSlave,
+    (2, MODEL_EXCHANGE): FMU2ModelExchangeSlave,
+    (3, MODEL_EXCHANGE): FMU3ModelExchangeSlave,
+}

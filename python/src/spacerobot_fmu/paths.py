@@ -1,10 +1,13 @@
 """Where the FMUs and outputs are: the repository's dist/ when the package runs from a checkout
-(editable install, `make setup`), else ./dist; SPACEROBOT_FMU_DIR overrides the FMU directory."""
+(editable install, `make setup`), else ./dist; SPACEROBOT_FMU_DIR overrides the FMU directory.
+
+Knows no FMU by name (each application names its own files); imports nothing of this package."""
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Mapping
 
 
 def repository_root() -> Path | None:
@@ -23,10 +26,11 @@ def default_fmu_dir() -> Path:
     return Path(env) if env else default_out_dir()
 
 
-def fmu_paths(fmu_dir: str | Path | None = None) -> dict[str, Path]:
-    """The paper system's instances: planner and robot."""
+def instance_paths(file_names: Mapping[str, str], fmu_dir: str | Path | None = None) -> dict[str, Path]:
+    """Instance name -> its FMU file (`file_names`: instance -> file name) in fmu_dir (default:
+    default_fmu_dir())."""
     d = Path(fmu_dir) if fmu_dir is not None else default_fmu_dir()
-    return {"planner": d / "PolynomialPlanner.fmu", "robot": d / "SpaceRobot.fmu"}
+    return {instance: d / name for instance, name in file_names.items()}
 
 
 def require(paths) -> None:

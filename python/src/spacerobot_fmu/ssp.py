@@ -1,4 +1,4 @@
-"""The paper's system as an SSP 1.0 package, run by libcosim (libcosimpy).
+"""Any system of FMUs as an SSP 1.0 package, run by libcosim (libcosimpy).
 
 write_ssp() writes any set of FMUs as a SystemStructure.ssd inside an .ssp zip (FMUs under
 resources/, connections by name as cosim.py makes them, parameter values as inline ssv
@@ -8,7 +8,8 @@ outputs as a numpy structured array with the same columns as CoSimulation.result
 run_ssp_subprocess() does the same in a child process, because libcosim exits its process when
 an FMU fails to instantiate.
 
-    python -m spacerobot_fmu.ssp [--run]   # writes dist/PaperScenario.ssp from dist/*.fmu
+Knows no model (the paper's SSP: spacerobot_fmu.paper.scenario_ssp); imports fmu and cosim only;
+libcosimpy is imported where an SSP runs (the [libcosim] extra).
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from . import cosim
-from .fmu import model_description
+from .fmu_file import model_description
 
 SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
@@ -268,50 +269,3 @@ def run_ssp_subprocess(ssp_path, stop_time, record, step_size=1e-3, timeout=600)
             )
         with out.open("rb") as f:
             return pickle.load(f)
-
-
-def paper_ssp(path: str | Path, fmu_dir: str | Path, robot_overrides: dict | None = None,
-              base_target: float | None = None, stop_time: float | None = None) -> tuple[Path, dict]:
-    """The paper's scenario (spacerobot_fmu.scenario) as an SSP; returns the path and the
-    per-instance parameters written into it."""
-    from . import scenario as ps
-
-    params, _, _ = ps.scenario_parameters(fmu_dir, robot_overrides, base_target)
-    path = write_ssp(
-        path,
-        ps.fmu_paths(fmu_dir),
-        parameters=params,
-        step_size=ps.STEP,
-        stop_time=ps.T_MOTION if stop_time is None else stop_time,
-        name="PaperScenario",
-    )
-    return path, params
-
-
-def main(argv=None) -> None:
-    import argparse
-
-    from . import scenario as ps
-    from .paths import default_fmu_dir
-
-    dist = default_fmu_dir()
-    parser = argparse.ArgumentParser(description="Write the paper's scenario as dist/PaperScenario.ssp")
-    parser.add_argument("--out", default=str(dist / "PaperScenario.ssp"))
-    parser.add_argument("--fmus", default=str(dist))
-    parser.add_argument("--run", action="store_true", help="also run it with libcosim and compare with fmpy")
-    args = parser.parse_args(argv)
-    out, params = paper_ssp(args.out, args.fmus)
-    print(f"wrote {out}")
-    if args.run:
-        variables = {i: ps.variable_names(p) for i, p in ps.fmu_paths(args.fmus).items()}
-        record = ps.record_list(variables)
-        theirs = run_ssp_subprocess(out, ps.T_MOTION, record, ps.STEP)
-        with cosim.CoSimulation(ps.fmu_paths(args.fmus), parameters=params, record=record) as sim:
-            sim.run(ps.T_MOTION, ps.STEP)
-            ours = sim.results()[1:]
-        diff = np.abs(theirs.view(np.float64) - ours.view(np.float64)).max()
-        print(f"libcosim vs fmpy master: max difference {diff:.3e} over {len(ours)} points")
-
-
-if __name__ == "__main__":
-    main()

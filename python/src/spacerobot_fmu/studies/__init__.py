@@ -13,6 +13,6 @@ Engine (engine.py): a LocalCluster of worker processes, one per core, by default
 runs serially in this process; --scheduler ADDRESS (or $SPACEROBOT_DASK_SCHEDULER) uses an
 existing cluster, whose workers need this package installed (the FMU files are sent to them).
 Tasks are chunks of samples (--chunk-size); each worker loads the FMUs once and reuses the
-instances (runner.py). Results go to Parquet per chunk as chunks complete; --resume skips
+instances (worker.py; the task itself: runner.py, the kinds: kinds.py). Results go to Parquet per chunk as chunks complete; --resume skips
 finished chunks; a sample the FMU refuses is a row with the FMU's message.
 """

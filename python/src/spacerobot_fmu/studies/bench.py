@@ -26,7 +26,8 @@ from pathlib import Path
 
 
 from ..paths import default_fmu_dir, default_out_dir
-from . import engine, runner, uncertainty
+from . import engine, uncertainty, worker
+from .study import Study
 
 
 def _best(f, repeat: int = 3) -> float:
@@ -41,7 +42,7 @@ def _best(f, repeat: int = 3) -> float:
 def bare_loop(study, n: int, repeat: int = 1) -> tuple[float, object]:
     """Seconds per sample of the co-simulation alone (the study's system, reused; best of
     `repeat` rounds of n samples) and the system."""
-    paths = runner.fmu_paths(study.config, study.fmu_bytes)
+    paths = worker.fmu_paths(study.config, study.fmu_bytes)
     config = study.config
     sim = uncertainty._system(config, paths)
     params = {"planner": config["planner"], "robot": config["robot"]}
@@ -60,11 +61,11 @@ def engine_rate(study, workers: int, n_samples: int, repeat: int = 1) -> dict:
     workers 0: the engine's serial path in this process (chunks, Parquet, no Dask)."""
     from dask.distributed import LocalCluster
 
-    st = engine.Study(study.kind, study.config, study.samples[:n_samples], study.schema, study.chunk_size,
+    st = Study(study.kind, study.config, study.samples[:n_samples], study.schema, study.chunk_size,
                       study.fmu_bytes)
     if workers == 0:
         with tempfile.TemporaryDirectory() as tmp:
-            engine.run_study(engine.Study(study.kind, study.config, study.samples[-1:], study.schema, 1,
+            engine.run_study(Study(study.kind, study.config, study.samples[-1:], study.schema, 1,
                                           study.fmu_bytes), Path(tmp) / "warm", workers=0, progress=False)
             info = engine.run_study(st, Path(tmp) / "run", workers=0, progress=False)
         return {"workers": 0, "samples": n_samples, "cluster_startup_s": 0.0, "wall_s": info.wall_time,
@@ -75,7 +76,7 @@ def engine_rate(study, workers: int, n_samples: int, repeat: int = 1) -> dict:
     startup = time.perf_counter() - t0
     # warm-up: one single-sample chunk per worker, so that imports and the FMU load (once per
     # worker, by design) are not counted as per-sample cost
-    warm = engine.Study(study.kind, study.config, study.samples[-workers:], study.schema, 1, study.fmu_bytes)
+    warm = Study(study.kind, study.config, study.samples[-workers:], study.schema, 1, study.fmu_bytes)
     try:
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()

@@ -1,11 +1,9 @@
 """The study engine: chunks of samples on dask.distributed (or serially in this process), each
 chunk's rows written to Parquet as soon as it completes, resumable, one merged table at the end.
 
-A Study is everything that defines its results: its kind (the worker function that runs a
-chunk), a JSON-able config (seed, spreads, FMU digests, parameters, step...), the samples (one
-dict per sample, drawn on the client so that neither chunking nor scheduling can change them)
-and the chunk size. The FMU files travel as bytes (scattered once to every worker), so a worker
-on another machine needs the package installed but not the files.
+A Study (study.py) is everything that defines its results; its FMU files travel as bytes
+(scattered once to every worker), so a worker on another machine needs the package installed
+but not the files. The workers run runner.run_chunk.
 
 Output directory:
     study.json                the study (config, chunking, a digest of the samples): --resume
@@ -22,47 +20,22 @@ parameter set or a target) are rows with the FMU's message, not failures of the 
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 import os
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Sequence
+from typing import Callable
 
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from . import runner
+from .study import Study
+
 SCHEDULER_ENV = "SPACEROBOT_DASK_SCHEDULER"
-FORMAT_VERSION = 1
-
-
-@dataclass
-class Study:
-    kind: str  # key of runner.KINDS: the worker function that runs a chunk
-    config: dict  # JSON-able; includes "fmus": instance -> {"name", "sha256"}
-    samples: list[dict]  # one dict per sample, "sample" (its index) first
-    schema: pa.Schema  # the rows' columns, in order
-    chunk_size: int = 16
-    fmu_bytes: dict = field(default_factory=dict, repr=False)  # sha256 -> bytes of the FMU file
-
-    def chunks(self) -> list[list[dict]]:
-        n = self.chunk_size
-        return [self.samples[i:i + n] for i in range(0, len(self.samples), n)]
-
-    def description(self) -> dict:
-        samples = json.dumps(self.samples, sort_keys=True, allow_nan=True).encode()
-        return {
-            "format": FORMAT_VERSION,
-            "kind": self.kind,
-            "config": self.config,
-            "samples": len(self.samples),
-            "samples_sha256": hashlib.sha256(samples).hexdigest(),
-            "chunk_size": self.chunk_size,
-            "columns": self.schema.names,
-        }
 
 
 class StudyError(RuntimeError):
@@ -214,8 +187,6 @@ def run_study(
     "": none);
     else workers: 0 runs serially in this process, N > 0 a LocalCluster of N worker processes
     (default: one per core). on_chunk(index) is called after each chunk's file is written."""
-    from . import runner
-
     out = Path(out)
     done = prepare_output(study, out, resume, overwrite)
     chunks = study.chunks()
@@ -271,18 +242,3 @@ def run_study(
         engine = "nothing to run"
     table = merge_chunks(study, out)
     return RunInfo(table, len(pending), len(done), time.perf_counter() - t0, engine)
-
-
-def fmu_entries(paths: dict[str, Path]) -> tuple[dict, dict]:
-    """config["fmus"] (instance -> name and digest) and the bytes by digest."""
-    entries, blobs = {}, {}
-    for inst, p in paths.items():
-        data = Path(p).read_bytes()
-        digest = hashlib.sha256(data).hexdigest()
-        entries[inst] = {"name": Path(p).name, "sha256": digest}
-        blobs[digest] = data
-    return entries, blobs
-
-
-def float_columns(names: Sequence[str]) -> list[pa.Field]:
-    return [pa.field(n, pa.float64()) for n in names]

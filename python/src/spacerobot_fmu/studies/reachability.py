@@ -19,10 +19,11 @@ from pathlib import Path
 import numpy as np
 import pyarrow as pa
 
-from .. import scenario
-from ..fmu import FMUError, Slave, start_value, variables
-from . import runner
-from .engine import Study, fmu_entries
+from ..fmu import FMUError, Slave
+from ..fmu_file import start_value, variables
+from ..paper import scenario
+from . import worker
+from .study import Study, fmu_entries
 
 KIND = "reachability"
 DEFAULT_MASSES = tuple(np.round(np.geomspace(1.0, 40.0, 13), 4))
@@ -128,14 +129,14 @@ def run_samples(config: dict, paths: dict, samples: list[dict]) -> list[dict]:
     for sample in samples:
         row = dict(sample)
         try:
-            planner = runner.cached(key, lambda: Slave(paths["planner"], "planner", logging_on=True))
+            planner = worker.cached(key, lambda: Slave(paths["planner"], "planner", logging_on=True))
             lo, hi, accepted, source = probe(planner, grid_parameters(config, sample))
             t = config["target"]
             row.update({"theta_final_min": lo, "theta_final_max": hi, "target": t,
                         "target_reachable": bool(accepted or lo <= t <= hi), "range_from": source, "error": None})
         except FMUError as exc:
             row.update({"theta_final_min": math.nan, "theta_final_max": math.nan, "target": config["target"],
-                        "target_reachable": None, "range_from": None, "error": runner.error_text(exc)})
+                        "target_reachable": None, "range_from": None, "error": worker.error_text(exc)})
         rows.append(row)
     return rows
 

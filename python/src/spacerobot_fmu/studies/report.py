@@ -10,6 +10,8 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
+from .. import plotting
+
 DEG = math.pi / 180.0
 CONFIDENCE = 0.95
 
@@ -74,24 +76,11 @@ def write_json(path: Path, data) -> Path:
 # ---- plots -------------------------------------------------------------------------------------
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path: Path) -> Path:
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    _plt().close(fig)
-    return path
+DPI = 110
 
 
 def plot_histograms(df: pd.DataFrame, joint_errors: list[str], v_max: float, title: str, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     ok = df[df["error"].isna()]
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
     a = axes[0, 0]
@@ -122,7 +111,7 @@ def plot_histograms(df: pd.DataFrame, joint_errors: list[str], v_max: float, tit
             a.set_ylabel("samples")
         a.grid(True, alpha=0.3)
     fig.suptitle(title)
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def _describe_parameter(name: str) -> str:
@@ -138,7 +127,7 @@ def _describe_parameter(name: str) -> str:
 
 
 def plot_sensitivity(table: pd.DataFrame, title: str, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     t = table.dropna(subset=["per_sigma"]).iloc[::-1]
     fig, ax = plt.subplots(figsize=(8, 0.3 * max(len(t), 4) + 1.5))
     colors = ["tab:red" if v > 0 else "tab:blue" for v in t["per_sigma"]]
@@ -148,14 +137,14 @@ def plot_sensitivity(table: pd.DataFrame, title: str, path: Path) -> Path:
     method = table["method"].iloc[0] if len(table) else ""
     ax.set_title(f"{title}\n({method})", fontsize=10)
     ax.grid(True, axis="x", alpha=0.3)
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def plot_reachability(df: pd.DataFrame, target: float, paper: tuple[float, float] | None, path: Path,
                       title: str) -> Path:
     """Left: the largest reachable final base attitude (log colours) with the line where it
     equals the target; right: where the target is reachable."""
-    plt = _plt()
+    plt = plotting.pyplot()
     from matplotlib.colors import ListedColormap, LogNorm
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
@@ -194,4 +183,4 @@ def plot_reachability(df: pd.DataFrame, target: float, paper: tuple[float, float
         ax.legend(handles=marks, fontsize=8, loc="upper right", framealpha=0.8)
     axes[0].set_ylabel("base inertia I.xx = I.yy = I.zz [kg m$^2$]")
     fig.suptitle(title)
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)

@@ -28,11 +28,12 @@ from pathlib import Path
 import numpy as np
 import pyarrow as pa
 
-from .. import scenario
 from ..cosim import CoSimulation
-from ..fmu import FMUError, start_value, variables
-from . import runner
-from .engine import Study, float_columns, fmu_entries
+from ..fmu import FMUError
+from ..fmu_file import start_value, variables
+from ..paper import scenario
+from . import worker
+from .study import Study, float_columns, fmu_entries
 
 KIND = "uncertainty"
 DEFAULT_SPREAD = 0.05
@@ -171,15 +172,15 @@ def run_samples(config: dict, paths: dict, samples: list[dict]) -> list[dict]:
         robot.update({n: sample[n] for n in config["perturbed"] if n in sample})
         row = {k: v for k, v in sample.items()}
         try:
-            sim = runner.cached(key, lambda: _system(config, paths))
+            sim = worker.cached(key, lambda: _system(config, paths))
             try:
                 sim.reset({"planner": config["planner"], "robot": robot})
             except FMUError as exc:
                 if exc.function != "fmi2Reset":
                     raise
                 # an instance that cannot even reset (fatal): a new system, once
-                runner.drop(key)
-                sim = runner.cached(key, lambda: _system(config, paths))
+                worker.drop(key)
+                sim = worker.cached(key, lambda: _system(config, paths))
                 sim.reset({"planner": config["planner"], "robot": robot})
             sim.run(config["stop_time"], config["step"])
             row.update(metrics(sim.results(), joint_list, config["V_max"]))
@@ -187,7 +188,7 @@ def run_samples(config: dict, paths: dict, samples: list[dict]) -> list[dict]:
         except (FMUError, ValueError) as exc:
             row.update({n: math.nan for n in METRICS + joint_error_names(config)})
             row["saturated"] = None
-            row["error"] = runner.error_text(exc)
+            row["error"] = worker.error_text(exc)
         rows.append(row)
     return rows
 
@@ -208,7 +209,7 @@ def metrics(r: np.ndarray, joint_list, v_max: float) -> dict:
 
 def nominal_row(study: Study, paths: dict | None = None) -> dict:
     """The nominal robot's run (no perturbation), in this process."""
-    paths = paths or runner.fmu_paths(study.config, study.fmu_bytes)
+    paths = paths or worker.fmu_paths(study.config, study.fmu_bytes)
     return run_samples(study.config, paths, [{"sample": -1}])[0]
 
 

@@ -20,6 +20,7 @@ from .scenario import (
     VALIDATION_VOLTAGE,
     Case,
     PlannerProbe,
+    PlanningModel,
     start_value,
     variable_names,
 )
@@ -160,7 +161,7 @@ def summary_text(main: Case, heavy: Case, main_paper: Case, heavy_paper: Case, v
                 lines.extend(textwrap.wrap(line, 100, initial_indent="  ", subsequent_indent="      "))
     for case in (main, main_paper):
         lo, hi = case.reachable or (float("nan"), float("nan"))
-        model = "exact model" if case.planning_model == 2 else "paper's model"
+        model = "exact model" if case.planning_model is PlanningModel.EXACT else "paper's model"
         add(f"Reachable final base attitudes with automatic b4 and split, {model}: [{lo / DEG:.2f}, {hi / DEG:.2f}] deg")
     where = "reached by both models, used as is" if abs(main.target - PAPER_BASE_TARGET) < 1e-12 else (
         f"nearest 5 deg keeping {MARGIN_FRACTION:.0%} of the common range from the singular ends")
@@ -206,7 +207,7 @@ def summary_text(main: Case, heavy: Case, main_paper: Case, heavy_paper: Case, v
     for case, label in rows:
         plan = case["planner.base.theta_plan"]
         act = case["robot.base.theta"]
-        model = "exact" if case.planning_model == 2 else "paper"
+        model = "exact" if case.planning_model is PlanningModel.EXACT else "paper"
         lo, hi = case.reachable
         add(
             f"{label:<26s}{model:<7s}{f'[{lo / DEG:.2f}, {hi / DEG:.2f}]':>16s}{plan[-1] / DEG:9.3f}{act[-1] / DEG:9.3f}"

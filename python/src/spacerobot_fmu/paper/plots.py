@@ -7,27 +7,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .scenario import ARMS, DEG, JOINTS, VALIDATION_TIME, VALIDATION_VOLTAGE, Case
+from .. import plotting
+from .scenario import ARMS, DEG, JOINTS, VALIDATION_TIME, VALIDATION_VOLTAGE, Case, PlanningModel
 
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _save(fig, path: Path) -> Path:
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    _plt().close(fig)
-    return path
+DPI = 120  # the demo's figures (the Servicer's too)
 
 
 def plot_tip_circles(case: Case, circles: dict, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(8, 6.5))
     colors = {"mission": "tab:blue", "balance": "tab:red"}
     phi = np.linspace(0, 2 * np.pi, 721)
@@ -47,11 +34,11 @@ def plot_tip_circles(case: Case, circles: dict, path: Path) -> Path:
                  f"{VALIDATION_VOLTAGE:g} V step on both shoulder motors for {VALIDATION_TIME:g} s")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def _joint_plot(case: Case, actual: str, planned: str, scale: float, ylabel: str, title: str, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     t = case["time"]
     for arm in ARMS:
@@ -64,11 +51,11 @@ def _joint_plot(case: Case, actual: str, planned: str, scale: float, ylabel: str
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def plot_tip_velocity(case: Case, arm: str, fig_no: int, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     t = case["time"]
     vx, vy = case[f"robot.{arm}.tip.vx"], case[f"robot.{arm}.tip.vy"]
@@ -80,11 +67,11 @@ def plot_tip_velocity(case: Case, arm: str, fig_no: int, path: Path) -> Path:
     ax.set_title(f"Fig. {fig_no}: end-effector velocity of the {arm} arm")
     ax.grid(True, alpha=0.3)
     ax.legend()
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def plot_torques(case: Case, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     t = case["time"]
     for arm in ARMS:
@@ -95,11 +82,11 @@ def plot_torques(case: Case, path: Path) -> Path:
     ax.set_title("Fig. 7: joint torques of both arms")
     ax.grid(True, alpha=0.3)
     ax.legend()
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def plot_motor(case: Case, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     names = case.results.dtype.names
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 9), sharex=True)
     t = case["time"]
@@ -119,19 +106,19 @@ def plot_motor(case: Case, path: Path) -> Path:
         a.grid(True, alpha=0.3)
     a1.legend(fontsize=8)
     a2.legend(fontsize=7, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.15))
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def plot_base(exact: Case, paper: Case, fig_no: int, title: str, path: Path) -> Path:
     """The base attitude: the real robot under the paper's plan, the exact plan, the real robot
     under the exact plan (and the rates below)."""
-    plt = _plt()
+    plt = plotting.pyplot()
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
     t = exact["time"]
     plan = exact["planner.base.theta_plan"]
     a1.plot(t, paper["robot.base.theta"] / DEG, color="tab:orange", lw=2,
-            label="robot, paper's plan (planning_model 1)")
-    a1.plot(t, plan / DEG, "k--", label="exact plan (planning_model 2)")
+            label=f"robot, paper's plan (planning_model {PlanningModel.PAPER:d})")
+    a1.plot(t, plan / DEG, "k--", label=f"exact plan (planning_model {PlanningModel.EXACT:d})")
     a1.plot(t, exact["robot.base.theta"] / DEG, color="tab:blue", lw=1.2, label="robot, exact plan")
     a1.axhline(exact.target / DEG, color="tab:green", lw=0.8, ls=":", label=f"target {exact.target / DEG:.2f} deg")
     a1.set_ylabel("base attitude [deg]")
@@ -144,7 +131,7 @@ def plot_base(exact: Case, paper: Case, fig_no: int, title: str, path: Path) -> 
     for a in (a1, a2):
         a.grid(True, alpha=0.3)
         a.legend(fontsize=8)
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 PLOT_FILES = (

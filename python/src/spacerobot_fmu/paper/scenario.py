@@ -19,7 +19,9 @@ abruptly).
 
 Also the validation case of Fig. 2 (SpaceRobot alone in voltage drive, heavy base, elbows
 locked straight, equal voltage steps on both shoulders) and the heavy-base case of Fig. 9.
-analysis.py post-processes the cases, plots.py draws them, demo.py is `make demo`.
+analysis.py post-processes the cases, plots.py draws them, demo.py is `make demo`. This package
+(spacerobot_fmu.paper) is the paper's application of the library (fmu, cosim, ssp, paths); the
+library never imports it.
 """
 
 from __future__ import annotations
@@ -29,14 +31,16 @@ import re
 import sys
 import time
 from dataclasses import dataclass, field
+from enum import IntEnum
 from pathlib import Path
 
 import numpy as np
 
-from . import paths as _paths
-from .cosim import CoSimulation
-from .fmu import FMUError, Slave, start_value as _declared_start
-from .fmu import variables as _variables
+from ..paths import instance_paths
+from ..cosim import CoSimulation
+from ..fmu import FMUError, Slave
+from ..fmu_file import start_value as _declared_start
+from ..fmu_file import variables as _variables
 
 ARMS = ("mission", "balance")
 JOINTS = (1, 2)
@@ -59,8 +63,13 @@ VALIDATION_TIME = 15.0
 VALIDATION_STEP = 5e-3
 
 
+#: The paper system's instances and their FMU files (dist/, `make fmus`).
+FMU_FILES = {"planner": "PolynomialPlanner.fmu", "robot": "SpaceRobot.fmu"}
+
+
 def fmu_paths(fmu_dir: str | Path | None = None) -> dict[str, Path]:
-    return _paths.fmu_paths(fmu_dir)
+    """The paper system's instances (planner, robot) -> their FMU files in fmu_dir."""
+    return instance_paths(FMU_FILES, fmu_dir)
 
 
 def variable_names(fmu: Path) -> dict:
@@ -78,11 +87,15 @@ def start_value(variables: dict, name: str) -> float:
 # ---- parameters ---------------------------------------------------------------------------------
 
 
-#: planning_model values of PolynomialPlanner.fmu.
-PAPER_MODEL, EXACT_MODEL = 1, 2
+class PlanningModel(IntEnum):
+    """PolynomialPlanner.fmu's planning_model: which zero-momentum map the plan is made with."""
+
+    PAPER = 1  # eq. (17): each arm alone at the base CM, no rotors
+    EXACT = 2  # the full robot's map: the real robot's base ends on the target
 
 
-def planner_parameters(base_target: float = PAPER_BASE_TARGET, planning_model: int = EXACT_MODEL) -> dict:
+def planner_parameters(base_target: float = PAPER_BASE_TARGET,
+                       planning_model: PlanningModel = PlanningModel.EXACT) -> dict:
     p = {
         "planning_model": planning_model,
         "T": T_MOTION,
@@ -224,7 +237,7 @@ class Case:
     """One co-simulated case: its parameters, results and what the planner decided."""
 
     name: str
-    planning_model: int
+    planning_model: PlanningModel | None  # None: no planner (the validation case)
     parameters: dict
     results: np.ndarray
     reachable: tuple[float, float] | None = None
@@ -256,7 +269,7 @@ def scenario_parameters(
     fmu_dir: str | Path,
     robot_overrides: dict | None = None,
     base_target: float | None = None,
-    planning_model: int = EXACT_MODEL,
+    planning_model: PlanningModel = PlanningModel.EXACT,
 ) -> tuple[dict, tuple[float, float] | None, float]:
     """Per-instance parameters of the planned case. robot_overrides (robot description names,
     e.g. base.m) go to both FMUs where they exist. base_target None: chosen from what both
@@ -268,7 +281,7 @@ def scenario_parameters(
     reachable = reachable_base_range(paths["planner"], planner)
     if base_target is None:
         ranges = [reachable_base_range(paths["planner"], planner | {"planning_model": m})
-                  for m in (PAPER_MODEL, EXACT_MODEL)]
+                  for m in (PlanningModel.PAPER, PlanningModel.EXACT)]
         base_target = choose_base_target(max(r[0] for r in ranges), min(r[1] for r in ranges))
     planner["base.theta_final"] = base_target
     params = {"planner": planner, "robot": robot_parameters() | shared["robot"]}
@@ -283,7 +296,7 @@ def run_planned_case(
     stop_time: float = T_MOTION,
     step: float = STEP,
     progress: bool = True,
-    planning_model: int = EXACT_MODEL,
+    planning_model: PlanningModel = PlanningModel.EXACT,
 ) -> Case:
     params, reachable, target = scenario_parameters(fmu_dir, robot_overrides, base_target, planning_model)
     paths = fmu_paths(fmu_dir)
@@ -296,7 +309,7 @@ def run_planned_case(
                 calculated[n] = sim.get(("planner", n))
         sim.run(stop_time, step, progress=progress_printer(name) if progress else None)
         results = sim.results()
-    return Case(name, planning_model, params, results, reachable, target, calculated, time.perf_counter() - t0)
+    return Case(name, PlanningModel(planning_model), params, results, reachable, target, calculated, time.perf_counter() - t0)
 
 
 def validation_parameters(voltage: float = VALIDATION_VOLTAGE) -> dict:
@@ -318,6 +331,6 @@ def run_validation_case(fmu_dir, progress: bool = True) -> Case:
     with CoSimulation({"robot": robot_fmu}, parameters=params, record=record_list(variables)) as sim:
         sim.run(VALIDATION_TIME, VALIDATION_STEP, progress=progress_printer("validation (Fig. 2)") if progress else None)
         results = sim.results()
-    return Case("validation", 0, params, results, wall_time=time.perf_counter() - t0)
+    return Case("validation", None, params, results, wall_time=time.perf_counter() - t0)
 
 

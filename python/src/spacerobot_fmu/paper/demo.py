@@ -4,7 +4,7 @@ the validation case of Fig. 2), with plots, CSV, the summary table and the same 
 for libcosim; then the 3D example (servicer_scenario.py): ServicerPlanner plans the Servicer's
 joint paths onto a 3D base attitude target and Servicer follows them in servo drive.
 
-    python -m spacerobot_fmu.demo [--out DIR] [--fmus DIR]
+    python -m spacerobot_fmu.paper.demo [--out DIR] [--fmus DIR]
 
 writes DIR/plots/*.png, DIR/plots/*.csv (the Servicer's: servicer_*.png, servicer_case.csv),
 DIR/summary.txt and DIR/PaperScenario.ssp (DIR defaults to dist/) and prints the summary table.
@@ -17,19 +17,20 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import servicer_scenario, ssp
+from .. import ssp
+from ..paths import default_fmu_dir, default_out_dir, require
+from . import servicer_scenario
 from .analysis import circle_deviation, circle_geometry, motor_voltage_eq26, summary_text
-from .paths import default_fmu_dir, default_out_dir, require
 from .plots import CSV_FILES, write_csv, write_plots
 from .scenario import (
     ARMS,
     HEAVY_BASE,
     JOINTS,
-    PAPER_MODEL,
     STEP,
     T_MOTION,
     Case,
     PlannerProbe,
+    PlanningModel,
     fmu_paths,
     paper_printed_example,
     run_planned_case,
@@ -69,9 +70,9 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     heavy = run_planned_case("heavy base (Fig. 9)", fmu_dir, robot_overrides=HEAVY_BASE, progress=progress)
     # the same targets planned with the paper's simplified model
     main_paper = run_planned_case("paper case, paper's model", fmu_dir, base_target=main_case.target,
-                                  planning_model=PAPER_MODEL, progress=progress)
+                                  planning_model=PlanningModel.PAPER, progress=progress)
     heavy_paper = run_planned_case("heavy base, paper's model", fmu_dir, robot_overrides=HEAVY_BASE,
-                                   base_target=heavy.target, planning_model=PAPER_MODEL, progress=progress)
+                                   base_target=heavy.target, planning_model=PlanningModel.PAPER, progress=progress)
     validation = run_validation_case(fmu_dir, progress=progress)
     robot_fmu = fmu_paths(fmu_dir)["robot"]
     for arm in ARMS:

@@ -27,14 +27,17 @@ from pathlib import Path
 
 import numpy as np
 
-from .cosim import CoSimulation
-from .fmu import Slave
-from .fmu import start_value as _declared_start
-from .fmu import variables as _variables
+from .. import plotting
+from ..cosim import CoSimulation
+from ..fmu import Slave
+from ..fmu_file import start_value as _declared_start
+from ..fmu_file import variables as _variables
+from ..paths import instance_paths
+from .plots import DPI
 from .scenario import DEG, STEP, progress_printer
 
-PLANNER_FMU = "ServicerPlanner.fmu"
-ROBOT_FMU = "Servicer.fmu"
+#: The 3D example's instances and their FMU files (dist/, `make fmus`).
+FMU_FILES = {"planner": "ServicerPlanner.fmu", "robot": "Servicer.fmu"}
 SETTLE = 2.0  # s run after the motion ends
 SERVO_DRIVE = 2
 
@@ -46,9 +49,8 @@ PLOT_FILES = ("servicer_base_attitude.png", "servicer_joint_paths.png", "service
 CSV_FILE = "servicer_case.csv"
 
 
-def fmu_paths(fmu_dir: str | Path) -> dict[str, Path]:
-    d = Path(fmu_dir)
-    return {"planner": d / PLANNER_FMU, "robot": d / ROBOT_FMU}
+def fmu_paths(fmu_dir: str | Path | None = None) -> dict[str, Path]:
+    return instance_paths(FMU_FILES, fmu_dir)
 
 
 # ---- rotations (quaternions w, x, y, z; base to inertial) ----------------------------------------
@@ -305,20 +307,8 @@ def servicer_summary_text(case: ServicerCase) -> str:
 # ---- plots ------------------------------------------------------------------------------------
 
 
-def _plt():
-    from .plots import _plt as plt
-
-    return plt()
-
-
-def _save(fig, path: Path) -> Path:
-    from .plots import _save as save
-
-    return save(fig, path)
-
-
 def plot_base_attitude(case: ServicerCase, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 7), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
     t = case["time"]
     colors = {"roll": "tab:blue", "pitch": "tab:orange", "theta": "tab:green"}
@@ -344,11 +334,11 @@ def plot_base_attitude(case: ServicerCase, path: Path) -> Path:
     for a in (a1, a2):
         a.grid(True, alpha=0.3)
         a.legend(fontsize=8)
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def plot_joint_paths(case: ServicerCase, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     n = len(case.arms)
     fig, axes = plt.subplots(n, 1, figsize=(8, 3.2 * n), sharex=True)
     t = case["time"]
@@ -364,11 +354,11 @@ def plot_joint_paths(case: ServicerCase, path: Path) -> Path:
     axes = np.atleast_1d(axes)
     axes[0].set_title("Servicer: joint paths, reference (ServicerPlanner) vs robot")
     axes[-1].set_xlabel("time [s]")
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def plot_motor_voltages(case: ServicerCase, path: Path) -> Path:
-    plt = _plt()
+    plt = plotting.pyplot()
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 9), sharex=True)
     t = case["time"]
     peak = 0.0
@@ -391,7 +381,7 @@ def plot_motor_voltages(case: ServicerCase, path: Path) -> Path:
         a.grid(True, alpha=0.3)
     a1.legend(fontsize=8)
     a2.legend(fontsize=7, ncol=4, loc="upper center", bbox_to_anchor=(0.5, -0.15))
-    return _save(fig, path)
+    return plotting.save(fig, path, DPI)
 
 
 def write_servicer_plots(case: ServicerCase, plots: Path) -> list[Path]:
