@@ -1,4 +1,5 @@
-"""The paper's scenario, `make demo`: see spacerobot_fmu.paper.demo (python -m spacerobot_fmu.paper.demo)."""
+"""The paper's scenario, `make demo`: see spacerobot_fmu.paper.demo
+(python -m spacerobot_fmu.paper.demo)."""
 
 from spacerobot_fmu.paper.demo import cli
 
