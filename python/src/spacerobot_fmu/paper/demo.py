@@ -19,7 +19,7 @@ from pathlib import Path
 
 from .. import ssp
 from ..paths import default_fmu_dir, default_out_dir, require
-from . import servicer_scenario
+from . import servicer_plots, servicer_scenario
 from .analysis import circle_deviation, circle_geometry, motor_voltage_eq26, summary_text
 from .plots import CSV_FILES, write_csv, write_plots
 from .scenario import (
@@ -92,7 +92,7 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     # the 3D example: ServicerPlanner -> Servicer
     servicer = servicer_scenario.run_servicer_case(fmu_dir, progress=progress)
     files.append(write_csv(servicer.results, plots / servicer_scenario.CSV_FILE))
-    files += servicer_scenario.write_servicer_plots(servicer, plots)
+    files += servicer_plots.write_servicer_plots(servicer, plots)
     timings = {
         "10 s co-simulation (paper case)": main_case.wall_time,
         "whole demo (build excluded)": time.perf_counter() - t_all,
