@@ -9,13 +9,16 @@ VENV := .venv
 VENV_STAMP := $(VENV)/.requirements-installed
 PACKAGE_STAMP := $(VENV)/.package-installed
 TARGET_DIR := $(or $(CARGO_TARGET_DIR),target)
-# libclang-dev: bindgen in fmi-sys (the rust-fmi importer the Rust tests use); binutils: nm.
-DEB_PACKAGES := libclang-dev binutils
+# libclang-dev: bindgen in fmi-sys (the rust-fmi importer the Rust tests use); binutils: nm;
+# chromium: the animation pages' browser (their tests, the README's pictures). Node.js and npm
+# (the viewer's build) come with the machine.
+DEB_PACKAGES := libclang-dev binutils chromium
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup deb-packages fmus model-descriptions test rust-test python-test demo study lint bench mutants clean distclean
+.PHONY: setup deb-packages viewer fmus model-descriptions test rust-test python-test demo animations \
+  animation-pictures study lint bench mutants clean distclean
 
-setup: deb-packages $(PACKAGE_STAMP)
+setup: deb-packages $(PACKAGE_STAMP) viewer
 
 # Installs only what is missing; apt-get runs non-interactively and only when needed.
 deb-packages:
@@ -39,6 +42,15 @@ $(VENV_STAMP): requirements.txt
 $(PACKAGE_STAMP): $(VENV_STAMP) python/pyproject.toml
 	$(VENV)/bin/pip install --disable-pip-version-check --no-input -q -e python/
 	touch $@
+
+# The animation pages' viewer (web/: three.js and the page's kinematics), bundled into the one
+# script that spacerobot_fmu.animate inlines into every page; the versions are pinned by
+# web/package-lock.json.
+VIEWER := web/dist/viewer.js
+viewer: $(VIEWER)
+
+$(VIEWER): web/package-lock.json web/package.json $(wildcard web/src/*.js) | deb-packages
+	cd web && npm ci --no-audit --no-fund && npm run build
 
 # The exporter and the one cdylib that serves every FMU.
 EXPORTER := $(TARGET_DIR)/release/spacerobot-fmu
@@ -72,6 +84,16 @@ python-test: setup
 
 demo: setup fmus
 	$(VENV)/bin/python -m spacerobot_fmu.demo
+	$(MAKE) animations
+
+# The demo's runs as animation pages: dist/animations/*.html (needs the demo's CSVs).
+animations: setup
+	$(VENV)/bin/python -m spacerobot_fmu.animate dist/plots/paper_case.csv --robot dist/SpaceRobot.fmu \
+	  --title "The paper's robot (Rathee & Pathak 2015): the paper case" --out dist/animations/paper_scenario.html
+
+# The README's pictures of the animation pages: examples/animation_*.png.
+animation-pictures: setup fmus
+	$(VENV)/bin/python examples/animation_pictures.py
 
 # A small default study of each kind on a LocalCluster (one worker per core): dist/studies/.
 # The same command takes --scheduler ADDRESS (or SPACEROBOT_DASK_SCHEDULER) for a cluster.
@@ -100,7 +122,7 @@ mutants:
 
 clean:
 	cargo clean
-	rm -rf dist .pytest_cache tests/python/__pycache__
+	rm -rf dist .pytest_cache tests/python/__pycache__ web/dist
 
 distclean: clean
-	rm -rf $(VENV)
+	rm -rf $(VENV) web/node_modules
