@@ -5,6 +5,7 @@ every output the page and its checks need (base pose, joint angles, tips, system
 from __future__ import annotations
 
 from dataclasses import dataclass
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from spacerobot_fmu import CoSimulation
@@ -13,6 +14,7 @@ import conftest
 
 QUATERNION = "wxyz"
 SERVO_DRIVE = 2
+SERVICER_URDF = conftest.ROOT / "robots" / "example3d.urdf"
 
 
 @dataclass(frozen=True)
@@ -46,3 +48,30 @@ def run(spec: RunSpec, csv: Path):
         sim.run(spec.stop_time, spec.step)
         sim.write_csv(csv)
         return sim.results()
+
+
+def urdf_with_visuals(directory: Path) -> Path:
+    """The Servicer's URDF with a visual of each kind on a base, a link and a fixed child."""
+    (directory / "meshes").mkdir(parents=True)
+    (directory / "meshes" / "plate.stl").write_text(
+        "solid plate\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0.1 0 0\nvertex 0 0.1 0\n"
+        "endloop\nendfacet\nendsolid plate\n")
+    visuals = {
+        "bus": '<visual><origin xyz="0.1 0.2 0.3"/><geometry><box size="1 1.2 0.9"/></geometry></visual>',
+        "grapple_l2": '<visual><origin xyz="0.3 0 0" rpy="0 1.5707963267948966 0"/>'
+                      '<geometry><cylinder radius="0.05" length="0.6"/></geometry></visual>',
+        "grapple_camera": '<visual><geometry><sphere radius="0.04"/></geometry></visual>',
+        "tool_l1": '<visual><geometry><mesh filename="package://servicer/meshes/plate.stl" scale="2 2 2"/>'
+                   '</geometry></visual>',
+    }
+
+    def add(root):
+        for link in root.findall("link"):
+            if link.get("name") in visuals:
+                link.append(ET.fromstring(visuals[link.get("name")]))
+
+    tree = ET.parse(SERVICER_URDF)
+    add(tree.getroot())
+    path = directory / "servicer.urdf"
+    tree.write(path)
+    return path
