@@ -86,12 +86,14 @@ demo: setup fmus
 	$(VENV)/bin/python -m spacerobot_fmu.demo
 	$(MAKE) animations
 
-# The demo's runs as animation pages: dist/animations/*.html (needs the demo's CSVs).
+# Animation pages in dist/animations/: the demo's paper case (needs the demo's CSVs) and the
+# Servicer and the paper robot following their planners (examples/animation_pictures.py).
 animations: setup
 	$(VENV)/bin/python -m spacerobot_fmu.animate dist/plots/paper_case.csv --robot dist/SpaceRobot.fmu \
 	  --title "The paper's robot (Rathee & Pathak 2015): the paper case" --out dist/animations/paper_scenario.html
+	$(VENV)/bin/python examples/animation_pictures.py
 
-# The README's pictures of the animation pages: examples/animation_*.png.
+# The README's pictures of the animation pages mid-motion: examples/animation_*.png.
 animation-pictures: setup fmus
 	$(VENV)/bin/python examples/animation_pictures.py
 

@@ -7,6 +7,9 @@ from __future__ import annotations
 
 import json
 import re
+import subprocess
+import sys
+import textwrap
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -188,3 +191,13 @@ def test_the_page_keeps_50_frames_a_second_and_the_last():
     assert len(rows) == 2 * FRAMES_PER_SECOND + 1
     assert rows[0] == 0 and rows[-1] == 2000 and np.allclose(np.diff(time[rows]), 1 / FRAMES_PER_SECOND)
     assert list(frame_indices(np.array([0.0, 0.5, 0.51]))) == [0, 1, 2]
+
+
+def test_the_readmes_animation_example_runs_as_printed():
+    text = (conftest.ROOT / "README.md").read_text()
+    section = text[text.index("## Animation"):]
+    code = textwrap.dedent(re.search(r"```python\n(.*?)\n\s*```", section, re.S).group(1))
+    run = subprocess.run([sys.executable, "-c", code], cwd=conftest.ROOT, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    page = conftest.ROOT / run.stdout.strip().splitlines()[-1]
+    assert page.is_file() and page.stat().st_size > 100_000

@@ -79,6 +79,15 @@ def _plan_quaternions(columns, rows) -> list | None:
     return None
 
 
+def needed_columns(robot: dict, prefix: str, planar: bool) -> list[str]:
+    """The columns the page needs: the base position and attitude (a planar robot's yaw), each
+    joint angle. A planar robot's base.z may be absent: it stays in the plane z = 0."""
+    base = ["base.x", "base.y"] + (["base.theta"] if planar else
+                                   ["base.z"] + [f"base.quaternion.{c}" for c in QUATERNION])
+    joints = [f"{arm['name']}.q[{k + 1}]" for arm in robot["arms"] for k in range(len(arm["joints"]))]
+    return [prefix + name for name in base + joints]
+
+
 def page_frames(columns, robot: dict, instance: str | None = None) -> dict:
     """The frames of the recording for `robot` (a page_robot): times, base positions and
     quaternions, joint angles per arm, the planned attitude if recorded. Raises
@@ -86,23 +95,20 @@ def page_frames(columns, robot: dict, instance: str | None = None) -> dict:
     if "time" not in columns:
         raise AnimationInputError("the recording lacks the time column")
     prefix = robot_prefix(columns, instance)
-
-    def col(name: str) -> str:
-        return prefix + name
-
-    has_quaternion = all(col(f"base.quaternion.{c}") in columns for c in QUATERNION)
-    planar = robot["planar"] and not has_quaternion
-    needed = [col("base.x"), col("base.y")]
-    needed += [col("base.theta")] if planar else [col("base.z")] + [col(f"base.quaternion.{c}") for c in QUATERNION]
-    joint_columns = {arm["name"]: [col(f"{arm['name']}.q[{k + 1}]") for k in range(len(arm["joints"]))]
-                     for arm in robot["arms"]}
-    needed += [c for cols in joint_columns.values() for c in cols]
+    planar = robot["planar"] and not all(f"{prefix}base.quaternion.{c}" in columns for c in QUATERNION)
+    needed = needed_columns(robot, prefix, planar)
     missing = [c for c in needed if c not in columns]
     if missing:
         what = "a planar robot's base pose" if planar else "the base pose"
         raise AnimationInputError(
             f"the recording lacks {', '.join(missing)} (the animation needs {what} and every joint angle of "
             f"{robot['model']})")
+
+    def col(name: str) -> str:
+        return prefix + name
+
+    joint_columns = {arm["name"]: [col(f"{arm['name']}.q[{k + 1}]") for k in range(len(arm["joints"]))]
+                     for arm in robot["arms"]}
     time = columns["time"]
     if len(time) == 0:
         raise AnimationInputError("the recording has no rows")
