@@ -73,6 +73,12 @@ def test_a_recording_without_an_attitude_is_refused(tmp_path):
     refused(tmp_path, "lacks the base attitude", recording(drop=drop))
 
 
+def test_a_recording_with_nan_is_refused_naming_the_column(tmp_path):
+    data = recording()
+    data["robot.boom.q[1]"][40] = np.nan
+    refused(tmp_path, r"non-finite values in robot\.boom\.q\[1\]$", data)
+
+
 def test_a_recording_of_two_robots_needs_the_instance(tmp_path):
     refused(tmp_path, r"several robots \['robot', 'spare'\]", recording(extra=["spare.base.theta"]))
     page = write_animation(recording(extra=["spare.base.theta"]), tmp_path / "page.html", robot=SERVICER_FMU,

@@ -103,6 +103,9 @@ def page_frames(columns, robot: dict, instance: str | None = None) -> dict:
         raise AnimationInputError(
             f"the recording lacks {', '.join(missing)} (the animation needs {what} and every joint angle of "
             f"{robot['model']})")
+    not_finite = [c for c in ["time"] + needed if not np.all(np.isfinite(columns[c]))]
+    if not_finite:
+        raise AnimationInputError(f"the recording has non-finite values in {', '.join(not_finite)}")
 
     def col(name: str) -> str:
         return prefix + name
