@@ -49,7 +49,7 @@ $(PACKAGE_STAMP): $(VENV_STAMP) python/pyproject.toml
 VIEWER := web/dist/viewer.js
 viewer: $(VIEWER)
 
-$(VIEWER): web/package-lock.json web/package.json $(wildcard web/src/*.js) | deb-packages
+$(VIEWER): web/package-lock.json web/package.json $(wildcard web/src/*.js)
 	cd web && npm ci --no-audit --no-fund && npm run build
 
 # The exporter and the one cdylib that serves every FMU.
@@ -95,7 +95,7 @@ animations: setup
 
 # The README's pictures of the animation pages mid-motion: examples/animation_*.png.
 animation-pictures: setup fmus
-	$(VENV)/bin/python examples/animation_pictures.py
+	$(VENV)/bin/python examples/animation_pictures.py --pictures examples
 
 # A small default study of each kind on a LocalCluster (one worker per core): dist/studies/.
 # The same command takes --scheduler ADDRESS (or SPACEROBOT_DASK_SCHEDULER) for a cluster.

@@ -64,10 +64,7 @@ def normalized_robot_of_toml(toml: Path) -> dict:
         run = subprocess.run([str(_exporter()), "export", str(toml), "--out", out], capture_output=True, text=True)
         if run.returncode != 0:
             raise AnimationInputError(f"{toml}: the exporter refused it: {run.stderr.strip()}")
-        fmus = sorted(p for p in Path(out).glob("*.fmu") if "Planner" not in p.name)
-        model = tomllib.loads(toml.read_text()).get("model")
-        chosen = [p for p in fmus if p.stem == model] or fmus
-        return normalized_robot_of_fmu(chosen[0])
+        return normalized_robot_of_fmu(Path(out) / f"{tomllib.loads(toml.read_text())['model']}.fmu")
 
 
 def urdf_of_toml(toml: Path) -> Path | None:
@@ -276,7 +273,7 @@ def page_robot(robot: dict, urdf: Path | None) -> dict:
             start, end = segments[(a, k)]
             shapes = visuals.get((a, k)) or [{"type": "capsule", "from": start, "to": end, "radius": radius}]
             joints.append({"name": j["name"], "axis": j["axis"], "xyz": j["origin"]["xyz"], "rpy": j["origin"]["rpy"],
-                           "mass": j["link"]["mass"], "cm": j["link"]["cm"], "q0": j["q0"], "visuals": shapes})
+                           "mass": j["link"]["mass"], "cm": j["link"]["cm"], "visuals": shapes})
         arms.append({"name": arm["name"], "tip": arm["tip"], "joints": joints})
     return {
         "model": robot["model"],

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import html
 import json
-import os
 import re
 from pathlib import Path
 
@@ -50,10 +49,7 @@ button, select {{ font: inherit; }}
 
 
 def viewer_bundle() -> Path:
-    """web/dist/viewer.js of the checkout (SPACEROBOT_VIEWER overrides it)."""
-    env = os.environ.get("SPACEROBOT_VIEWER")
-    if env:
-        return Path(env)
+    """web/dist/viewer.js of the checkout (of the working directory outside one)."""
     root = repository_root()
     return (root if root is not None else Path.cwd()) / "web" / "dist" / "viewer.js"
 

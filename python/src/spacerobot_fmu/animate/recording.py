@@ -125,7 +125,6 @@ def page_frames(columns, robot: dict, instance: str | None = None) -> dict:
         quaternion = np.stack([columns[col(f"base.quaternion.{c}")][rows] for c in QUATERNION], axis=1)
     return {
         "time": time[rows].tolist(),
-        "rows": rows.tolist(),
         "base_position": position.tolist(),
         "base_quaternion": quaternion.tolist(),
         "plan_quaternion": _plan_quaternions(columns, rows),
