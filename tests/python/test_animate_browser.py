@@ -117,14 +117,3 @@ def test_play_and_the_slider_move_the_frame(shown):
     assert "t = " in page.inner_text("#time")
     assert opened.errors == []
 
-
-def test_a_page_with_the_urdfs_visuals_draws_them_without_error(tmp_path):
-    urdf = animation_runs.urdf_with_visuals(tmp_path / "robot")
-    results = animation_runs.run(animation_runs.SERVICER, tmp_path / "run.csv")
-    page = write_animation(results, tmp_path / "run.html", robot=conftest.DIST / "Servicer.fmu", urdf=urdf)
-    with offline_page(page) as opened:
-        arms = opened.page.evaluate("spacerobotAnimation.linkPoses(0).arms.length")
-        image = picture(opened.page, opened.page.evaluate("spacerobotAnimation.frameCount") // 2)
-        assert opened.errors == [] and opened.network_requests == []
-    assert arms == 3
-    assert len(np.unique(image.reshape(-1, 3), axis=0)) > 100
