@@ -477,6 +477,14 @@ class CoSimulation:
                 w.writerow([repr(float(x)) for x in row])
         return path
 
+    def write_animation(self, path: str | Path, *, robot: str | Path | None = None, urdf: str | Path | None = None,
+                        instance: str | None = None, title: str | None = None) -> Path:
+        """The 3D animation page of this run (spacerobot_fmu.animate.write_animation; the run must
+        record `animation_record(robot FMU)`)."""
+        from .animate import write_animation  # the animation needs this module, not the reverse
+
+        return write_animation(self, path, robot=robot, urdf=urdf, instance=instance, title=title)
+
     def get(self, ref: VariableRef):
         """Current value of any variable (not for the step loop)."""
         inst, name = split_ref(ref)

@@ -7,7 +7,8 @@ joint paths onto a 3D base attitude target and Servicer follows them in servo dr
     python -m spacerobot_fmu.paper.demo [--out DIR] [--fmus DIR]
 
 writes DIR/plots/*.png, DIR/plots/*.csv (the Servicer's: servicer_*.png, servicer_case.csv),
-DIR/summary.txt and DIR/PaperScenario.ssp (DIR defaults to dist/) and prints the summary table.
+DIR/animations/paper_scenario.html and servicer.html (3D, offline), DIR/summary.txt and
+DIR/PaperScenario.ssp (DIR defaults to dist/) and prints the summary table.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import ssp
+from ..animate import write_animation
 from ..paths import default_fmu_dir, default_out_dir, require
 from . import servicer_plots, servicer_scenario
 from .analysis import circle_deviation, circle_geometry, motor_voltage_eq26, summary_text
@@ -93,6 +95,12 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     servicer = servicer_scenario.run_servicer_case(fmu_dir, progress=progress)
     files.append(write_csv(servicer.results, plots / servicer_scenario.CSV_FILE))
     files += servicer_plots.write_servicer_plots(servicer, plots)
+    animations = out_dir / "animations"
+    files.append(write_animation(main_case.results, animations / "paper_scenario.html", robot=robot_fmu,
+                                 title="The paper's robot (Rathee & Pathak 2015): the paper case"))
+    files.append(write_animation(servicer.results, animations / "servicer.html",
+                                 robot=servicer_scenario.fmu_paths(fmu_dir)["robot"],
+                                 title="Servicer: ServicerPlanner's plan to a 3D base attitude"))
     timings = {
         "10 s co-simulation (paper case)": main_case.wall_time,
         "whole demo (build excluded)": time.perf_counter() - t_all,

@@ -126,6 +126,7 @@ def servicer_parameters(fmu_dir: str | Path, planner_overrides: dict | None = No
 
 def record_list(arms: dict[str, list[int]], robot_vars: dict, planner_vars: dict) -> list[str]:
     robot = [f"base.quaternion.{c}" for c in QUAT] + [f"base.{a}" for a in ANGLES]
+    robot += [f"base.{c}" for c in "xyz"]
     robot += [f"base.omega.{c}" for c in "xyz"] + [f"system.L.{c}" for c in "xyz"] + [f"system.p.{c}" for c in "xyz"]
     planner = [f"base.quaternion_plan.{c}" for c in QUAT] + [f"base.{a}_plan" for a in ANGLES]
     for arm, joints in arms.items():
