@@ -31,8 +31,9 @@ use spacerobot_fmu::fmi::ModelFactory;
 use spacerobot_fmu::fmi::fmi2::types::{
     Status, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2String,
 };
+use spacerobot_fmu::models::description::{RobotDescription, load};
 use spacerobot_fmu::models::{self as dll, polynomial_planner, space_robot};
-use spacerobot_fmu::robot::description::{RESOURCE_FILE, RobotDescription, load, shipped};
+use spacerobot_fmu::robot::description::{RESOURCE_FILE, shipped};
 use spacerobot_fmu::robot::{Arm, Robot};
 use std::ffi::CString;
 use std::hint::black_box;

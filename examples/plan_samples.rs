@@ -2,9 +2,10 @@
 //! the command line, one JSON object per line: the independent reference the Python tests
 //! compare PolynomialPlanner.fmu against.
 
+use spacerobot_fmu::models::description::load;
 use spacerobot_fmu::models::polynomial_planner::default_spec;
 use spacerobot_fmu::planner;
-use spacerobot_fmu::robot::description::{load, shipped};
+use spacerobot_fmu::robot::description::shipped;
 
 fn main() {
     let desc = load(&shipped("paper.toml")).expect("the paper robot loads");

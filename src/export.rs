@@ -10,8 +10,9 @@ use std::path::{Path, PathBuf};
 
 use crate::fmi::package::{FmuDocs, write_partial_fmu};
 use crate::fmi::{FmiVersion, ModelDescription, ModelFactory};
+use crate::models::description::{RobotDescription, load};
 use crate::models::{oscillator, planner_description, space_robot};
-use crate::robot::description::{RESOURCE_FILE, RobotDescription, load};
+use crate::robot::description::RESOURCE_FILE;
 
 const ROBOT_HTML: &str = include_str!("../fmu/robot.html");
 const PLANNER_HTML: &str = include_str!("../fmu/planner.html");

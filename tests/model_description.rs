@@ -12,8 +12,9 @@ use fmi_schema::traits::FmiModelDescription;
 use spacerobot_fmu::export::fmu_descriptions;
 use spacerobot_fmu::fmi::fmi2::xml::{effective_initial, model_description_xml};
 use spacerobot_fmu::fmi::{Causality, FmiVersion, Initial, ModelDescription, Value, VarType, guid};
+use spacerobot_fmu::models::description::load;
 use spacerobot_fmu::models::oscillator;
-use spacerobot_fmu::robot::description::{load, shipped};
+use spacerobot_fmu::robot::description::shipped;
 
 /// The robots whose FMUs' descriptions are committed (the Makefile's GOLDEN_ROBOTS).
 const GOLDEN_ROBOTS: &[&str] = &["paper.toml", "example3d.toml"];

@@ -23,7 +23,7 @@ fn run(fmu: &Fmu, joints: &[&str]) -> Vec<f64> {
         .collect()
 }
 
-fn joint_patterns(desc: &spacerobot_fmu::robot::description::RobotDescription) -> Vec<String> {
+fn joint_patterns(desc: &spacerobot_fmu::models::description::RobotDescription) -> Vec<String> {
     desc.robot
         .joint_indices()
         .map(|(a, j)| format!("{}.{{}}[{}]", desc.robot.arms[a].name, j + 1))
@@ -257,7 +257,8 @@ fn a_state_saved_inside_an_integrator_step_continues_bit_identically() {
 fn whatever_export_accepts_the_fmu_initializes_and_steps() {
     use common::{TempDir, cdylib};
     use spacerobot_fmu::export::export;
-    use spacerobot_fmu::robot::description::{load, shipped};
+    use spacerobot_fmu::models::description::load;
+    use spacerobot_fmu::robot::description::shipped;
     let toml = std::fs::read_to_string(shipped("paper.toml")).unwrap();
     let urdf = std::fs::read_to_string(shipped("paper.urdf")).unwrap();
     let numbers: Vec<(usize, usize)> = {

@@ -15,8 +15,8 @@ use clap::{Parser, Subcommand};
 use spacerobot_fmu::export::{FMI3_FOLDER, export, export_oscillator, model_descriptions};
 use spacerobot_fmu::fmi::FmiVersion;
 use spacerobot_fmu::fmi::package::cdylib_file_name;
+use spacerobot_fmu::models::description::load;
 use spacerobot_fmu::models::oscillator;
-use spacerobot_fmu::robot::description::load;
 
 #[derive(Parser)]
 #[command(

@@ -4,6 +4,7 @@
 use std::sync::Arc;
 
 use super::PlanClock;
+use super::description::{Planner, RobotDescription};
 use super::robot_parameters::{self, FmiNames, MOTOR};
 use crate::fmi2::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
@@ -13,7 +14,6 @@ use crate::planner::general::{
     GeneralPlan, GeneralSample, GeneralSpec, Refusal, TERMS, plan_general,
 };
 use crate::robot::Robot;
-use crate::robot::description::{Planner, RobotDescription};
 
 pub const ENTRY: ModelEntry = ModelEntry {
     name: "the general planner of resources/robot.toml",

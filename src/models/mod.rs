@@ -4,8 +4,10 @@
 use std::path::Path;
 
 use crate::fmi::{DefaultExperiment, ModelEntry};
-use crate::robot::description::{RESOURCE_FILE, RobotDescription};
+use crate::robot::description::RESOURCE_FILE;
+use description::RobotDescription;
 
+pub mod description;
 pub mod general_planner;
 pub mod oscillator;
 pub mod polynomial_planner;

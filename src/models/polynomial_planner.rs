@@ -4,6 +4,7 @@
 use std::sync::Arc;
 
 use super::PlanClock;
+use super::description::{Planner, RobotDescription};
 use super::robot_parameters::{self, FmiNames};
 use crate::fmi2::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
@@ -12,7 +13,6 @@ use crate::fmi2::{
 use crate::planner::general::{GeneralPlan, GeneralSample, GeneralSpec, TERMS, plan_general};
 use crate::planner::{self, ArmSample, ArmSpec, Plan, PlanSpec, PlanningModel, Sample};
 use crate::robot::Robot;
-use crate::robot::description::RobotDescription;
 
 pub const ENTRY: ModelEntry = ModelEntry {
     name: "the planner of resources/robot.toml",
@@ -55,7 +55,7 @@ struct ArmParameters {
 impl PlanParameters {
     /// The description's motion from the robot's start angles; `b4` and the split chosen by
     /// the planner (the given `b4` defaults to the paper's printed 20, which is infeasible).
-    fn of(desc: &RobotDescription, planner: &crate::robot::description::Planner) -> Self {
+    fn of(desc: &RobotDescription, planner: &Planner) -> Self {
         PlanParameters {
             model: EXACT_MODEL,
             t_start: planner.t_start,

@@ -24,6 +24,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+use super::description::{DriveKind, RobotDescription};
 use super::robot_parameters::{self, FmiNames};
 use crate::dynamics::{BasePose, Drive, Inputs, Outputs, ServoGains, Simulator, State, Tolerance};
 use crate::fmi::{
@@ -31,7 +32,6 @@ use crate::fmi::{
     ModelEntry, ModelFactory, Severity,
 };
 use crate::robot::Robot;
-use crate::robot::description::{DriveKind, RobotDescription};
 
 pub const ENTRY: ModelEntry = ModelEntry {
     name: "the robot of resources/robot.toml",

@@ -457,10 +457,11 @@ fn fuzzed_specifications_plan_or_refuse_but_never_give_nan() {
     println!("{planned} planned, {refused} refused");
 }
 
-/// The shipped Servicer's own `[planner]` scenario (the demo's) plans.
+/// The shipped Servicer's own `[planner]` scenario (the demo's) plans (its targets are FMU
+/// settings, read by the models' loader).
 #[test]
 fn the_servicer_demo_scenario_plans() {
-    let desc = load(&shipped("example3d.toml")).unwrap();
+    let desc = crate::models::description::load(&shipped("example3d.toml")).unwrap();
     let p = desc.planner.as_ref().unwrap();
     let spec = GeneralSpec {
         t_start: p.t_start,
