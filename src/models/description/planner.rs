@@ -157,7 +157,9 @@ fn general_planner(
     };
     if let Some(arm) = p.theta_final.keys().next() {
         return Err(format!(
-            "{}: planner.theta_final.{arm}: absolute link angles are for the paper's planner              (planar two-link arms); give this robot's targets as [planner.q_final] {arm} =              [q1, q2, ...] (joint angles, rad)",
+            "{}: planner.theta_final.{arm}: absolute link angles are for the paper's planner \
+             (planar two-link arms); give this robot's targets as [planner.q_final] {arm} = \
+             [q1, q2, ...] (joint angles, rad)",
             settings.key(arm)
         ));
     }
@@ -177,7 +179,8 @@ fn general_planner(
                 }
                 _ => {
                     return Err(format!(
-                        "{}: planner.q_final.{} = {v}: must be a list of {n} joint angles in rad                          (one per joint of the arm, from the base outwards), e.g. {} = [{}]",
+                        "{}: planner.q_final.{} = {v}: must be a list of {n} joint angles in rad \
+                         (one per joint of the arm, from the base outwards), e.g. {} = [{}]",
                         settings.key(&arm.name),
                         arm.name,
                         arm.name,
