@@ -67,7 +67,9 @@ struct Bookkeeping<'a> {
 impl Ode for Bookkeeping<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
         let (x, dx) = (&y[..self.len], &mut dy[..self.len]);
-        self.sim.rhs(t, x, self.inputs, dx)?;
+        self.sim
+            .rhs(t, x, self.inputs, dx)
+            .map_err(|e| e.to_string())?;
         let n = self.motors.len();
         let mut power = [0.0; POWERS];
         for k in 0..n {

@@ -24,7 +24,8 @@
 //!   small dense solves; `spatial`: 6D algebra.
 //! - `plant`: robot + motors + drive as an ODE and the outputs of a state; `servo`: the
 //!   servo drive; `integrator`: Dormand–Prince 5(4) with its dense output; `signals`: the
-//!   drive, inputs and outputs; `simulator`: all of it over communication steps.
+//!   drive, inputs and outputs; `simulator`: all of it over communication steps; `error`:
+//!   the simulator's refusals as data ([`SimError`]).
 //!
 //! Runtime sizes: the number of arms and joints comes from the robot description, so every
 //! buffer is allocated once in [`Simulator::new`]; `rhs`, `advance` and `outputs` never
@@ -71,7 +72,8 @@
 //!   [`Simulator::initial_state`] refuses non-finite values and a locked joint with a non-zero
 //!   start rate.
 //! - `advance`, `outputs` and `rhs` return `Err` for non-finite or wrongly sized inputs or
-//!   states, and never produce NaN silently. After an `Err` from `advance` the state is at the
+//!   states, and never produce NaN silently. Refusals are [`SimError`]s naming joints by
+//!   index: word them with your own names through [`SignalNames`] (no FMI names here). After an `Err` from `advance` the state is at the
 //!   last accepted integrator step (treat it as fatal: fmi2Error).
 //! - [`State`] is the whole continuation state (serde; postcard round-trips it bit-exactly).
 //! - Base-frame angles for outputs are ZYX Euler angles of the quaternion, computed for output
@@ -81,6 +83,7 @@ mod algorithms;
 mod data;
 #[cfg(test)]
 mod energy_tests;
+mod error;
 #[cfg(test)]
 mod fig2_tests;
 mod integrator;
@@ -99,8 +102,10 @@ mod step_tests;
 #[cfg(test)]
 mod tests;
 
+pub use error::{FieldNames, Setting, Signal, SignalNames, SimError};
 pub use integrator::{AdvanceStats, Tolerance};
 pub use momentum_map::MomentumMap;
+pub use plant::StateLayout;
 pub use servo::{ServoGains, feedforward_voltage};
-pub use signals::{Drive, Inputs, JointOutputs, Outputs, TipOutputs};
+pub use signals::{Drive, Input, Inputs, JointOutputs, Outputs, TipOutputs};
 pub use simulator::{BasePose, Simulator, State};

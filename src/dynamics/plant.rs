@@ -23,28 +23,39 @@ use super::signals::{Drive, Inputs, JointOutputs, Outputs};
 use super::spatial::Motion;
 use crate::robot::Robot;
 
-/// Offsets into the state vector.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Layout {
-    pub n: usize,
+/// Where the parts of the state vector start (see the module documentation): the one
+/// definition of the layout, for the plant and for a wrapper that exchanges the state
+/// ([`Simulator::state_offsets`](super::Simulator::state_offsets)).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StateLayout {
+    n: usize,
 }
 
-impl Layout {
+impl StateLayout {
     pub const POS: usize = 0;
     pub const QUAT: usize = 3;
     pub const OMEGA: usize = 7;
     pub const VEL: usize = 10;
+    /// The base part's length: where the joint parts start.
+    const BASE: usize = Self::VEL + 3;
+
+    pub fn of(n_joints: usize) -> Self {
+        StateLayout { n: n_joints }
+    }
+    pub fn n_joints(self) -> usize {
+        self.n
+    }
     pub fn q(self) -> usize {
-        13
+        Self::BASE
     }
     pub fn dq(self) -> usize {
-        13 + self.n
+        Self::BASE + self.n
     }
     pub fn current(self) -> usize {
-        13 + 2 * self.n
+        Self::BASE + 2 * self.n
     }
-    pub fn len(self) -> usize {
-        13 + 3 * self.n
+    pub fn state_len(self) -> usize {
+        Self::BASE + 3 * self.n
     }
 }
 
@@ -52,7 +63,7 @@ pub(crate) struct Plant {
     pub model: MultibodyModel,
     pub data: MultibodyData,
     pub motors: Vec<MotorModel>,
-    pub layout: Layout,
+    pub layout: StateLayout,
     pub drive: Drive,
     servo: Servo,
     /// Per joint: the yaw of its origin, so that planar absolute link angles are
@@ -73,7 +84,7 @@ impl Plant {
             servo: Servo::new(servo, &model, &motors),
             origin_yaw: robot.joints().map(|j| j.origin.rpy[2]).collect(),
             motors,
-            layout: Layout { n },
+            layout: StateLayout::of(n),
             drive,
             voltage: vec![0.0; n],
             tau: vec![0.0; n],
@@ -120,7 +131,7 @@ impl Plant {
         forward_dynamics(model, data, tau_motor)?;
         base_pose_rates(x, dx);
         let (nu_base, q_dd) = data.nu_dot.split_at(6);
-        dx[Layout::OMEGA..Layout::VEL + 3].copy_from_slice(nu_base);
+        dx[StateLayout::OMEGA..StateLayout::VEL + 3].copy_from_slice(nu_base);
         let (dx_q, dx_dq, dx_current) = joint_parts_mut(dx, n);
         let (joints, voltage, q_dd) = (&model.joints[..n], &self.voltage[..n], &q_dd[..n]);
         for k in 0..n {
@@ -139,11 +150,10 @@ impl Plant {
         let lay = self.layout;
         let n = lay.n;
         let (model, data) = (&self.model, &self.data);
-        let quat = [x[3], x[4], x[5], x[6]];
+        let quat = quaternion(x);
         let rot = quat_matrix(quat);
-        let r0 = Vector3::new(x[0], x[1], x[2]);
-        let omega = Vector3::new(x[7], x[8], x[9]);
-        let vel = Vector3::new(x[10], x[11], x[12]);
+        let r0 = Vector3::from_column_slice(&x[StateLayout::POS..StateLayout::POS + 3]);
+        let [omega, vel] = base_twist(x);
         out.base_position = r0;
         out.base_quaternion = quat;
         out.base_velocity = rot * vel;
@@ -188,7 +198,7 @@ impl Plant {
         let c = first_moment(model, data) / model.total_mass();
         out.cm = r0 + rot * c;
         let mut nu_buf = [0.0; 6];
-        nu_buf.copy_from_slice(&x[Layout::OMEGA..Layout::VEL + 3]);
+        nu_buf.copy_from_slice(&x[StateLayout::OMEGA..StateLayout::VEL + 3]);
         let dq = &x[lay.dq()..lay.dq() + n];
         let hb = momentum(model, data, &nu_buf, dq);
         out.momentum = rot * hb.lin;
@@ -199,20 +209,28 @@ impl Plant {
 
 /// `q`, `dq` and `current` of a state with `n` joints.
 fn joint_parts(x: &[f64], n: usize) -> (&[f64], &[f64], &[f64]) {
-    let (q, rest) = x[13..13 + 3 * n].split_at(n);
+    let lay = StateLayout::of(n);
+    let (q, rest) = x[lay.q()..lay.state_len()].split_at(n);
     let (dq, current) = rest.split_at(n);
     (q, dq, current)
 }
 
 fn joint_parts_mut(x: &mut [f64], n: usize) -> (&mut [f64], &mut [f64], &mut [f64]) {
-    let (q, rest) = x[13..13 + 3 * n].split_at_mut(n);
+    let lay = StateLayout::of(n);
+    let (q, rest) = x[lay.q()..lay.state_len()].split_at_mut(n);
     let (dq, current) = rest.split_at_mut(n);
     (q, dq, current)
 }
 
+/// The attitude quaternion `[w, x, y, z]` of a state (not necessarily of unit norm).
+fn quaternion(x: &[f64]) -> [f64; 4] {
+    let q = &x[StateLayout::QUAT..StateLayout::QUAT + 4];
+    [q[0], q[1], q[2], q[3]]
+}
+
 /// `[ω, v]` of the base, in the base frame.
 fn base_twist(x: &[f64]) -> [Vector3<f64>; 2] {
-    let nu = &x[Layout::OMEGA..Layout::VEL + 3];
+    let nu = &x[StateLayout::OMEGA..StateLayout::VEL + 3];
     [
         Vector3::new(nu[0], nu[1], nu[2]),
         Vector3::new(nu[3], nu[4], nu[5]),
@@ -223,25 +241,25 @@ fn base_twist(x: &[f64]) -> [Vector3<f64>; 2] {
 /// right-hand side that depends on the quaternion (and nothing depends on the position).
 pub(crate) fn base_pose_rates(x: &[f64], dx: &mut [f64]) {
     let [omega, vel] = base_twist(x);
-    let (x, dx) = (&x[..7], &mut dx[..7]);
-    let rot = quat_matrix([x[3], x[4], x[5], x[6]]);
+    let q = quaternion(x);
+    let rot = quat_matrix(q);
     let dr = rot * vel;
-    dx[Layout::POS..Layout::POS + 3].copy_from_slice(dr.as_slice());
-    let (w, v) = (x[3], Vector3::new(x[4], x[5], x[6]));
-    dx[Layout::QUAT] = -0.5 * v.dot(&omega);
+    dx[StateLayout::POS..StateLayout::POS + 3].copy_from_slice(dr.as_slice());
+    let (w, v) = (q[0], Vector3::new(q[1], q[2], q[3]));
+    dx[StateLayout::QUAT] = -0.5 * v.dot(&omega);
     let dv = (omega * w + v.cross(&omega)) * 0.5;
-    dx[Layout::QUAT + 1..Layout::QUAT + 4].copy_from_slice(dv.as_slice());
+    dx[StateLayout::QUAT + 1..StateLayout::QUAT + 4].copy_from_slice(dv.as_slice());
 }
 
 pub(crate) fn normalize_quaternion(x: &mut [f64]) {
-    let q = &mut x[Layout::QUAT..Layout::QUAT + 4];
+    let q = &mut x[StateLayout::QUAT..StateLayout::QUAT + 4];
     let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
     q.iter_mut().for_each(|v| *v /= norm);
 }
 
 /// Yaw (rotation about z, ZYX convention) of the state's quaternion.
 pub(crate) fn yaw_of(x: &[f64]) -> f64 {
-    let (w, qx, qy, qz) = (x[3], x[4], x[5], x[6]);
+    let [w, qx, qy, qz] = quaternion(x);
     (2.0 * (w * qz + qx * qy)).atan2(1.0 - 2.0 * (qy * qy + qz * qz))
 }
 

@@ -24,6 +24,7 @@
 
 use super::algorithms::{inverse_free_floating, zero_momentum_inverse_dynamics};
 use super::data::MultibodyData;
+use super::error::{Setting, SimError};
 use super::model::{MotorModel, MultibodyModel};
 use super::signals::Inputs;
 
@@ -53,18 +54,22 @@ impl Default for ServoGains {
 }
 
 impl ServoGains {
-    pub fn check(&self) -> Result<(), String> {
-        for (name, v) in [
-            ("kp", self.kp),
-            ("kd", self.kd),
-            ("current_gain", self.current_gain),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("{name} = {v}: must be finite and >= 0"));
+    pub fn check(&self) -> Result<(), SimError> {
+        let gains = [
+            (Setting::Kp, self.kp),
+            (Setting::Kd, self.kd),
+            (Setting::CurrentGain, self.current_gain),
+        ];
+        for (setting, value) in gains {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(SimError::Setting { setting, value });
             }
         }
         if !(self.v_max.is_finite() && self.v_max > 0.0) {
-            return Err(format!("V_max = {}: must be finite and > 0", self.v_max));
+            return Err(SimError::Setting {
+                setting: Setting::VMax,
+                value: self.v_max,
+            });
         }
         Ok(())
     }

@@ -14,6 +14,40 @@ pub enum Drive {
     Servo,
 }
 
+/// One of the per-joint [`Inputs`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    Voltage,
+    QRef,
+    DqRef,
+    DdqRef,
+    DddqRef,
+    DdddqRef,
+}
+
+impl Input {
+    pub const ALL: [Input; 6] = [
+        Input::Voltage,
+        Input::QRef,
+        Input::DqRef,
+        Input::DdqRef,
+        Input::DddqRef,
+        Input::DdddqRef,
+    ];
+
+    /// The field of [`Inputs`] that holds it.
+    pub fn field(self) -> &'static str {
+        match self {
+            Input::Voltage => "voltage",
+            Input::QRef => "q_ref",
+            Input::DqRef => "dq_ref",
+            Input::DdqRef => "ddq_ref",
+            Input::DddqRef => "dddq_ref",
+            Input::DdddqRef => "ddddq_ref",
+        }
+    }
+}
+
 /// Inputs held over a communication step, one entry per joint (arm order, then joint order).
 /// `voltage` is used by [`Drive::Voltage`], the references by [`Drive::Servo`].
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -40,6 +74,29 @@ impl Inputs {
             dddq_ref: vec![0.0; n_joints],
             ddddq_ref: vec![0.0; n_joints],
             age: 0.0,
+        }
+    }
+
+    /// The values of one input, per joint.
+    pub fn signal(&self, input: Input) -> &[f64] {
+        match input {
+            Input::Voltage => &self.voltage,
+            Input::QRef => &self.q_ref,
+            Input::DqRef => &self.dq_ref,
+            Input::DdqRef => &self.ddq_ref,
+            Input::DddqRef => &self.dddq_ref,
+            Input::DdddqRef => &self.ddddq_ref,
+        }
+    }
+
+    pub fn signal_mut(&mut self, input: Input) -> &mut [f64] {
+        match input {
+            Input::Voltage => &mut self.voltage,
+            Input::QRef => &mut self.q_ref,
+            Input::DqRef => &mut self.dq_ref,
+            Input::DdqRef => &mut self.ddq_ref,
+            Input::DddqRef => &mut self.dddq_ref,
+            Input::DdddqRef => &mut self.ddddq_ref,
         }
     }
 

@@ -10,10 +10,11 @@ use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
 use super::algorithms::{
     dense_mass_matrix, forward_dynamics, inverse_free_floating, momentum, quadratic_form, rnea_bias,
 };
+use super::error::{Setting, Signal, SimError};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
-use super::plant::{Layout, Plant, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
+use super::plant::{Plant, StateLayout, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
 use super::servo::{SEGMENT, ServoGains};
-use super::signals::{Drive, Inputs, JointOutputs, Outputs, TipOutputs};
+use super::signals::{Drive, Input, Inputs, JointOutputs, Outputs, TipOutputs};
 #[cfg(test)]
 use super::spatial::Motion;
 use crate::robot::{JointNames, Robot};
@@ -75,8 +76,6 @@ pub struct Simulator {
     /// Scratch for the right-hand side the outputs need.
     dx: Vec<f64>,
     out: Outputs,
-    /// Per joint: arm name and 1-based index, for messages in FMI naming.
-    joint_names: Vec<(String, usize)>,
 }
 
 impl Simulator {
@@ -87,23 +86,24 @@ impl Simulator {
         drive: Drive,
         gains: ServoGains,
         tol: Tolerance,
-    ) -> Result<Self, String> {
-        robot.validate(&JointNames(robot))?;
+    ) -> Result<Self, SimError> {
+        robot
+            .validate(&JointNames(robot))
+            .map_err(SimError::Robot)?;
         gains.check()?;
-        if !(tol.rtol.is_finite() && tol.rtol > 0.0) {
-            return Err(format!("rtol = {}: must be finite and > 0", tol.rtol));
-        }
-        if !(tol.atol.is_finite() && tol.atol > 0.0) {
-            return Err(format!("atol = {}: must be finite and > 0", tol.atol));
+        for (setting, value) in [(Setting::Rtol, tol.rtol), (Setting::Atol, tol.atol)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(SimError::Setting { setting, value });
+            }
         }
         let plant = Plant::new(robot, drive, gains);
-        let mut integrator = DormandPrince::new(plant.layout.len(), tol);
+        let mut integrator = DormandPrince::new(plant.layout.state_len(), tol);
         if drive == Drive::Servo {
             // The feedforward is a piecewise cubic in reference time, only C¹ where the
             // pieces join: the error estimate of a step across several joins misses their kinks.
             integrator.h_max = SEGMENT;
         }
-        let (n, len) = (plant.layout.n, plant.layout.len());
+        let (n, len) = (plant.layout.n_joints(), plant.layout.state_len());
         let out = Outputs {
             joints: vec![JointOutputs::default(); n],
             tips: vec![TipOutputs::default(); plant.model.tips.len()],
@@ -114,11 +114,6 @@ impl Simulator {
             integrator,
             dx: vec![0.0; len],
             out,
-            joint_names: robot
-                .arms
-                .iter()
-                .flat_map(|arm| (1..=arm.joints.len()).map(|i| (arm.name.clone(), i)))
-                .collect(),
         })
     }
 
@@ -127,7 +122,7 @@ impl Simulator {
     }
 
     pub fn state_len(&self) -> usize {
-        self.plant.layout.len()
+        self.plant.layout.state_len()
     }
 
     pub fn drive(&self) -> Drive {
@@ -147,92 +142,89 @@ impl Simulator {
         base: &BasePose,
         q: &[f64],
         dq: &[f64],
-    ) -> Result<State, String> {
+    ) -> Result<State, SimError> {
         let n = self.plant.model.n;
         if q.len() != n || dq.len() != n {
-            return Err(format!(
-                "initial_state: {n} joint angles and rates expected, got {} and {}",
-                q.len(),
-                dq.len()
-            ));
+            return Err(SimError::StartLengths {
+                joints: n,
+                angles: q.len(),
+                rates: dq.len(),
+            });
         }
-        let pose = base.position.iter().chain(&base.rpy);
-        if let Some(v) = pose.clone().find(|v| !v.is_finite()) {
-            return Err(format!("base start pose {v}: must be finite"));
+        let mut pose = base.position.iter().chain(&base.rpy);
+        if let Some(&v) = pose.find(|v| !v.is_finite()) {
+            return Err(SimError::StartPose(v));
         }
         for (k, joint) in self.plant.model.joints.iter().enumerate() {
-            let (arm, i) = &self.joint_names[k];
+            let not_finite = |signal, value| SimError::NotFinite { signal, value };
             if !q[k].is_finite() {
-                return Err(format!("{arm}.q[{i}] = {}: must be finite", q[k]));
+                return Err(not_finite(Signal::StartAngle(k), q[k]));
             }
             if !dq[k].is_finite() {
-                return Err(format!("{arm}.dq[{i}] = {}: must be finite", dq[k]));
+                return Err(not_finite(Signal::StartRate(k), dq[k]));
             }
             if joint.locked && dq[k] != 0.0 {
-                return Err(format!(
-                    "{arm}.dq[{i}] = {}: a locked joint ({arm}.lock[{i}]) must start at rest",
-                    dq[k]
-                ));
+                return Err(SimError::LockedJointMoves {
+                    joint: k,
+                    rate: dq[k],
+                });
             }
         }
         let lay = self.plant.layout;
-        let mut x = vec![0.0; lay.len()];
-        x[Layout::POS..Layout::POS + 3].copy_from_slice(&base.position);
+        let mut x = vec![0.0; lay.state_len()];
+        x[StateLayout::POS..StateLayout::POS + 3].copy_from_slice(&base.position);
         let [roll, pitch, yaw] = base.rpy;
         let quat = UnitQuaternion::from_euler_angles(roll, pitch, yaw);
-        x[Layout::QUAT] = quat.w;
-        x[Layout::QUAT + 1] = quat.i;
-        x[Layout::QUAT + 2] = quat.j;
-        x[Layout::QUAT + 3] = quat.k;
+        x[StateLayout::QUAT] = quat.w;
+        x[StateLayout::QUAT + 1] = quat.i;
+        x[StateLayout::QUAT + 2] = quat.j;
+        x[StateLayout::QUAT + 3] = quat.k;
         x[lay.q()..lay.q() + n].copy_from_slice(q);
         x[lay.dq()..lay.dq() + n].copy_from_slice(dq);
         let plant = &mut self.plant;
         kinematics(&plant.model, &mut plant.data, q);
         crba(&plant.model, &mut plant.data);
-        let v0 = zero_momentum_base_twist(&plant.model, &plant.data, dq)?;
-        x[Layout::OMEGA..Layout::VEL + 3].copy_from_slice(&v0);
+        let v0 =
+            zero_momentum_base_twist(&plant.model, &plant.data, dq).map_err(SimError::Numerical)?;
+        x[StateLayout::OMEGA..StateLayout::VEL + 3].copy_from_slice(&v0);
         Ok(State {
             x,
             h_guess: 1e-3,
             theta_branch: yaw,
-            step: Step::none(lay.len()),
+            step: Step::none(lay.state_len()),
             elapsed: 0.0,
             inputs: Inputs::zeros(n),
             next_age: 0.0,
         })
     }
 
-    fn check_inputs(&self, inputs: &Inputs) -> Result<(), String> {
+    fn check_inputs(&self, inputs: &Inputs) -> Result<(), SimError> {
         let n = self.plant.model.n;
-        let fields: [(&str, &[f64]); 6] = [
-            ("V", &inputs.voltage),
-            ("q_ref", &inputs.q_ref),
-            ("dq_ref", &inputs.dq_ref),
-            ("ddq_ref", &inputs.ddq_ref),
-            ("dddq_ref", &inputs.dddq_ref),
-            ("ddddq_ref", &inputs.ddddq_ref),
-        ];
-        for (name, values) in fields {
+        for input in Input::ALL {
+            let values = inputs.signal(input);
             if values.len() != n {
-                return Err(format!("{name}: {n} values expected, got {}", values.len()));
+                return Err(SimError::InputLength {
+                    input,
+                    joints: n,
+                    got: values.len(),
+                });
             }
             if let Some(k) = values.iter().position(|v| !v.is_finite()) {
-                let (arm, i) = &self.joint_names[k];
-                return Err(format!("{arm}.{name}[{i}] = {}: must be finite", values[k]));
+                return Err(SimError::NotFinite {
+                    signal: Signal::Input(input, k),
+                    value: values[k],
+                });
             }
         }
         if !(inputs.age.is_finite() && inputs.age >= 0.0) {
-            return Err(format!(
-                "inputs age = {}: must be finite and >= 0",
-                inputs.age
-            ));
+            return Err(SimError::InputAge(inputs.age));
         }
         Ok(())
     }
 
     /// Checks that `state` (restored from bytes, say) belongs to this simulator.
-    pub fn check_state(&self, state: &State) -> Result<(), String> {
-        let (len, n) = (self.plant.layout.len(), self.plant.model.n);
+    pub fn check_state(&self, state: &State) -> Result<(), SimError> {
+        let (len, n) = (self.plant.layout.state_len(), self.plant.model.n);
         let step = &state.step;
         let [p1, p2, p3, p4, p5] = &step.dense;
         let vectors = [&state.x, &step.y0, &step.y1, &step.f1, p1, p2, p3, p4, p5];
@@ -249,13 +241,16 @@ impl Simulator {
             || per_joint.iter().any(|v| v.len() != n)
             || !(step.h >= 0.0 && (0.0..=step.h).contains(&state.elapsed))
         {
-            return Err("state does not belong to this robot".to_string());
+            return Err(SimError::ForeignState);
         }
-        if let Some(i) = state.x.iter().position(|v| !v.is_finite()) {
-            return Err(format!("state[{}] = {}: must be finite", i + 1, state.x[i]));
+        if let Some(index) = state.x.iter().position(|v| !v.is_finite()) {
+            return Err(SimError::StateNotFinite {
+                index,
+                value: state.x[index],
+            });
         }
         if !state.theta_branch.is_finite() {
-            return Err("state: non-finite yaw branch".to_string());
+            return Err(SimError::YawBranchNotFinite);
         }
         Ok(())
     }
@@ -268,13 +263,15 @@ impl Simulator {
         x: &[f64],
         inputs: &Inputs,
         dx: &mut [f64],
-    ) -> Result<(), String> {
-        let len = self.plant.layout.len();
+    ) -> Result<(), SimError> {
+        let len = self.plant.layout.state_len();
         if x.len() != len || dx.len() != len {
-            return Err(format!("rhs: state vectors of length {len} expected"));
+            return Err(SimError::RhsLength(len));
         }
         self.check_inputs(inputs)?;
-        self.plant.rhs(tau, x, inputs, dx)
+        self.plant
+            .rhs(tau, x, inputs, dx)
+            .map_err(SimError::Numerical)
     }
 
     /// Integrates from `t` to `t + h` with the inputs held (the servo extrapolates its
@@ -296,11 +293,9 @@ impl Simulator {
         t: f64,
         h: f64,
         inputs: &Inputs,
-    ) -> Result<(), String> {
+    ) -> Result<(), SimError> {
         if !(h.is_finite() && h > 0.0 && t.is_finite()) {
-            return Err(format!(
-                "advance: t = {t}, h = {h}: need finite t and h > 0"
-            ));
+            return Err(SimError::StepArguments { t, h });
         }
         self.check_state(state)?;
         self.check_inputs(inputs)?;
@@ -317,7 +312,7 @@ impl Simulator {
             })
         };
         state.next_age = inputs.age + h;
-        result.map_err(|e| format!("advance: {e}"))
+        result.map_err(|e| SimError::Numerical(format!("advance: {e}")))
     }
 
     /// The inputs the drive uses are those `state` was advanced with last.
@@ -455,10 +450,12 @@ impl Simulator {
 
     /// All outputs at `state` with `inputs` (the servo's voltage is the one at `inputs.age`).
     /// Consistent at any state; does not allocate.
-    pub fn outputs(&mut self, state: &State, inputs: &Inputs) -> Result<&Outputs, String> {
+    pub fn outputs(&mut self, state: &State, inputs: &Inputs) -> Result<&Outputs, SimError> {
         self.check_state(state)?;
         self.check_inputs(inputs)?;
-        self.plant.rhs(0.0, &state.x, inputs, &mut self.dx)?;
+        self.plant
+            .rhs(0.0, &state.x, inputs, &mut self.dx)
+            .map_err(SimError::Numerical)?;
         self.plant
             .outputs(&state.x, state.theta_branch, &mut self.out);
         Ok(&self.out)
@@ -531,19 +528,10 @@ impl Simulator {
     }
 
     /// For a wrapper whose importer integrates [`Simulator::rhs`] itself (FMI Model
-    /// Exchange): where the parts of [`State::x`] start, `[position, quaternion, ω_base,
-    /// v_base, q, dq, current]` (see the layout in `plant`).
-    pub fn state_offsets(&self) -> [usize; 7] {
-        let lay = self.plant.layout;
-        [
-            Layout::POS,
-            Layout::QUAT,
-            Layout::OMEGA,
-            Layout::VEL,
-            lay.q(),
-            lay.dq(),
-            lay.current(),
-        ]
+    /// Exchange): where the parts of [`State::x`] start; the same as
+    /// [`StateLayout::of`]`(n_joints)`, for a wrapper that needs it before a simulator exists.
+    pub fn state_offsets(&self) -> StateLayout {
+        self.plant.layout
     }
 
     /// For such a wrapper, at every step its importer accepts: carry the branch of the

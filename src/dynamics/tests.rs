@@ -828,9 +828,12 @@ fn bad_parameters_and_inputs_are_refused() {
     let err = sim
         .initial_state(&base(0.0, 0.0, 0.0), &Q_PAPER, &[0.0, 0.0, 0.0, 0.1])
         .unwrap_err();
-    assert!(
-        err.starts_with("balance.dq[2]") && err.contains("locked"),
-        "{err}"
+    assert_eq!(
+        err,
+        SimError::LockedJointMoves {
+            joint: 3,
+            rate: 0.1
+        }
     );
     assert!(
         sim.initial_state(&base(f64::NAN, 0.0, 0.0), &Q_PAPER, &[0.0; 4])
