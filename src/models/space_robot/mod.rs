@@ -44,6 +44,8 @@ use crate::robot::Robot;
 use crate::robot::description::{DriveKind, RobotDescription};
 
 mod exchange;
+#[cfg(test)]
+mod tests;
 mod variables;
 
 use exchange::Exchange;
