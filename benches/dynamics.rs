@@ -26,11 +26,10 @@
 
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
 use spacerobot_fmu::dynamics::{BasePose, Drive, Inputs, ServoGains, Simulator, State, Tolerance};
-use spacerobot_fmu::fmi::ModelDescription;
-use spacerobot_fmu::fmi::ModelFactory;
 use spacerobot_fmu::fmi::fmi2::types::{
-    Status, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2String,
+    fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2String,
 };
+use spacerobot_fmu::fmi::{ModelDescription, ModelFactory, Status};
 use spacerobot_fmu::models::{self as dll, polynomial_planner, space_robot};
 use spacerobot_fmu::robot::description::{RESOURCE_FILE, RobotDescription, load, shipped};
 use spacerobot_fmu::robot::{Arm, Robot};

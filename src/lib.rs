@@ -16,6 +16,3 @@ pub mod fmi;
 pub mod models;
 pub mod planner;
 pub mod robot;
-
-/// The FMI 2.0 paths of before the split by version (`crate::fmi2::Declaration`, ...).
-pub use fmi::fmi2;

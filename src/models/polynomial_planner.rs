@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use super::PlanClock;
 use super::robot_parameters::{self, FmiNames};
-use crate::fmi2::{
+use crate::fmi::{
     Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
     ModelFactory, Severity,
 };

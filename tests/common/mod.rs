@@ -8,8 +8,8 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 use spacerobot_fmu::fmi::fmi2::abi::instantiate_with_sink;
-use spacerobot_fmu::fmi::fmi2::types::{Status, fmi2CoSimulation, fmi2Component};
-use spacerobot_fmu::fmi::{ModelDescription, ModelFactory, guid};
+use spacerobot_fmu::fmi::fmi2::types::{fmi2CoSimulation, fmi2Component};
+use spacerobot_fmu::fmi::{ModelDescription, ModelFactory, Status, guid};
 use spacerobot_fmu::models::{self as dll, polynomial_planner, space_robot};
 use spacerobot_fmu::robot::description::{RESOURCE_FILE, RobotDescription, load, shipped};
 

@@ -20,8 +20,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
 use super::machine::{self, Mode, Mode::*, common, cs, me, settable};
-/// The C types, also under their path of before the split (`fmi2::abi::Status`, ...).
-pub use super::types::*;
+use super::types::*;
 use crate::fmi::calls::{
     apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
     set_continuous_states, set_time,
@@ -33,6 +32,7 @@ use crate::fmi::entry::{
 use crate::fmi::instance::{Instance, Rule, VarInfo};
 use crate::fmi::log::{self, Environment, LogSink, ModelLog};
 use crate::fmi::model::*;
+use crate::fmi::status::Status;
 
 /// An FMI 2.0 instance.
 pub type Fmi2Instance = Instance<Mode>;

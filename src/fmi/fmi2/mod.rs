@@ -1,17 +1,11 @@
 //! FMI 2.0, Model Exchange and Co-Simulation in one FMU: the C types ([`types`]), the state
 //! machine ([`machine`]), the 44 C functions ([`abi`]) and the modelDescription.xml ([`xml`]).
-//! Everything version-neutral lives in [`crate::fmi`]; it is re-exported here under the FMI 2.0
-//! paths of before the split by version (`crate::fmi2::Declaration`, ...), which the models
-//! use.
+//! Everything version-neutral lives in [`crate::fmi`].
 
 pub mod abi;
 pub mod machine;
 pub mod types;
 pub mod xml;
-
-pub use crate::fmi::model::*;
-pub use crate::fmi::variables::{Declaration, DeclaredFactory, DeclaredModel};
-pub use crate::fmi::{LAYER_LOG_CATEGORIES, Status, guid, package};
 
 /// The `<CoSimulation>` capability flags. The layer's behaviour must match them exactly
 /// (e.g. `canInterpolateInputs="false"`: fmi2SetRealInputDerivatives is refused).

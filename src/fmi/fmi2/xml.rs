@@ -14,7 +14,7 @@ use quick_xml::events::{BytesDecl, Event};
 
 use crate::fmi::guid;
 use crate::fmi::model::{Causality, ModelDescription, Value, VarType, Variable};
-pub use crate::fmi::xml::*;
+use crate::fmi::xml::*;
 
 use super::{CS_CAPABILITIES, ME_CAPABILITIES};
 

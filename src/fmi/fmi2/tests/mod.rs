@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::CS_CAPABILITIES;
 use super::abi::*;
 use super::machine::{ALL_MODES, Mode};
+use super::types::*;
 use crate::fmi::entry::FmuState;
 use crate::fmi::log::LogSink;
 use crate::fmi::*;
