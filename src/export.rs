@@ -8,8 +8,11 @@ use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use crate::fmi::fmi2::Fmi2;
+use crate::fmi::fmi3::Fmi3;
 use crate::fmi::package::{FmuDocs, write_partial_fmu};
-use crate::fmi::{FmiVersion, ModelDescription, ModelFactory};
+use crate::fmi::version::Version;
+use crate::fmi::{ModelDescription, ModelFactory};
 use crate::models::{oscillator, planner_description, space_robot};
 use crate::robot::description::{RESOURCE_FILE, RobotDescription, load};
 
@@ -71,17 +74,15 @@ pub fn fmu_descriptions(desc: &RobotDescription) -> Vec<ModelDescription> {
     out
 }
 
-/// The modelDescription.xml of a robot's FMUs in one FMI version, `(modelIdentifier, XML)`.
-pub fn model_descriptions(
+/// The modelDescription.xml of a robot's FMUs in FMI version `V`, `(modelIdentifier, XML)`.
+pub fn model_descriptions<V: Version>(
     desc: &RobotDescription,
-    version: FmiVersion,
 ) -> Result<Vec<(String, String)>, String> {
     fmu_descriptions(desc)
         .iter()
         .map(|d| {
             let id = d.model_identifier.clone();
-            version
-                .try_model_description_xml(d)
+            V::try_model_description_xml(d)
                 .map(|xml| (id.clone(), xml))
                 .map_err(|problems| format!("{id}: the FMU's variables are invalid:\n{problems}"))
         })
@@ -102,10 +103,12 @@ pub fn export(toml: &Path, out_dir: &Path, cdylib: &Path) -> Result<Exported, St
     })?;
     let packages = packages(&desc)?;
     for p in &packages {
-        for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
-            version
-                .try_model_description_xml(&p.description)
-                .map_err(|problems| {
+        let writers = [
+            Fmi2::try_model_description_xml,
+            Fmi3::try_model_description_xml,
+        ];
+        for try_model_description_xml in writers {
+            try_model_description_xml(&p.description).map_err(|problems| {
                     format!(
                         "{}: the FMU {} would have invalid variables (check the arm and joint names): {}",
                         toml.display(),
@@ -152,45 +155,46 @@ fn write_all(
     out_dir: &Path,
     cdylib: &Path,
 ) -> Result<(Vec<PathBuf>, Vec<PathBuf>), String> {
-    let mut partials: Vec<(PathBuf, PathBuf, FmiVersion)> = Vec::new();
-    let cleanup = |partials: &[(PathBuf, PathBuf, FmiVersion)]| {
-        for (partial, _, _) in partials {
+    let (mut fmi2, mut fmi3) = (Vec::new(), Vec::new());
+    let written = write_partials::<Fmi2>(packages, out_dir, cdylib, &mut fmi2).and_then(|()| {
+        write_partials::<Fmi3>(packages, &out_dir.join(FMI3_FOLDER), cdylib, &mut fmi3)
+    });
+    let partials = || fmi2.iter().chain(&fmi3);
+    let renamed = written.and_then(|()| {
+        partials().try_for_each(|(partial, path)| {
+            fs::rename(partial, path).map_err(|e| format!("writing {}: {e}", path.display()))
+        })
+    });
+    if let Err(e) = renamed {
+        for (partial, _) in partials() {
             let _ = fs::remove_file(partial);
         }
-    };
-    for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
-        let dir = match version {
-            FmiVersion::Fmi2 => out_dir.to_path_buf(),
-            FmiVersion::Fmi3 => out_dir.join(FMI3_FOLDER),
+        return Err(e);
+    }
+    let finals = |written: Vec<(PathBuf, PathBuf)>| written.into_iter().map(|(_, path)| path);
+    Ok((finals(fmi2).collect(), finals(fmi3).collect()))
+}
+
+/// Writes every package in version `V` into `dir` as `<id>.fmu.partial`, adding
+/// `(partial, final path)` to `written` for each.
+fn write_partials<V: Version>(
+    packages: &[Package],
+    dir: &Path,
+    cdylib: &Path,
+    written: &mut Vec<(PathBuf, PathBuf)>,
+) -> Result<(), String> {
+    for p in packages {
+        let path = dir.join(format!("{}.fmu", p.description.model_identifier));
+        let docs = FmuDocs {
+            intro_html: &p.intro,
+            about_html: ABOUT_HTML,
+            resources: &p.resources,
         };
-        for p in packages {
-            let path = dir.join(format!("{}.fmu", p.description.model_identifier));
-            let docs = FmuDocs {
-                intro_html: &p.intro,
-                about_html: ABOUT_HTML,
-                resources: &p.resources,
-            };
-            match write_partial_fmu(&p.description, version, cdylib, &docs, &path) {
-                Ok(partial) => partials.push((partial, path, version)),
-                Err(e) => {
-                    cleanup(&partials);
-                    return Err(format!("writing {}: {e}", path.display()));
-                }
-            }
-        }
+        let partial = write_partial_fmu::<V>(&p.description, cdylib, &docs, &path)
+            .map_err(|e| format!("writing {}: {e}", path.display()))?;
+        written.push((partial, path));
     }
-    let (mut fmi2, mut fmi3) = (Vec::new(), Vec::new());
-    for (partial, path, version) in &partials {
-        if let Err(e) = fs::rename(partial, path) {
-            cleanup(&partials);
-            return Err(format!("writing {}: {e}", path.display()));
-        }
-        match version {
-            FmiVersion::Fmi2 => fmi2.push(path.clone()),
-            FmiVersion::Fmi3 => fmi3.push(path.clone()),
-        }
-    }
-    Ok((fmi2, fmi3))
+    Ok(())
 }
 
 /// A table of the robot's arms and joints for the documentation page.

@@ -12,7 +12,7 @@ use common::{TempDir, cdylib};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet, ModelExchange};
 use fmi::traits::FmiImport;
-use spacerobot_fmu::fmi::FmiVersion;
+use spacerobot_fmu::fmi::fmi3::Fmi3;
 use spacerobot_fmu::fmi::package::{FmuDocs, write_fmu};
 use spacerobot_fmu::models::oscillator;
 
@@ -23,14 +23,7 @@ fn import_oscillator(dir: &TempDir) -> Fmi3Import {
         about_html: "",
         resources: &[],
     };
-    write_fmu(
-        &oscillator::description(),
-        FmiVersion::Fmi3,
-        &cdylib(),
-        &docs,
-        &fmu,
-    )
-    .unwrap();
+    write_fmu::<Fmi3>(&oscillator::description(), &cdylib(), &docs, &fmu).unwrap();
     fmi::import::from_path(&fmu).expect("rust-fmi imports the FMI 3.0 FMU")
 }
 

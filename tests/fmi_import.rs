@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiStatus};
-use spacerobot_fmu::fmi::FmiVersion;
+use spacerobot_fmu::fmi::fmi2::Fmi2;
 use spacerobot_fmu::fmi::package::{FmuDocs, cdylib_file_name, write_fmu};
 use spacerobot_fmu::models::oscillator;
 
@@ -50,14 +50,7 @@ fn import_oscillator(dir: &TempDir) -> Fmi2Import {
         about_html: "",
         resources: &[],
     };
-    write_fmu(
-        &oscillator::description(),
-        FmiVersion::Fmi2,
-        &cdylib(),
-        &docs,
-        &fmu,
-    )
-    .unwrap();
+    write_fmu::<Fmi2>(&oscillator::description(), &cdylib(), &docs, &fmu).unwrap();
     fmi::import::from_path(&fmu).expect("rust-fmi imports the FMU")
 }
 

@@ -10,9 +10,12 @@ use fmi_schema::fmi2::{Fmi2ModelDescription, ScalarVariableElement};
 use fmi_schema::fmi3::Fmi3ModelDescription;
 use fmi_schema::traits::FmiModelDescription;
 use spacerobot_fmu::export::fmu_descriptions;
+use spacerobot_fmu::fmi::fmi2::Fmi2;
 use spacerobot_fmu::fmi::fmi2::xml::model_description_xml;
+use spacerobot_fmu::fmi::fmi3::Fmi3;
+use spacerobot_fmu::fmi::version::Version;
 use spacerobot_fmu::fmi::xml::effective_initial;
-use spacerobot_fmu::fmi::{Causality, FmiVersion, Initial, ModelDescription, Value, VarType, guid};
+use spacerobot_fmu::fmi::{Causality, Initial, ModelDescription, Value, VarType, guid};
 use spacerobot_fmu::models::oscillator;
 use spacerobot_fmu::robot::description::{load, shipped};
 
@@ -32,13 +35,15 @@ fn descriptions() -> Vec<ModelDescription> {
 fn golden_files_are_up_to_date() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
     let mut stale = Vec::new();
-    for (version, dir) in [
-        (FmiVersion::Fmi2, root.clone()),
-        (FmiVersion::Fmi3, root.join("fmi3")),
-    ] {
+    type Writer = fn(&ModelDescription) -> Result<String, String>;
+    let versions: [(Writer, PathBuf); 2] = [
+        (Fmi2::try_model_description_xml, root.clone()),
+        (Fmi3::try_model_description_xml, root.join("fmi3")),
+    ];
+    for (try_model_description_xml, dir) in versions {
         for desc in descriptions() {
             let path = dir.join(format!("{}.xml", desc.model_identifier));
-            let generated = version.try_model_description_xml(&desc).unwrap();
+            let generated = try_model_description_xml(&desc).unwrap();
             match std::fs::read_to_string(&path) {
                 Ok(committed) if committed == generated => {}
                 Ok(_) => stale.push(format!("{} differs", path.display())),
@@ -205,7 +210,7 @@ fn rust_fmi_schema_reads_every_description_back() {
 fn rust_fmi_schema_reads_every_fmi3_description_back() {
     for desc in descriptions() {
         let id = &desc.model_identifier;
-        let xml = FmiVersion::Fmi3.try_model_description_xml(&desc).unwrap();
+        let xml = Fmi3::try_model_description_xml(&desc).unwrap();
         // fmi-schema 0.8 spells the BaseUnit exponents of ampere and kelvin "a" and "k"; the
         // standard's XSD (fmi3Unit.xsd), which FMPy validates against, has "A" and "K".
         let xml = xml.replace(" A=\"", " a=\"");

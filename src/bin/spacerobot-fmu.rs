@@ -8,13 +8,15 @@
 //! Every FMU is written twice: `DIR/<model>.fmu` (FMI 2.0) and `DIR/fmi3/<model>.fmu`
 //! (FMI 3.0), each for Co-Simulation and Model Exchange.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use spacerobot_fmu::export::{FMI3_FOLDER, export, export_oscillator, model_descriptions};
-use spacerobot_fmu::fmi::FmiVersion;
+use spacerobot_fmu::fmi::fmi2::Fmi2;
+use spacerobot_fmu::fmi::fmi3::Fmi3;
 use spacerobot_fmu::fmi::package::cdylib_file_name;
+use spacerobot_fmu::fmi::version::Version;
 use spacerobot_fmu::models::oscillator;
 use spacerobot_fmu::robot::description::load;
 
@@ -99,31 +101,28 @@ fn run(cli: Cli) -> Result<(), String> {
             Ok(())
         }
         Command::ModelDescriptions { out, robots } => {
-            for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
-                let dir = match version {
-                    FmiVersion::Fmi2 => out.clone(),
-                    FmiVersion::Fmi3 => out.join(FMI3_FOLDER),
-                };
-                let mut files = Vec::new();
-                for robot in &robots {
-                    files.extend(model_descriptions(&load(robot)?, version)?);
-                }
-                let osc = oscillator::description();
-                let xml = version
-                    .try_model_description_xml(&osc)
-                    .map_err(|p| format!("Oscillator: {p}"))?;
-                files.push((osc.model_identifier.clone(), xml));
-                std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-                for (id, xml) in files {
-                    let path = dir.join(format!("{id}.xml"));
-                    std::fs::write(&path, xml)
-                        .map_err(|e| format!("writing {}: {e}", path.display()))?;
-                    println!("wrote {}", path.display());
-                }
-            }
-            Ok(())
+            write_model_descriptions::<Fmi2>(&out, &robots)?;
+            write_model_descriptions::<Fmi3>(&out.join(FMI3_FOLDER), &robots)
         }
     }
+}
+
+/// `DIR/<modelIdentifier>.xml` of every robot's FMUs and of the Oscillator in version `V`.
+fn write_model_descriptions<V: Version>(dir: &Path, robots: &[PathBuf]) -> Result<(), String> {
+    let mut files = Vec::new();
+    for robot in robots {
+        files.extend(model_descriptions::<V>(&load(robot)?)?);
+    }
+    let osc = oscillator::description();
+    let xml = V::try_model_description_xml(&osc).map_err(|p| format!("Oscillator: {p}"))?;
+    files.push((osc.model_identifier.clone(), xml));
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for (id, xml) in files {
+        let path = dir.join(format!("{id}.xml"));
+        std::fs::write(&path, xml).map_err(|e| format!("writing {}: {e}", path.display()))?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {

@@ -7,16 +7,17 @@ use std::fmt::Write as _;
 // Everything generated is element text, where only <, > and & need escaping.
 use quick_xml::escape::partial_escape as escape;
 
-use super::model::{Causality, ModelDescription, Value, Variable};
+use super::model::{Causality, ModelDescription, Value, VarType, Variable};
 use super::units::unit_definition;
-use super::xml::{attribute_names, format_real};
-use super::{FmiVersion, LAYER_LOG_CATEGORIES, fmi2, fmi3, guid};
+use super::version::Version;
+use super::xml::{causality_name, format_real, variability_name};
+use super::{LAYER_LOG_CATEGORIES, guid};
 
-/// The HTML page. `intro_html` (what the model is) and `about_html` (references, licence) are
-/// trusted HTML fragments inserted as they are; everything from `desc` is escaped.
-pub fn documentation_html(
+/// The HTML page of `desc` in version `V`. `intro_html` (what the model is) and `about_html`
+/// (references, licence) are trusted HTML fragments inserted as they are; everything from
+/// `desc` is escaped.
+pub fn documentation_html<V: Version>(
     desc: &ModelDescription,
-    version: FmiVersion,
     intro_html: &str,
     about_html: &str,
 ) -> String {
@@ -47,24 +48,19 @@ pub fn documentation_html(
          <th>Causality</th><th>Variability</th><th>Type</th><th>Unit</th><th>Start</th>\
          <th>Range</th><th>Value reference</th><th>Description</th></tr></thead>\n<tbody>\n",
     );
-    if version == FmiVersion::Fmi3 {
+    if let Some(time_vr) = V::TIME_VR {
         let _ = writeln!(
             h,
-            "<tr><td><code>time</code></td><td>independent</td><td>continuous</td><td>Float64</td>\
-             <td>s</td><td></td><td></td><td>{}</td><td>Simulation time</td></tr>",
-            fmi3::TIME_VR
+            "<tr><td><code>time</code></td><td>independent</td><td>continuous</td><td>{}</td>\
+             <td>s</td><td></td><td></td><td>{time_vr}</td><td>Simulation time</td></tr>",
+            V::type_name(VarType::Real)
         );
     }
     for (i, v) in desc.variables.iter().enumerate() {
-        let (ty, causality, variability) = attribute_names(v);
-        let ty = match version {
-            FmiVersion::Fmi2 => ty,
-            FmiVersion::Fmi3 => fmi3::type_name(v.ty),
-        };
-        let vr = match version {
-            FmiVersion::Fmi2 => v.vr,
-            FmiVersion::Fmi3 => fmi3::value_reference(i),
-        };
+        let ty = V::type_name(v.ty);
+        let causality = causality_name(v.causality);
+        let variability = variability_name(v.variability);
+        let vr = V::value_reference(i, v);
         let unit = match (v.unit, v.display_unit) {
             (Some(u), Some(d)) => format!("{u} ({d})"),
             (Some(u), None) => u.to_owned(),
@@ -102,10 +98,7 @@ pub fn documentation_html(
         format_real(e.tolerance)
     );
 
-    let token = match version {
-        FmiVersion::Fmi2 => "GUID",
-        FmiVersion::Fmi3 => "instantiationToken",
-    };
+    let token = V::TOKEN;
     let _ = writeln!(
         h,
         "<h2 id=\"usage\">Simulating it</h2>\n<p>An {} FMU for Co-Simulation and Model \
@@ -113,22 +106,18 @@ pub fn documentation_html(
          <a href=\"https://github.com/CATIA-Systems/FMPy\">FMPy</a> (Model Exchange: \
          <code>fmi_type='ModelExchange'</code>, FMPy's solver integrates the model):</p>\n\
          <pre><code>{}</code></pre>",
-        version.name(),
+        V::NAME,
         escape(desc.model_identifier.as_str()),
         escape(guid(desc).as_str()),
         escape(fmpy_example(desc).as_str())
     );
 
     h.push_str("<h2 id=\"capabilities\">Capabilities</h2>\n");
-    type Flags = Vec<(&'static str, &'static str)>;
-    let (me, cs): (Flags, Flags) = match version {
-        FmiVersion::Fmi2 => (
-            fmi2::ME_CAPABILITIES.to_vec(),
-            fmi2::CS_CAPABILITIES.to_vec(),
-        ),
-        FmiVersion::Fmi3 => (fmi3::me_capabilities(), fmi3::cs_capabilities()),
-    };
-    for (element, flags) in [("ModelExchange", me), ("CoSimulation", cs)] {
+    let elements = [
+        ("ModelExchange", V::model_exchange_capabilities()),
+        ("CoSimulation", V::co_simulation_capabilities()),
+    ];
+    for (element, flags) in elements {
         let _ = writeln!(h, "<h3><code>&lt;{element}&gt;</code></h3>\n<ul>");
         for (flag, value) in flags {
             let _ = writeln!(h, "<li><code>{flag}=\"{value}\"</code></li>");
@@ -249,7 +238,8 @@ fn fmpy_example(desc: &ModelDescription) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::model::{DefaultExperiment, VarType, Variability};
+    use crate::fmi::model::{DefaultExperiment, Variability};
+    use crate::fmi::version::TestVersion;
 
     fn desc() -> ModelDescription {
         ModelDescription {
@@ -295,7 +285,7 @@ mod tests {
 
     #[test]
     fn page_has_intro_table_usage_and_about() {
-        let html = documentation_html(&desc(), FmiVersion::Fmi2, "<p>INTRO</p>", "<p>ABOUT</p>");
+        let html = documentation_html::<TestVersion>(&desc(), "<p>INTRO</p>", "<p>ABOUT</p>");
         assert!(html.starts_with("<!DOCTYPE html>"));
         assert!(html.contains("<title>Pendulum &lt;test&gt;</title>"));
         assert!(html.contains("<p class=\"lead\">A &amp; B</p>"));
@@ -307,7 +297,11 @@ mod tests {
         let start = format!("{:?} (30.000000 deg)", std::f64::consts::FRAC_PI_6);
         assert!(html.contains(&start), "{html}");
         assert!(html.contains("initial angle &lt;phi0&gt;"));
-        assert!(html.contains("<td><code>phi</code></td><td>output</td><td>continuous</td>"));
+        assert!(html.contains(
+            "<td><code>phi</code></td><td>output</td><td>continuous</td><td>Scalar</td>"
+        ));
+        assert!(html.contains("<li><code>canGetAndSetFMUstate=\"true\"</code></li>"));
+        assert!(html.contains("An FMI test FMU"));
         assert!(html.contains(&guid(&desc())));
     }
 

@@ -23,6 +23,7 @@ use super::instance::{Instance, Mode, Rule, VarInfo};
 use super::log::{self, LogSink};
 use super::model::*;
 use super::status::Status;
+use super::version::Version;
 
 pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
@@ -291,16 +292,6 @@ pub fn find_model(
     ))
 }
 
-/// How an FMI version names the arguments of its instantiate functions, for messages.
-pub struct ArgumentNames {
-    /// The GUID argument: "fmuGUID" / "instantiationToken".
-    pub guid: &'static str,
-    /// What does not match: "GUID" / "instantiationToken".
-    pub mismatch: &'static str,
-    /// The resource argument: "fmuResourceLocation" / "resourcePath".
-    pub resources: &'static str,
-}
-
 /// The checks and the model lookup of an instantiate function, then the instance. Every
 /// refusal is logged through `sink` with the function's name.
 #[allow(clippy::too_many_arguments)]
@@ -310,7 +301,6 @@ pub fn instantiate<S: Mode>(
     interface: Interface,
     instance_name: Option<&str>,
     guid: Option<&str>,
-    names: &ArgumentNames,
     resources: Option<Result<std::path::PathBuf, String>>,
     visible: bool,
     logging_on: bool,
@@ -330,17 +320,17 @@ pub fn instantiate<S: Mode>(
             Some("") => return Err("instanceName is empty".into()),
             Some(name) => name,
         };
-        let guid = guid.ok_or(format!("{} is NULL", names.guid))?;
+        let guid = guid.ok_or(format!("{} is NULL", S::Version::TOKEN_ARGUMENT))?;
         let folder = match &resources {
             Some(Ok(path)) => Some(path.as_path()),
             _ => None,
         };
         let location = match &resources {
-            None => format!("no {} given", names.resources),
+            None => format!("no {} given", S::Version::RESOURCES_ARGUMENT),
             Some(Ok(path)) => format!("resources at {}", path.display()),
             Some(Err(message)) => message.clone(),
         };
-        let (factory, id) = find_model(registry, guid, names.mismatch, folder, &location)?;
+        let (factory, id) = find_model(registry, guid, S::Version::TOKEN, folder, &location)?;
         Ok((name.to_string(), factory, id))
     }));
     let (name, factory, id) = match outcome {

@@ -17,11 +17,12 @@ use std::path::PathBuf;
 use super::fmu_state::{self, LayerState};
 use super::log::Logger;
 use super::model::*;
+use super::version::Version;
 
 /// The modes of one FMI version's state machine.
 pub trait Mode: Copy + Eq + fmt::Display + fmt::Debug + Send + 'static {
-    /// "FMI 2.0" or "FMI 3.0", for messages.
-    const VERSION: &'static str;
+    /// The FMI version whose state machine this is.
+    type Version: Version;
     /// After instantiation and reset.
     const INSTANTIATED: Self;
     /// After a panic: every call but FreeInstance is refused.
@@ -30,8 +31,6 @@ pub trait Mode: Copy + Eq + fmt::Display + fmt::Debug + Send + 'static {
     fn after_error(self) -> Self;
     /// This mode's bit in a [`Rule`]'s mask.
     fn bit(self) -> u32;
-    /// The value reference of variable `index` of the description in this FMI version.
-    fn value_reference(index: usize, variable: &Variable) -> u32;
     /// Stable code in the FMU-state bytes; the codes of different FMI versions differ.
     fn code(self) -> u8;
     fn from_code(code: u8) -> Option<Self>;
@@ -193,7 +192,7 @@ impl<S: Mode> Instance<S> {
             .variables
             .iter()
             .enumerate()
-            .map(|(i, v)| VarInfo::new(v, S::value_reference(i, v), state_of(i)))
+            .map(|(i, v)| VarInfo::new(v, S::Version::value_reference(i, v), state_of(i)))
             .collect();
         let by_vr = vars
             .iter()
@@ -304,7 +303,7 @@ impl<S: Mode> Instance<S> {
             format!(
                 "FMU state has mode code {}, which is no state of this {} instance (saved by another FMI version?)",
                 layer.mode,
-                S::VERSION
+                S::Version::NAME
             )
         })?;
         if !mode.possible(self.interface) {

@@ -6,17 +6,21 @@
 //!
 //! - This module and its direct children are version-neutral: the model trait and the
 //!   variable declarations, units, the FMU-state byte format, logging, the instance and the
-//!   common frame of every entry point, the shared XML rules, packaging and documentation.
+//!   common frame of every entry point (with the C functions whose work is the same in both
+//!   versions), the shared XML rules, packaging and documentation. They never import a
+//!   version: what they need of one is the [`version::Version`] trait, taken as a type
+//!   parameter.
 //! - [`fmi2`] and [`fmi3`]: per version the C types, the state machine (its modes and each
-//!   function's rule), the C functions and the modelDescription.xml writer.
+//!   function's rule), the C functions and the modelDescription.xml writer; each implements
+//!   [`version::Version`].
 //!
 //! The C functions are `#[no_mangle]` functions of the layer; only the instantiate functions
-//! need the library's model registry and come from [`export_fmi!`](crate::export_fmi).
+//! need the library's model registry and come from each version's macro,
+//! [`export_fmi2!`](crate::export_fmi2) and [`export_fmi3!`](crate::export_fmi3).
 
 pub mod calls;
 pub mod documentation;
 pub mod entry;
-pub mod export;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmu_state;
@@ -27,35 +31,12 @@ pub mod package;
 pub mod status;
 pub mod units;
 pub mod variables;
+pub mod version;
 pub mod xml;
 
 pub use model::*;
 pub use status::Status;
 pub use variables::{Declaration, DeclaredFactory, DeclaredModel};
-
-/// The FMI version of an FMU file.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum FmiVersion {
-    Fmi2,
-    Fmi3,
-}
-
-impl FmiVersion {
-    pub fn name(self) -> &'static str {
-        match self {
-            FmiVersion::Fmi2 => "FMI 2.0",
-            FmiVersion::Fmi3 => "FMI 3.0",
-        }
-    }
-
-    /// The modelDescription.xml of `desc` in this version, or every problem found in it.
-    pub fn try_model_description_xml(self, desc: &ModelDescription) -> Result<String, String> {
-        match self {
-            FmiVersion::Fmi2 => fmi2::xml::try_model_description_xml(desc),
-            FmiVersion::Fmi3 => fmi3::xml::try_model_description_xml(desc),
-        }
-    }
-}
 
 /// The GUID of a model: a name-based UUID (v5) of its whole description, so that any change
 /// of the variable table or defaults gives a new GUID and an old binary refuses a new XML.

@@ -1,6 +1,6 @@
-//! Packing an FMU: a zip archive with `modelDescription.xml`, `documentation/index.html` and
-//! the shared library under `binaries/<platform>/<modelIdentifier>.<ext>` (FMI 2.0, 2.3:
-//! `linux64`; FMI 3.0, 2.5: `x86_64-linux`). One cdylib serves every model of both versions,
+//! Packing an FMU of any version: a zip archive with `modelDescription.xml`,
+//! `documentation/index.html` and the shared library under
+//! `binaries/<platform>/<modelIdentifier>.<ext>` (the version names the platform folder). One cdylib serves every model of both versions,
 //! so each FMU gets a copy of the same library renamed to its model identifier; the instance
 //! picks its model by GUID (FMI 3.0: instantiation token).
 
@@ -11,44 +11,9 @@ use std::path::{Path, PathBuf};
 use zip::CompressionMethod;
 use zip::write::{SimpleFileOptions, ZipWriter};
 
-use super::FmiVersion;
 use super::documentation::documentation_html;
 use super::model::ModelDescription;
-
-/// The platform folder of `version` and the library extension of the machine this runs on.
-pub fn platform_of(version: FmiVersion) -> (String, &'static str) {
-    match version {
-        FmiVersion::Fmi2 => {
-            let (folder, ext) = platform();
-            (folder.to_string(), ext)
-        }
-        FmiVersion::Fmi3 => {
-            let arch = match std::env::consts::ARCH {
-                "x86" => "x86",
-                "arm" => "aarch32",
-                other => other,
-            };
-            let os = match std::env::consts::OS {
-                "macos" => "darwin",
-                other => other,
-            };
-            (format!("{arch}-{os}"), std::env::consts::DLL_EXTENSION)
-        }
-    }
-}
-
-/// The FMI 2.0 platform folder and library extension of the machine this runs on.
-pub fn platform() -> (&'static str, &'static str) {
-    let folder = match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64" | "aarch64") => "linux64",
-        ("linux", _) => "linux32",
-        ("macos", _) => "darwin64",
-        ("windows", "x86_64" | "aarch64") => "win64",
-        ("windows", _) => "win32",
-        (os, _) => os,
-    };
-    (folder, std::env::consts::DLL_EXTENSION)
-}
+use super::version::Version;
 
 /// The file name cargo gives this crate's cdylib, e.g. `libspacerobot_fmu.so`.
 pub fn cdylib_file_name() -> String {
@@ -70,24 +35,27 @@ pub struct FmuDocs<'a> {
     pub resources: &'a [(String, Vec<u8>)],
 }
 
-/// The archive paths and contents of an FMU, in the order they are written.
-pub fn fmu_entries(
+/// The archive paths and contents of an FMU of version `V`, in the order they are written.
+pub fn fmu_entries<V: Version>(
     desc: &ModelDescription,
-    version: FmiVersion,
     library: &[u8],
     docs: &FmuDocs<'_>,
 ) -> Result<Vec<(String, Vec<u8>)>, String> {
-    let xml = version.try_model_description_xml(desc)?;
-    let (folder, ext) = platform_of(version);
+    let xml = V::try_model_description_xml(desc)?;
     let mut entries = vec![
         ("modelDescription.xml".into(), xml.into_bytes()),
         (
-            format!("binaries/{folder}/{}.{ext}", desc.model_identifier),
+            format!(
+                "binaries/{}/{}.{}",
+                V::platform_folder(),
+                desc.model_identifier,
+                std::env::consts::DLL_EXTENSION
+            ),
             library.to_vec(),
         ),
         (
             "documentation/index.html".into(),
-            documentation_html(desc, version, docs.intro_html, docs.about_html).into_bytes(),
+            documentation_html::<V>(desc, docs.intro_html, docs.about_html).into_bytes(),
         ),
     ];
     for (path, data) in docs.resources {
@@ -96,16 +64,15 @@ pub fn fmu_entries(
     Ok(entries)
 }
 
-/// Writes the FMU of `desc` to `out` (through a temporary file renamed at the end, so a
-/// failed run never leaves a half-written FMU), with the library read from `cdylib`.
-pub fn write_fmu(
+/// Writes the FMU of `desc` in version `V` to `out` (through a temporary file renamed at the
+/// end, so a failed run never leaves a half-written FMU), with the library read from `cdylib`.
+pub fn write_fmu<V: Version>(
     desc: &ModelDescription,
-    version: FmiVersion,
     cdylib: &Path,
     docs: &FmuDocs<'_>,
     out: &Path,
 ) -> io::Result<()> {
-    let partial = write_partial_fmu(desc, version, cdylib, docs, out)?;
+    let partial = write_partial_fmu::<V>(desc, cdylib, docs, out)?;
     fs::rename(&partial, out).inspect_err(|_| {
         let _ = fs::remove_file(&partial);
     })
@@ -113,16 +80,15 @@ pub fn write_fmu(
 
 /// Writes the FMU to `<out>.partial` and returns that path, for callers that write several
 /// FMUs and rename them only when all are written. Nothing is left behind on error.
-pub fn write_partial_fmu(
+pub fn write_partial_fmu<V: Version>(
     desc: &ModelDescription,
-    version: FmiVersion,
     cdylib: &Path,
     docs: &FmuDocs<'_>,
     out: &Path,
 ) -> io::Result<PathBuf> {
     let library = fs::read(cdylib)
         .map_err(|e| io::Error::new(e.kind(), format!("reading {}: {e}", cdylib.display())))?;
-    let entries = fmu_entries(desc, version, &library, docs).map_err(io::Error::other)?;
+    let entries = fmu_entries::<V>(desc, &library, docs).map_err(io::Error::other)?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         fs::create_dir_all(dir)?;
     }
@@ -153,6 +119,7 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> io::Result<()> {
 mod tests {
     use super::*;
     use crate::fmi::model::{Causality, DefaultExperiment, VarType, Variability, Variable};
+    use crate::fmi::version::TestVersion;
     use std::io::Read;
 
     fn desc() -> ModelDescription {
@@ -201,13 +168,15 @@ mod tests {
             about_html: "",
             resources: &[],
         };
-        write_fmu(&desc(), FmiVersion::Fmi2, &lib, &docs, &out).unwrap();
+        write_fmu::<TestVersion>(&desc(), &lib, &docs, &out).unwrap();
         assert!(!dir.join("dist/Tiny.fmu.partial").exists());
 
         let mut zip = zip::ZipArchive::new(fs::File::open(&out).unwrap()).unwrap();
         let names: Vec<String> = zip.file_names().map(|n| n.unwrap().into_owned()).collect();
-        let (folder, ext) = platform();
-        let binary = format!("binaries/{folder}/Tiny.{ext}");
+        let binary = format!(
+            "binaries/test-platform/Tiny.{}",
+            std::env::consts::DLL_EXTENSION
+        );
         assert_eq!(names.len(), 3);
         for expected in [
             "modelDescription.xml",
@@ -230,7 +199,10 @@ mod tests {
         };
         assert_eq!(read(&binary), library);
         let xml = String::from_utf8(read("modelDescription.xml")).unwrap();
-        assert_eq!(xml, crate::fmi::fmi2::xml::model_description_xml(&desc()));
+        assert_eq!(
+            xml,
+            TestVersion::try_model_description_xml(&desc()).unwrap()
+        );
         let html = String::from_utf8(read("documentation/index.html")).unwrap();
         assert!(html.contains("<p>tiny</p>"));
         fs::remove_dir_all(&dir).unwrap();
@@ -246,8 +218,8 @@ mod tests {
             about_html: "",
             resources: &[],
         };
-        write_fmu(&desc(), FmiVersion::Fmi2, &lib, &docs, &dir.join("a.fmu")).unwrap();
-        write_fmu(&desc(), FmiVersion::Fmi2, &lib, &docs, &dir.join("b.fmu")).unwrap();
+        write_fmu::<TestVersion>(&desc(), &lib, &docs, &dir.join("a.fmu")).unwrap();
+        write_fmu::<TestVersion>(&desc(), &lib, &docs, &dir.join("b.fmu")).unwrap();
         assert_eq!(
             fs::read(dir.join("a.fmu")).unwrap(),
             fs::read(dir.join("b.fmu")).unwrap()
@@ -264,20 +236,14 @@ mod tests {
             resources: &[],
         };
         let out = dir.join("x.fmu");
-        let err = write_fmu(
-            &desc(),
-            FmiVersion::Fmi2,
-            &dir.join("missing.so"),
-            &docs,
-            &out,
-        )
-        .unwrap_err();
+        let err =
+            write_fmu::<TestVersion>(&desc(), &dir.join("missing.so"), &docs, &out).unwrap_err();
         assert!(err.to_string().contains("missing.so"), "{err}");
         let lib = dir.join("lib.so");
         fs::write(&lib, b"x").unwrap();
         let mut bad = desc();
         bad.variables[0].unit = Some("cubit");
-        let err = write_fmu(&bad, FmiVersion::Fmi3, &lib, &docs, &out).unwrap_err();
+        let err = write_fmu::<TestVersion>(&bad, &lib, &docs, &out).unwrap_err();
         assert!(err.to_string().contains("unknown unit"), "{err}");
         assert!(!out.exists());
         fs::remove_dir_all(&dir).unwrap();

@@ -407,24 +407,6 @@ pub fn initial_name(i: Initial) -> &'static str {
     }
 }
 
-pub fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
-}
-
-/// Lowercase names shared with the HTML documentation.
-pub(crate) fn attribute_names(v: &Variable) -> (&'static str, &'static str, &'static str) {
-    (
-        type_name(v.ty),
-        causality_name(v.causality),
-        variability_name(v.variability),
-    )
-}
-
 pub type Attrs<'a> = Vec<(&'a str, String)>;
 
 /// A thin layer over quick-xml's writer; writing to a `Vec` cannot fail.

@@ -20,7 +20,8 @@ pub const ALL: &[ModelEntry] = &[
     oscillator::ENTRY,
 ];
 
-crate::export_fmi!(crate::models::ALL);
+crate::export_fmi2!(crate::models::ALL);
+crate::export_fmi3!(crate::models::ALL);
 
 /// The robot description in an FMU's unpacked `resources/` folder.
 pub fn robot_description(resources: Option<&Path>) -> Result<RobotDescription, String> {

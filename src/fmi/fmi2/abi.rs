@@ -1,5 +1,5 @@
 //! The FMI 2.0 C functions, Model Exchange and Co-Simulation (44 with `fmi2Instantiate`,
-//! which [`crate::export_fmi!`] emits with the library's model registry). Each function is
+//! which [`crate::export_fmi2!`] emits with the library's model registry). Each function is
 //! spelled once: its symbol, and beside it its [`Rule`] (interfaces and the modes of the
 //! standard's calling-sequence tables it is legal in).
 //!
@@ -26,8 +26,7 @@ use crate::fmi::calls::{
     set_continuous_states, set_time,
 };
 use crate::fmi::entry::{
-    self, ArgumentNames, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut,
-    store_state,
+    self, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut, store_state,
 };
 use crate::fmi::instance::{Instance, Rule, VarInfo};
 use crate::fmi::log::{self, Environment, LogSink, ModelLog};
@@ -128,13 +127,6 @@ fn percent_decode(text: &str) -> Option<Vec<u8>> {
     Some(out)
 }
 
-/// How FMI 2.0 names the instantiate arguments.
-const NAMES: ArgumentNames = ArgumentNames {
-    guid: "fmuGUID",
-    mismatch: "GUID",
-    resources: "fmuResourceLocation",
-};
-
 /// The Rust side of fmi2Instantiate: pick the model by GUID, check the arguments, make the
 /// instance. Every refusal is logged through `sink`.
 #[allow(clippy::too_many_arguments)]
@@ -169,7 +161,6 @@ pub fn instantiate_with_sink(
         interface,
         instance_name,
         guid,
-        &NAMES,
         resources,
         visible,
         logging_on,

@@ -5,7 +5,7 @@
 use std::fmt;
 
 use crate::fmi::instance::{self, Rule, VarInfo};
-use crate::fmi::model::{Causality, Initial, Interface, VarType, Variability, Variable};
+use crate::fmi::model::{Causality, Initial, Interface, VarType, Variability};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
@@ -68,7 +68,7 @@ impl fmt::Display for Mode {
 }
 
 impl instance::Mode for Mode {
-    const VERSION: &'static str = "FMI 2.0";
+    type Version = super::Fmi2;
     const INSTANTIATED: Self = Mode::Instantiated;
     const FATAL: Self = Mode::Fatal;
 
@@ -81,10 +81,6 @@ impl instance::Mode for Mode {
 
     fn bit(self) -> u32 {
         1 << (self as u32)
-    }
-
-    fn value_reference(_index: usize, variable: &Variable) -> u32 {
-        variable.vr
     }
 
     /// The position in [`ALL_MODES`]: the Co-Simulation codes 0..8 are those of the FMU-state

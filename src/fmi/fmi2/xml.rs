@@ -16,7 +16,7 @@ use crate::fmi::guid;
 use crate::fmi::model::{Causality, ModelDescription, Value, VarType, Variable};
 use crate::fmi::xml::*;
 
-use super::{CS_CAPABILITIES, ME_CAPABILITIES};
+use super::{CS_CAPABILITIES, ME_CAPABILITIES, type_name};
 
 /// The modelDescription.xml of `desc`.
 ///

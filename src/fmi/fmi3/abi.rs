@@ -1,5 +1,5 @@
 //! The FMI 3.0 C functions: all 75 of `fmi3Functions.h` (the two instantiate functions that
-//! need the model registry come from [`crate::export_fmi!`]), Model Exchange and
+//! need the model registry come from [`crate::export_fmi3!`]), Model Exchange and
 //! Co-Simulation implemented, Scheduled Execution, clocks, structural parameters, directional
 //! and adjoint derivatives, per-element dependencies and output derivatives declared
 //! unsupported: their functions log why and return `fmi3Error` (the instantiate function of
@@ -29,8 +29,7 @@ use crate::fmi::calls::{
     set_continuous_states, set_time,
 };
 use crate::fmi::entry::{
-    self, ArgumentNames, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut,
-    store_state,
+    self, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut, store_state,
 };
 use crate::fmi::instance::{Instance, Rule, VarInfo};
 use crate::fmi::log::{self, Environment, LogSink, ModelLog};
@@ -56,13 +55,6 @@ unsafe fn call(
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
-
-/// How FMI 3.0 names the instantiate arguments.
-const NAMES: ArgumentNames = ArgumentNames {
-    guid: "instantiationToken",
-    mismatch: "instantiationToken",
-    resources: "resourcePath",
-};
 
 /// A sink calling the importer's `logMessage` (none: messages are dropped). The message is
 /// final text (`#` is written `##`, the standard's escape of variable references).
@@ -122,7 +114,6 @@ pub fn new_instance(
         interface,
         instance_name,
         token,
-        &NAMES,
         resources,
         visible,
         logging_on,
@@ -170,7 +161,7 @@ unsafe fn instantiate(
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// fmi3InstantiateModelExchange (the symbol comes from [`crate::export_fmi!`]).
+/// fmi3InstantiateModelExchange (the symbol comes from [`crate::export_fmi3!`]).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_model_exchange(
     registry: &[ModelEntry],
@@ -199,7 +190,7 @@ pub unsafe fn instantiate_model_exchange(
     }
 }
 
-/// fmi3InstantiateCoSimulation (the symbol comes from [`crate::export_fmi!`]). Event Mode and
+/// fmi3InstantiateCoSimulation (the symbol comes from [`crate::export_fmi3!`]). Event Mode and
 /// intermediate variables are refused (`hasEventMode="false"`, no variable has
 /// `intermediateUpdate="true"`); `earlyReturnAllowed` is accepted and never used.
 #[allow(clippy::too_many_arguments)]

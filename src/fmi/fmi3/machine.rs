@@ -11,7 +11,7 @@
 use std::fmt;
 
 use crate::fmi::instance::{self, Rule, VarInfo};
-use crate::fmi::model::{Causality, Initial, Interface, VarType, Variability, Variable};
+use crate::fmi::model::{Causality, Initial, Interface, VarType, Variability};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
@@ -69,7 +69,7 @@ impl fmt::Display for Mode {
 }
 
 impl instance::Mode for Mode {
-    const VERSION: &'static str = "FMI 3.0";
+    type Version = super::Fmi3;
     const INSTANTIATED: Self = Mode::Instantiated;
     const FATAL: Self = Mode::Fatal;
 
@@ -82,11 +82,6 @@ impl instance::Mode for Mode {
 
     fn bit(self) -> u32 {
         1 << (self as u32)
-    }
-
-    /// `time` is 0, the description's variables follow from 1 in their order.
-    fn value_reference(index: usize, _variable: &Variable) -> u32 {
-        super::value_reference(index)
     }
 
     fn code(self) -> u8 {

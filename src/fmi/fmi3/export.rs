@@ -1,45 +1,21 @@
-//! [`export_fmi!`](crate::export_fmi): the instantiate functions of both FMI versions, the only
-//! C symbols that need the library's model registry (every other FMI function is a
-//! `#[no_mangle]` function of the layer). Invoke it exactly once per cdylib.
+//! [`export_fmi3!`](crate::export_fmi3): `fmi3InstantiateModelExchange` and
+//! `fmi3InstantiateCoSimulation`, the only FMI 3.0 C symbols that need the library's model
+//! registry (every other one is a `#[no_mangle]` function of [`super::abi`]). Invoke it exactly
+//! once per cdylib.
 
-/// Emit `fmi2Instantiate`, `fmi3InstantiateModelExchange` and `fmi3InstantiateCoSimulation`
-/// serving the models of `$registry: &'static [ModelEntry]` (the instance picks its model by
-/// GUID), and re-export the layer's other C functions beside them.
+/// Emit `fmi3InstantiateModelExchange` and `fmi3InstantiateCoSimulation` serving the models of
+/// `$registry: &'static [ModelEntry]` (the instance picks its model by instantiation token),
+/// and re-export the other FMI 3.0 C functions beside them.
 #[macro_export]
-macro_rules! export_fmi {
+macro_rules! export_fmi3 {
     ($registry:expr) => {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        mod fmi_exports {
+        mod fmi3_exports {
             #[allow(unused_imports)]
             use super::*;
-            use $crate::fmi::fmi2::types::*;
             use $crate::fmi::fmi3::types::*;
 
             const REGISTRY: &'static [$crate::fmi::ModelEntry] = $registry;
-
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                instance_name: fmi2String,
-                fmu_type: fmi2Type,
-                guid: fmi2String,
-                resource_location: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                logging_on: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe {
-                    $crate::fmi::fmi2::abi::instantiate(
-                        REGISTRY,
-                        instance_name,
-                        fmu_type,
-                        guid,
-                        resource_location,
-                        functions,
-                        visible,
-                        logging_on,
-                    )
-                }
-            }
 
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
@@ -99,8 +75,7 @@ macro_rules! export_fmi {
                 }
             }
         }
-        pub use fmi_exports::*;
-        pub use $crate::fmi::fmi2::abi::*;
+        pub use fmi3_exports::*;
         pub use $crate::fmi::fmi3::abi::*;
     };
 }
