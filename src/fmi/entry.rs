@@ -2,8 +2,8 @@
 //! instance pointer, the interface and the mode against the function's [`Rule`], catches
 //! panics (a panic becomes fatal, never an unwind across the C boundary), logs the call under
 //! `logCalls`, logs a refusal with the function's name and applies the version's rule for the
-//! mode after an error. Plus the argument helpers (C arrays and strings, FMU-state objects)
-//! and the model lookup by GUID shared by both versions' instantiate functions.
+//! mode after an error. Plus the argument helpers (C arrays and strings) and the model lookup
+//! by GUID shared by both versions' instantiate functions.
 //!
 //! Safety (for every `unsafe fn` here): the arguments must satisfy the FMI C API contract: an
 //! instance is NULL or a pointer returned by this library's instantiate function of the same
@@ -39,7 +39,7 @@ pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 /// `body` returns the worst non-error status of its work, or `Err(message)` for an error.
 pub unsafe fn call<S: Mode>(
     c: *mut c_void,
-    rule: &Rule,
+    rule: &Rule<S>,
     args: fmt::Arguments<'_>,
     body: impl FnOnce(&mut Instance<S>) -> Result<Status, String>,
 ) -> Status {
@@ -71,7 +71,7 @@ pub unsafe fn call<S: Mode>(
                 inst.interface.name()
             ));
         }
-        if rule.modes & inst.mode.bit() == 0 {
+        if !rule.modes.contains(&inst.mode) {
             return Err(format!(
                 "illegal call sequence (state is {}){}",
                 inst.mode, rule.hint
@@ -172,42 +172,6 @@ impl fmt::Display for VrList {
 pub fn same_time(a: f64, b: f64) -> bool {
     let scale = a.abs().max(b.abs()).max(1.0);
     (a - b).abs() <= 1e-9 * scale + 4.0 * f64::EPSILON * scale
-}
-
-// ---------------------------------------------------------------------------------------
-// FMU-state objects behind `fmi2FMUstate` / `fmi3FMUState` pointers.
-
-/// An FMU state behind an FMU-state pointer: the framed bytes of [`super::fmu_state`].
-pub struct FmuState {
-    pub bytes: Vec<u8>,
-}
-
-pub unsafe fn fmu_state<'a>(state: *mut c_void) -> Result<&'a mut FmuState, String> {
-    if state.is_null() {
-        return Err("FMUstate is NULL".into());
-    }
-    // SAFETY: the importer passes only states made by this library.
-    Ok(unsafe { &mut *(state as *mut FmuState) })
-}
-
-/// Put `bytes` into `*slot`, reusing the state already there (the standards let an importer
-/// pass a previous state to be overwritten).
-pub unsafe fn store_state(slot: &mut *mut c_void, bytes: Vec<u8>) {
-    if slot.is_null() {
-        *slot = Box::into_raw(Box::new(FmuState { bytes })) as *mut c_void;
-    } else {
-        // SAFETY: a non-NULL slot holds a state made by this library.
-        unsafe { (*(*slot as *mut FmuState)).bytes = bytes };
-    }
-}
-
-/// Free the state in `*slot` (if any) and clear the slot.
-pub unsafe fn free_state(slot: &mut *mut c_void) {
-    if !slot.is_null() {
-        // SAFETY: made by `store_state`, freed once: the slot is cleared.
-        drop(unsafe { Box::from_raw(*slot as *mut FmuState) });
-        *slot = std::ptr::null_mut();
-    }
 }
 
 // ---------------------------------------------------------------------------------------

@@ -29,8 +29,6 @@ pub trait Mode: Copy + Eq + fmt::Display + fmt::Debug + Send + 'static {
     const FATAL: Self;
     /// The mode after a call returned an error (FMI 2.0: `error`; FMI 3.0: Terminated).
     fn after_error(self) -> Self;
-    /// This mode's bit in a [`Rule`]'s mask.
-    fn bit(self) -> u32;
     /// Stable code in the FMU-state bytes; the codes of different FMI versions differ.
     fn code(self) -> u8;
     fn from_code(code: u8) -> Option<Self>;
@@ -40,15 +38,43 @@ pub trait Mode: Copy + Eq + fmt::Display + fmt::Debug + Send + 'static {
 }
 
 /// Where a function may be called: its name (for messages), the interfaces it belongs to and
-/// the modes of the state machine it is legal in. Written once, next to the function.
-pub struct Rule {
+/// the modes `S` of its version's state machine it is legal in. Written once, next to the
+/// function, with [`common`], [`cs`] or [`me`].
+pub struct Rule<S: 'static> {
     pub name: &'static str,
     pub model_exchange: bool,
     pub co_simulation: bool,
-    /// The [`Mode::bit`]s of the modes the function is legal in.
-    pub modes: u32,
+    /// The modes the function is legal in.
+    pub modes: &'static [S],
     /// Added to the "illegal call sequence" message.
     pub hint: &'static str,
+}
+
+/// The rule of a function of both interfaces.
+pub const fn common<S>(name: &'static str, modes: &'static [S]) -> Rule<S> {
+    Rule {
+        name,
+        model_exchange: true,
+        co_simulation: true,
+        modes,
+        hint: "",
+    }
+}
+
+/// The rule of a Co-Simulation function.
+pub const fn cs<S>(name: &'static str, modes: &'static [S]) -> Rule<S> {
+    Rule {
+        model_exchange: false,
+        ..common(name, modes)
+    }
+}
+
+/// The rule of a Model Exchange function.
+pub const fn me<S>(name: &'static str, modes: &'static [S]) -> Rule<S> {
+    Rule {
+        co_simulation: false,
+        ..common(name, modes)
+    }
 }
 
 /// What the layer checks about a variable, cached from the description.

@@ -24,6 +24,7 @@ pub mod entry;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmu_state;
+pub mod functions;
 pub mod instance;
 pub mod log;
 pub mod model;

@@ -13,6 +13,11 @@ pub type Capability = (&'static str, &'static str);
 pub trait Version: 'static {
     /// "FMI 2.0" or "FMI 3.0", for messages and documentation.
     const NAME: &'static str;
+    /// The prefix of the version's function names: "fmi2" or "fmi3".
+    const PREFIX: &'static str;
+    /// How the version spells "FMU state" in function and argument names: "FMUstate" or
+    /// "FMUState".
+    const FMU_STATE: &'static str;
     /// What the version calls a model's GUID: "GUID" or "instantiationToken".
     const TOKEN: &'static str;
     /// The instantiate functions' argument that carries the GUID.
@@ -50,6 +55,8 @@ pub(crate) struct TestVersion;
 #[cfg(test)]
 impl Version for TestVersion {
     const NAME: &'static str = "FMI test";
+    const PREFIX: &'static str = "fmiTest";
+    const FMU_STATE: &'static str = "FMUstate";
     const TOKEN: &'static str = "GUID";
     const TOKEN_ARGUMENT: &'static str = "guid";
     const RESOURCES_ARGUMENT: &'static str = "resources";

@@ -19,22 +19,24 @@ use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use super::machine::{self, Mode, Mode::*, common, cs, me, settable};
+use super::machine::{self, Mode, Mode::*, settable};
 use super::types::*;
 use crate::fmi::calls::{
     apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
     set_continuous_states, set_time,
 };
-use crate::fmi::entry::{
-    self, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut, store_state,
-};
-use crate::fmi::instance::{Instance, Rule, VarInfo};
+use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
+use crate::fmi::functions;
+use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
 use crate::fmi::log::{self, Environment, LogSink, ModelLog};
 use crate::fmi::model::*;
 use crate::fmi::status::Status;
 
 /// An FMI 2.0 instance.
 pub type Fmi2Instance = Instance<Mode>;
+
+/// Where an FMI 2.0 function may be called.
+type Rule = instance::Rule<Mode>;
 
 unsafe fn call(
     c: fmi2Component,
@@ -247,17 +249,7 @@ pub unsafe fn instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: `c` came from instantiate and is freed exactly once (the importer's duty).
-        let instance = unsafe { Box::from_raw(c as *mut Fmi2Instance) };
-        instance
-            .logger
-            .log(Status::OK, log::CATEGORY_CALLS, "fmi2FreeInstance()");
-        drop(instance);
-    }));
+    unsafe { functions::free_instance::<Mode>(c) }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -272,21 +264,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2SetDebugLogging", machine::ANY_BUT_FATAL);
     unsafe {
-        call(
+        functions::set_debug_logging(
             c,
             &RULE,
             format_args!("loggingOn={logging_on}, nCategories={n_categories}"),
-            |inst| {
-                let pointers = slice(categories, n_categories, "categories")?;
-                let names = pointers
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &p)| c_str(p, &format!("categories[{i}]")))
-                    .collect::<Result<Vec<_>, _>>()?;
-                inst.logger
-                    .set_debug_logging(logging_on != fmi2False, &names)?;
-                Ok(Status::OK)
-            },
+            logging_on != fmi2False,
+            n_categories,
+            categories,
         )
     }
 }
@@ -624,25 +608,13 @@ pub unsafe extern "C" fn fmi2SetString(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const RULE: Rule = common("fmi2GetFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            let slot = out_ref(state, "FMUstate")?;
-            store_state(slot, inst.snapshot());
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::get_fmu_state(c, &RULE, state) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     const RULE: Rule = common("fmi2SetFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            let saved = fmu_state(state)?;
-            inst.restore(&saved.bytes)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::set_fmu_state(c, &RULE, state) }
 }
 
 #[unsafe(no_mangle)]
@@ -651,12 +623,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2FreeFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            entry::free_state(out_ref(state, "FMUstate")?);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::free_fmu_state(c, &RULE, state) }
 }
 
 #[unsafe(no_mangle)]
@@ -666,13 +633,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2SerializedFMUstateSize", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            let saved = fmu_state(state)?;
-            *out_ref(size, "size")? = saved.bytes.len();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialized_fmu_state_size(c, &RULE, state, size) }
 }
 
 #[unsafe(no_mangle)]
@@ -683,20 +644,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2SerializeFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!("size={size}"), |_| {
-            let saved = fmu_state(state)?;
-            if size != saved.bytes.len() {
-                return Err(format!(
-                    "size {size} differs from fmi2SerializedFMUstateSize {}",
-                    saved.bytes.len()
-                ));
-            }
-            let out = slice_mut(serialized_state as *mut u8, size, "serializedState")?;
-            out.copy_from_slice(&saved.bytes);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialize_fmu_state(c, &RULE, state, serialized_state as *mut u8, size) }
 }
 
 #[unsafe(no_mangle)]
@@ -708,13 +656,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2DeSerializeFMUstate", machine::SETTABLE_FMU_STATE);
     unsafe {
-        call(c, &RULE, format_args!("size={size}"), |inst| {
-            let bytes = slice(serialized_state as *const u8, size, "serializedState")?;
-            let slot = out_ref(state, "FMUstate")?;
-            inst.check_frame(bytes)?;
-            store_state(slot, bytes.to_vec());
-            Ok(Status::OK)
-        })
+        functions::deserialize_fmu_state(c, &RULE, serialized_state as *const u8, size, state)
     }
 }
 
@@ -734,9 +676,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2GetDirectionalDerivative", machine::GET_VALUES);
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("not supported (providesDirectionalDerivative=\"false\")".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "not supported (providesDirectionalDerivative=\"false\")",
+        )
     }
 }
 
@@ -753,9 +698,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         &[Instantiated, InitializationMode, StepComplete],
     );
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("not supported (canInterpolateInputs=\"false\")".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "not supported (canInterpolateInputs=\"false\")",
+        )
     }
 }
 
@@ -772,9 +720,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
         &[StepComplete, StepFailed, StepCanceled, Terminated, Error],
     );
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("not supported (maxOutputDerivativeOrder=\"0\")".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "not supported (maxOutputDerivativeOrder=\"0\")",
+        )
     }
 }
 
@@ -809,9 +760,12 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
         ..cs("fmi2CancelStep", &[StepInProgress])
     };
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("fmi2DoStep is synchronous, no step is ever in progress to cancel".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "fmi2DoStep is synchronous, no step is ever in progress to cancel",
+        )
     }
 }
 

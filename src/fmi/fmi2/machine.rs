@@ -4,7 +4,7 @@
 
 use std::fmt;
 
-use crate::fmi::instance::{self, Rule, VarInfo};
+use crate::fmi::instance::{self, VarInfo};
 use crate::fmi::model::{Causality, Initial, Interface, VarType, Variability};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -79,10 +79,6 @@ impl instance::Mode for Mode {
         }
     }
 
-    fn bit(self) -> u32 {
-        1 << (self as u32)
-    }
-
     /// The position in [`ALL_MODES`]: the Co-Simulation codes 0..8 are those of the FMU-state
     /// format before Model Exchange existed.
     fn code(self) -> u8 {
@@ -101,44 +97,6 @@ impl instance::Mode for Mode {
             EventMode | ContinuousTimeMode => interface == Interface::ModelExchange,
             StepInProgress | Fatal => false,
         }
-    }
-}
-
-/// The mask of a list of modes.
-pub const fn modes(list: &[Mode]) -> u32 {
-    let mut bits = 0;
-    let mut i = 0;
-    while i < list.len() {
-        bits |= 1 << (list[i] as u32);
-        i += 1;
-    }
-    bits
-}
-
-/// A function of both interfaces.
-pub const fn common(name: &'static str, list: &[Mode]) -> Rule {
-    Rule {
-        name,
-        model_exchange: true,
-        co_simulation: true,
-        modes: modes(list),
-        hint: "",
-    }
-}
-
-/// A Co-Simulation function.
-pub const fn cs(name: &'static str, list: &[Mode]) -> Rule {
-    Rule {
-        model_exchange: false,
-        ..common(name, list)
-    }
-}
-
-/// A Model Exchange function.
-pub const fn me(name: &'static str, list: &[Mode]) -> Rule {
-    Rule {
-        co_simulation: false,
-        ..common(name, list)
     }
 }
 

@@ -17,6 +17,8 @@ pub struct Fmi2;
 
 impl Version for Fmi2 {
     const NAME: &'static str = "FMI 2.0";
+    const PREFIX: &'static str = "fmi2";
+    const FMU_STATE: &'static str = "FMUstate";
     const TOKEN: &'static str = "GUID";
     const TOKEN_ARGUMENT: &'static str = "fmuGUID";
     const RESOURCES_ARGUMENT: &'static str = "fmuResourceLocation";

@@ -21,23 +21,25 @@ use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use super::machine::{self, Mode, Mode::*, common, cs, me, settable};
+use super::machine::{self, Mode, Mode::*, settable};
 use super::types::*;
 use super::{TIME_VR, type_name};
 use crate::fmi::calls::{
     apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
     set_continuous_states, set_time,
 };
-use crate::fmi::entry::{
-    self, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut, store_state,
-};
-use crate::fmi::instance::{Instance, Rule, VarInfo};
+use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
+use crate::fmi::functions;
+use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
 use crate::fmi::log::{self, Environment, LogSink, ModelLog};
 use crate::fmi::model::*;
 use crate::fmi::status::Status;
 
 /// An FMI 3.0 instance.
 pub type Fmi3Instance = Instance<Mode>;
+
+/// Where an FMI 3.0 function may be called.
+type Rule = instance::Rule<Mode>;
 
 unsafe fn call(
     instance: fmi3Instance,
@@ -265,17 +267,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    if instance.is_null() {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: made by instantiate, freed exactly once (the importer's duty).
-        let instance = unsafe { Box::from_raw(instance as *mut Fmi3Instance) };
-        instance
-            .logger
-            .log(Status::OK, log::CATEGORY_CALLS, "fmi3FreeInstance()");
-        drop(instance);
-    }));
+    unsafe { functions::free_instance::<Mode>(instance) }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -290,22 +282,16 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SetDebugLogging", machine::SETTABLE_FMU_STATE);
     unsafe {
-        call(
+        functions::set_debug_logging(
             instance,
             &RULE,
             format_args!("loggingOn={logging_on}, nCategories={n_categories}"),
-            |inst| {
-                let pointers = slice(categories, n_categories, "categories")?;
-                let names = pointers
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &p)| c_str(p, &format!("categories[{i}]")))
-                    .collect::<Result<Vec<_>, _>>()?;
-                inst.logger.set_debug_logging(logging_on, &names)?;
-                Ok(Status::OK)
-            },
+            logging_on,
+            n_categories,
+            categories,
         )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -978,15 +964,14 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
         machine::ANY_BUT_FATAL,
     );
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("valueReference={value_reference}"),
-            |_| {
-                Err("not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)".into())
-            },
+            "not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)",
         )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1001,15 +986,14 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetVariableDependencies", machine::ANY_BUT_FATAL);
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("dependent={dependent}"),
-            |_| {
-                Err("not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)".into())
-            },
+            "not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)",
         )
     }
+    .into()
 }
 
 const DERIVATIVES: &[Mode] = &[
@@ -1034,10 +1018,14 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetDirectionalDerivative", DERIVATIVES);
     unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("not supported (providesDirectionalDerivatives=\"false\")".into())
-        })
+        functions::refuse(
+            instance,
+            &RULE,
+            format_args!(""),
+            "not supported (providesDirectionalDerivatives=\"false\")",
+        )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1054,11 +1042,19 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetAdjointDerivative", DERIVATIVES);
     unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("not supported (providesAdjointDerivatives=\"false\")".into())
-        })
+        functions::refuse(
+            instance,
+            &RULE,
+            format_args!(""),
+            "not supported (providesAdjointDerivatives=\"false\")",
+        )
     }
+    .into()
 }
+
+/// The refusal of the Configuration and Reconfiguration Mode functions.
+const NO_CONFIGURATION: &str =
+    "this FMU has no structural parameters, so no Configuration or Reconfiguration Mode";
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
@@ -1066,11 +1062,7 @@ pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> f
         "fmi3EnterConfigurationMode",
         &[Instantiated, EventMode, StepMode],
     );
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("this FMU has no structural parameters, so no Configuration or Reconfiguration Mode".into())
-        })
-    }
+    unsafe { functions::refuse(instance, &RULE, format_args!(""), NO_CONFIGURATION) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1079,11 +1071,7 @@ pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fm
         "fmi3ExitConfigurationMode",
         &[ConfigurationMode, ReconfigurationMode],
     );
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("this FMU has no structural parameters, so no Configuration or Reconfiguration Mode".into())
-        })
-    }
+    unsafe { functions::refuse(instance, &RULE, format_args!(""), NO_CONFIGURATION) }.into()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1095,13 +1083,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            let slot = out_ref(state, "FMUState")?;
-            store_state(slot, inst.snapshot());
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::get_fmu_state(instance, &RULE, state) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1110,13 +1092,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(
     state: fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SetFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            let saved = fmu_state(state)?;
-            inst.restore(&saved.bytes)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::set_fmu_state(instance, &RULE, state) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1125,12 +1101,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3FreeFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            entry::free_state(out_ref(state, "FMUState")?);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::free_fmu_state(instance, &RULE, state) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1140,13 +1111,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     size: *mut usize,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SerializedFMUStateSize", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            let saved = fmu_state(state)?;
-            *out_ref(size, "size")? = saved.bytes.len();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialized_fmu_state_size(instance, &RULE, state, size) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1157,19 +1122,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     size: usize,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SerializeFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!("size={size}"), |_| {
-            let saved = fmu_state(state)?;
-            if size != saved.bytes.len() {
-                return Err(format!(
-                    "size {size} differs from fmi3SerializedFMUStateSize {}",
-                    saved.bytes.len()
-                ));
-            }
-            slice_mut(serialized_state, size, "serializedState")?.copy_from_slice(&saved.bytes);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialize_fmu_state(instance, &RULE, state, serialized_state, size) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1180,15 +1133,8 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3DeserializeFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!("size={size}"), |inst| {
-            let bytes = slice(serialized_state, size, "serializedState")?;
-            let slot = out_ref(state, "FMUState")?;
-            inst.check_frame(bytes)?;
-            store_state(slot, bytes.to_vec());
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::deserialize_fmu_state(instance, &RULE, serialized_state, size, state) }
+        .into()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1463,13 +1409,14 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
         &[StepMode, IntermediateUpdateMode, Terminated],
     );
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("nValueReferences={nvr}"),
-            |_| Err("not supported (maxOutputDerivativeOrder=\"0\")".into()),
+            "not supported (maxOutputDerivativeOrder=\"0\")",
         )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1524,11 +1471,12 @@ pub unsafe extern "C" fn fmi3ActivateModelPartition(
         ..common("fmi3ActivateModelPartition", &[])
     };
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("clockReference={clock_reference}, activationTime={activation_time}"),
-            |_| Err("Scheduled Execution is not supported".into()),
+            "Scheduled Execution is not supported",
         )
     }
+    .into()
 }

@@ -1,6 +1,6 @@
 //! The FMI 3.0 state machine (standard 3.0.2, sections 3.2 and 4.2: the "Allowed Function
 //! Calls" of every state): its modes (Model Exchange and Co-Simulation in one enum: an
-//! instance only enters the modes of its interface), the function rules built from them, and
+//! instance only enters the modes of its interface), the mode lists of the function rules, and
 //! which variables `fmi3SetXXX` may set in which mode.
 //!
 //! An error always ends in Terminated (FMI 3.0 has no error state); an illegal call is an
@@ -10,7 +10,7 @@
 
 use std::fmt;
 
-use crate::fmi::instance::{self, Rule, VarInfo};
+use crate::fmi::instance::{self, VarInfo};
 use crate::fmi::model::{Causality, Initial, Interface, VarType, Variability};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,10 +80,6 @@ impl instance::Mode for Mode {
         }
     }
 
-    fn bit(self) -> u32 {
-        1 << (self as u32)
-    }
-
     fn code(self) -> u8 {
         CODE_BASE + self as u8
     }
@@ -102,44 +98,6 @@ impl instance::Mode for Mode {
             StepMode => interface == Interface::CoSimulation,
             ConfigurationMode | IntermediateUpdateMode | ReconfigurationMode | Fatal => false,
         }
-    }
-}
-
-/// The mask of a list of modes.
-pub const fn modes(list: &[Mode]) -> u32 {
-    let mut bits = 0;
-    let mut i = 0;
-    while i < list.len() {
-        bits |= 1 << (list[i] as u32);
-        i += 1;
-    }
-    bits
-}
-
-/// A function of both interfaces.
-pub const fn common(name: &'static str, list: &[Mode]) -> Rule {
-    Rule {
-        name,
-        model_exchange: true,
-        co_simulation: true,
-        modes: modes(list),
-        hint: "",
-    }
-}
-
-/// A Co-Simulation function.
-pub const fn cs(name: &'static str, list: &[Mode]) -> Rule {
-    Rule {
-        model_exchange: false,
-        ..common(name, list)
-    }
-}
-
-/// A Model Exchange function.
-pub const fn me(name: &'static str, list: &[Mode]) -> Rule {
-    Rule {
-        co_simulation: false,
-        ..common(name, list)
     }
 }
 

@@ -23,6 +23,8 @@ pub struct Fmi3;
 
 impl Version for Fmi3 {
     const NAME: &'static str = "FMI 3.0";
+    const PREFIX: &'static str = "fmi3";
+    const FMU_STATE: &'static str = "FMUState";
     const TOKEN: &'static str = "instantiationToken";
     const TOKEN_ARGUMENT: &'static str = "instantiationToken";
     const RESOURCES_ARGUMENT: &'static str = "resourcePath";

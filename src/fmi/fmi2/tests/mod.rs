@@ -12,7 +12,7 @@ use super::CS_CAPABILITIES;
 use super::abi::*;
 use super::machine::{ALL_MODES, Mode};
 use super::types::*;
-use crate::fmi::entry::FmuState;
+use crate::fmi::functions::FmuState;
 use crate::fmi::log::LogSink;
 use crate::fmi::*;
 use crate::models::oscillator;

@@ -1,0 +1,201 @@
+//! The C functions whose whole work is the same in both FMI versions, generic over the
+//! version's [`Mode`]: freeing an instance, setting debug logging, the six FMU-state functions
+//! over the FMU-state objects behind `fmi2FMUstate` / `fmi3FMUState` pointers, and the refusal
+//! of a function this FMU does not support. Each version's `abi.rs` keeps the symbol and its
+//! [`Rule`] and calls one of these; the version's spellings come from its [`Version`]. Imports
+//! the neutral layer only.
+//!
+//! Safety (for every `unsafe fn` here): as for [`super::entry`]; an FMU state is NULL or one
+//! made by this library.
+#![allow(clippy::missing_safety_doc)]
+
+use std::ffi::{c_char, c_void};
+use std::fmt;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::entry::{c_str, call, out_ref, slice, slice_mut};
+use super::instance::{Instance, Mode, Rule};
+use super::log;
+use super::status::Status;
+use super::version::Version;
+
+/// fmi2FreeInstance / fmi3FreeInstance: NULL is ignored, a panic is swallowed.
+pub unsafe fn free_instance<S: Mode>(c: *mut c_void) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `c` came from instantiate and is freed exactly once (the importer's duty).
+        let instance = unsafe { Box::from_raw(c as *mut Instance<S>) };
+        instance.logger.log(
+            Status::OK,
+            log::CATEGORY_CALLS,
+            &format!("{}FreeInstance()", S::Version::PREFIX),
+        );
+        drop(instance);
+    }));
+}
+
+/// fmi2SetDebugLogging / fmi3SetDebugLogging; `args` is the call as `logCalls` shows it.
+pub unsafe fn set_debug_logging<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    args: fmt::Arguments<'_>,
+    logging_on: bool,
+    n_categories: usize,
+    categories: *const *const c_char,
+) -> Status {
+    unsafe {
+        call(c, rule, args, |inst| {
+            let pointers = slice(categories, n_categories, "categories")?;
+            let names = pointers
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| c_str(p, &format!("categories[{i}]")))
+                .collect::<Result<Vec<_>, _>>()?;
+            inst.logger.set_debug_logging(logging_on, &names)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// A function this FMU does not support: the call is checked against its rule like any other,
+/// then refused with `reason`.
+pub unsafe fn refuse<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    args: fmt::Arguments<'_>,
+    reason: &str,
+) -> Status {
+    unsafe { call(c, rule, args, |_| Err(reason.into())) }
+}
+
+/// An FMU state behind an FMU-state pointer: the framed bytes of [`super::fmu_state`].
+pub struct FmuState {
+    pub bytes: Vec<u8>,
+}
+
+unsafe fn fmu_state<'a>(state: *mut c_void) -> Result<&'a mut FmuState, String> {
+    if state.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    // SAFETY: the importer passes only states made by this library.
+    Ok(unsafe { &mut *(state as *mut FmuState) })
+}
+
+/// Put `bytes` into `*slot`, reusing the state already there (the standards let an importer
+/// pass a previous state to be overwritten).
+unsafe fn store_state(slot: &mut *mut c_void, bytes: Vec<u8>) {
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(FmuState { bytes })) as *mut c_void;
+    } else {
+        // SAFETY: a non-NULL slot holds a state made by this library.
+        unsafe { (*(*slot as *mut FmuState)).bytes = bytes };
+    }
+}
+
+/// fmi2GetFMUstate / fmi3GetFMUState.
+pub unsafe fn get_fmu_state<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    state: *mut *mut c_void,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!(""), |inst| {
+            let slot = out_ref(state, S::Version::FMU_STATE)?;
+            store_state(slot, inst.snapshot());
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// fmi2SetFMUstate / fmi3SetFMUState.
+pub unsafe fn set_fmu_state<S: Mode>(c: *mut c_void, rule: &Rule<S>, state: *mut c_void) -> Status {
+    unsafe {
+        call(c, rule, format_args!(""), |inst| {
+            let saved = fmu_state(state)?;
+            inst.restore(&saved.bytes)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// fmi2FreeFMUstate / fmi3FreeFMUState: frees the state in `*state` (if any) and clears it.
+pub unsafe fn free_fmu_state<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    state: *mut *mut c_void,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!(""), |_| {
+            let slot = out_ref(state, S::Version::FMU_STATE)?;
+            if !slot.is_null() {
+                // SAFETY: made by `store_state`, freed once: the slot is cleared.
+                drop(Box::from_raw(*slot as *mut FmuState));
+                *slot = std::ptr::null_mut();
+            }
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// fmi2SerializedFMUstateSize / fmi3SerializedFMUStateSize.
+pub unsafe fn serialized_fmu_state_size<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    state: *mut c_void,
+    size: *mut usize,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!(""), |_| {
+            let saved = fmu_state(state)?;
+            *out_ref(size, "size")? = saved.bytes.len();
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// fmi2SerializeFMUstate / fmi3SerializeFMUState: `size` must be the serialized size.
+pub unsafe fn serialize_fmu_state<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    state: *mut c_void,
+    serialized_state: *mut u8,
+    size: usize,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!("size={size}"), |_| {
+            let saved = fmu_state(state)?;
+            if size != saved.bytes.len() {
+                return Err(format!(
+                    "size {size} differs from {}Serialized{}Size {}",
+                    S::Version::PREFIX,
+                    S::Version::FMU_STATE,
+                    saved.bytes.len()
+                ));
+            }
+            slice_mut(serialized_state, size, "serializedState")?.copy_from_slice(&saved.bytes);
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// fmi2DeSerializeFMUstate / fmi3DeserializeFMUState: the frame is checked completely before
+/// the state is stored.
+pub unsafe fn deserialize_fmu_state<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    serialized_state: *const u8,
+    size: usize,
+    state: *mut *mut c_void,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!("size={size}"), |inst| {
+            let bytes = slice(serialized_state, size, "serializedState")?;
+            let slot = out_ref(state, S::Version::FMU_STATE)?;
+            inst.check_frame(bytes)?;
+            store_state(slot, bytes.to_vec());
+            Ok(Status::OK)
+        })
+    }
+}
