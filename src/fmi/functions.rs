@@ -1,7 +1,8 @@
 //! The C functions whose whole work is the same in both FMI versions, generic over the
-//! version's [`Mode`]: freeing an instance, setting debug logging, the six FMU-state functions
-//! over the FMU-state objects behind `fmi2FMUstate` / `fmi3FMUState` pointers, and the refusal
-//! of a function this FMU does not support. Each version's `abi.rs` keeps the symbol and its
+//! version's [`Mode`]: freeing an instance, setting debug logging, ending initialization,
+//! reset, the Model Exchange state vectors, the six FMU-state functions over the FMU-state
+//! objects behind `fmi2FMUstate` / `fmi3FMUState` pointers, and the refusal of a function
+//! this FMU does not support. Each version's `abi.rs` keeps the symbol and its
 //! [`Rule`] and calls one of these; the version's spellings come from its [`Version`]. Imports
 //! the neutral layer only.
 //!
@@ -13,9 +14,11 @@ use std::ffi::{c_char, c_void};
 use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use super::calls::{check_nx, set_continuous_states};
 use super::entry::{c_str, call, out_ref, slice, slice_mut};
 use super::instance::{Instance, Mode, Rule};
-use super::log;
+use super::log::{self, ModelLog};
+use super::model::Interface;
 use super::status::Status;
 use super::version::Version;
 
@@ -54,6 +57,95 @@ pub unsafe fn set_debug_logging<S: Mode>(
                 .map(|(i, &p)| c_str(p, &format!("categories[{i}]")))
                 .collect::<Result<Vec<_>, _>>()?;
             inst.logger.set_debug_logging(logging_on, &names)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// fmi2ExitInitializationMode / fmi3ExitInitializationMode: the model checks its parameters
+/// and start values; the instance goes to `co_simulation` or `model_exchange`, the mode its
+/// version's state machine enters after initialization for its interface.
+pub unsafe fn exit_initialization<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    co_simulation: S,
+    model_exchange: S,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!(""), |inst| {
+            let mut log = ModelLog::new(&inst.logger);
+            inst.model.exit_initialization(&mut log)?;
+            let worst = log.worst;
+            inst.mode = match inst.interface {
+                Interface::CoSimulation => co_simulation,
+                Interface::ModelExchange => model_exchange,
+            };
+            inst.time_floor = inst.time;
+            Ok(worst)
+        })
+    }
+}
+
+/// fmi2Reset / fmi3Reset.
+pub unsafe fn reset<S: Mode>(c: *mut c_void, rule: &Rule<S>) -> Status {
+    unsafe {
+        call(c, rule, format_args!(""), |inst| {
+            inst.reset();
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// How a state-vector function of a version names its arguments (length, array), for
+/// `logCalls` and messages.
+pub type VectorNames = (&'static str, &'static str);
+
+/// fmi2SetContinuousStates / fmi3SetContinuousStates.
+pub unsafe fn set_state_vector<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    (n_name, x_name): VectorNames,
+    x: *const f64,
+    n: usize,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!("{n_name}={n}"), |inst| {
+            check_nx(inst, n_name, n)?;
+            set_continuous_states(inst, slice(x, n, x_name)?)?;
+            Ok(Status::OK)
+        })
+    }
+}
+
+/// The state vectors an instance gives to the importer.
+#[derive(Clone, Copy)]
+pub enum StateVector {
+    /// fmi2GetContinuousStates / fmi3GetContinuousStates.
+    States,
+    /// fmi2GetDerivatives / fmi3GetContinuousStateDerivatives.
+    Derivatives,
+    /// fmi2GetNominalsOfContinuousStates / fmi3GetNominalsOfContinuousStates.
+    Nominals,
+}
+
+/// The state-vector getters: `vector` into `x[..n]`.
+pub unsafe fn get_state_vector<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    vector: StateVector,
+    (n_name, x_name): VectorNames,
+    x: *mut f64,
+    n: usize,
+) -> Status {
+    unsafe {
+        call(c, rule, format_args!("{n_name}={n}"), |inst| {
+            check_nx(inst, n_name, n)?;
+            let out = slice_mut(x, n, x_name)?;
+            match vector {
+                StateVector::States => inst.model.get_continuous_states(out)?,
+                StateVector::Derivatives => inst.model.get_derivatives(out)?,
+                StateVector::Nominals => out.copy_from_slice(&inst.nominals),
+            }
             Ok(Status::OK)
         })
     }

@@ -1,5 +1,5 @@
 //! What a model supplies to the FMI layer: a static description (its variable table and
-//! experiment defaults) and the [`Model`] trait. The layer does everything else, for FMI 2.0
+//! experiment defaults) and the [`Model`] trait (its [`Behaviour`] in time and its variables). The layer does everything else, for FMI 2.0
 //! and FMI 3.0, Co-Simulation and Model Exchange: the C ABI, the state machines, argument
 //! checks, logging, FMU state framing and the modelDescription.xml. Nothing here knows what
 //! the model computes, and nothing here is specific to one FMI version.
@@ -204,16 +204,61 @@ pub trait Log {
     fn log(&mut self, severity: Severity, category: &str, message: &str);
 }
 
-/// A model behind the FMI layer. The layer has already checked the call sequence, that the
-/// value reference exists with this base type, that the variable may be set now (causality,
-/// variability, state) and that a Real is finite and within min/max. A model returns
-/// `Err(message)` for anything else it refuses; the layer turns it into `fmi2Error` /
-/// `fmi3Error` with the message. A model must leave its state unchanged when it returns `Err`.
+/// What a model does in time, the one list of these methods for both the layer's [`Model`]
+/// and a declared model ([`super::variables::DeclaredModel`]): the experiment settings,
+/// initialization, a communication step and the Model Exchange equations. The layer has
+/// already checked the call sequence; a method returns `Err(message)` for anything it refuses
+/// (the layer turns it into `fmi2Error` / `fmi3Error` with the message) and then leaves the
+/// model's state unchanged.
 ///
 /// Model Exchange: the layer checks the lengths of the state vectors against the description
 /// (the variables with `derivative_of`) and that every state set is finite; the defaults serve
 /// a model without continuous states.
-pub trait Model: Send {
+pub trait Behaviour: Send {
+    /// `fmi2SetupExperiment`: the importer's tolerance (if defined) and start time.
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64);
+
+    /// `fmi2ExitInitializationMode`: check every parameter and start value, build the
+    /// simulation state, make the outputs consistent.
+    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String>;
+
+    /// Advance from `t` to `t + h` with the inputs as they are now.
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String>;
+
+    /// The interface of the instance (called on every fresh model: after `create`, after
+    /// every reset and restore).
+    fn set_interface(&mut self, _interface: Interface) {}
+
+    /// Model Exchange: the importer's time (`fmi2SetTime` / `fmi3SetTime`).
+    fn set_time(&mut self, _time: f64) {}
+
+    /// Model Exchange: the continuous states, in the order of the description.
+    fn get_continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: new continuous states (all finite, of the declared length).
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: the time derivatives of the continuous states at the current time,
+    /// states and inputs.
+    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Model Exchange: the importer accepted an integrator step at the current time and states.
+    fn completed_integrator_step(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+}
+
+/// A model behind the FMI layer: its [`Behaviour`] and its variables by value reference. The
+/// layer has already checked that the value reference exists with this base type, that the
+/// variable may be set now (causality, variability, state) and that a Real is finite and
+/// within min/max.
+pub trait Model: Behaviour {
     /// Getters take `&mut self` so that a model may compute its outputs lazily (e.g. only
     /// when an input changed since the last read).
     fn get_real(&mut self, vr: u32) -> Result<f64, String>;
@@ -238,48 +283,11 @@ pub trait Model: Send {
         Err(format!("no String variable with value reference {vr}"))
     }
 
-    /// `fmi2SetupExperiment`: the importer's tolerance (if defined) and start time.
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64);
-
-    /// `fmi2ExitInitializationMode`: check every parameter and start value, build the
-    /// simulation state, make the outputs consistent.
-    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String>;
-
-    /// Advance from `t` to `t + h` with the inputs as they are now.
-    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String>;
-
     /// The model's complete state as bytes (the layer adds framing, GUID and checksum).
     fn save_state(&mut self) -> Vec<u8>;
 
     /// Restore from bytes made by `save_state` of the same model; all or nothing.
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String>;
-
-    /// The interface of the instance (called once after `create`, and after every reset).
-    fn set_interface(&mut self, _interface: Interface) {}
-
-    /// Model Exchange: the importer's time (`fmi2SetTime` / `fmi3SetTime`).
-    fn set_time(&mut self, _time: f64) {}
-
-    /// Model Exchange: the continuous states, in the order of the description.
-    fn get_continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Model Exchange: new continuous states (all finite, checked by the layer).
-    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Model Exchange: the time derivatives of the continuous states at the current time,
-    /// states and inputs.
-    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Model Exchange: the importer accepted an integrator step at the current time and states.
-    fn completed_integrator_step(&mut self) -> Result<(), String> {
-        Ok(())
-    }
 }
 
 /// A model type a library can instantiate: its description and fresh instances (a new

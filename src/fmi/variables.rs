@@ -334,44 +334,16 @@ impl<M, T: Clone> Access<M, T> {
     }
 }
 
-/// The behaviour of a model whose variables are declared (the layer has checked the call
-/// sequence and every value before any of these is called).
-pub trait DeclaredModel: Send + Sized + 'static {
+/// A model whose variables are declared: its [`Behaviour`] and what its FMU state needs
+/// beyond the stored variables (the layer has checked the call sequence and every value before
+/// any of these is called).
+pub trait DeclaredModel: Behaviour + Sized + 'static {
     /// A declared variable of this causality was set (drop what depended on it).
     fn changed(&mut self, causality: Causality);
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64);
-    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String>;
-    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String>;
     /// What the FMU state needs beyond the stored variables (time, integrator state, ...).
     fn save_dynamics(&self) -> Vec<u8>;
     /// Restores `save_dynamics`' bytes on a model whose stored variables are already set.
     fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String>;
-
-    /// The interface of the instance (called on every fresh model).
-    fn set_interface(&mut self, _interface: Interface) {}
-
-    /// Model Exchange: the importer's time.
-    fn set_time(&mut self, _time: f64) {}
-
-    /// Model Exchange: `x[k]` of the declarations marked `state(k)`.
-    fn get_continuous_states(&mut self, _x: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Model Exchange: new states (finite, of the declared length).
-    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Model Exchange: `dx/dt` at the current time, states and inputs.
-    fn get_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Model Exchange: the importer accepted an integrator step here.
-    fn completed_integrator_step(&mut self) -> Result<(), String> {
-        Ok(())
-    }
 }
 
 /// The declarations of one model type, with value references assigned per base type in
@@ -669,20 +641,6 @@ impl<M: DeclaredModel> Model for Declared<M> {
         self.set(VarType::String, vr, value.to_string(), string)
     }
 
-    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
-        self.model.setup_experiment(tolerance, start_time);
-    }
-
-    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
-        self.model.exit_initialization(log)?;
-        self.initialized = true;
-        Ok(())
-    }
-
-    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
-        self.model.do_step(t, h, log)
-    }
-
     fn save_state(&mut self) -> Vec<u8> {
         let mut snapshot = Snapshot {
             reals: Vec::new(),
@@ -749,6 +707,24 @@ impl<M: DeclaredModel> Model for Declared<M> {
         self.model = fresh;
         self.initialized = snapshot.initialized;
         Ok(())
+    }
+}
+
+/// The model's own behaviour; initialization also ends the start values' time, and the
+/// interface is kept for the fresh model a restore makes.
+impl<M: DeclaredModel> Behaviour for Declared<M> {
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
+        self.model.setup_experiment(tolerance, start_time);
+    }
+
+    fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
+        self.model.exit_initialization(log)?;
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
+        self.model.do_step(t, h, log)
     }
 
     fn set_interface(&mut self, interface: Interface) {

@@ -6,8 +6,8 @@ use std::sync::Arc;
 use super::PlanClock;
 use super::robot_parameters::{self, FmiNames, MOTOR};
 use crate::fmi::{
-    Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
-    ModelFactory, Severity,
+    Behaviour, Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription,
+    ModelEntry, ModelFactory, Severity,
 };
 use crate::planner::general::{
     GeneralPlan, GeneralSample, GeneralSpec, Refusal, TERMS, plan_general,
@@ -121,6 +121,20 @@ impl DeclaredModel for GeneralPlanner {
         self.plan = None;
     }
 
+    fn save_dynamics(&self) -> Vec<u8> {
+        self.clock.save()
+    }
+
+    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
+        self.clock.restore(bytes, "planner")?;
+        if initialized {
+            self.plan()?;
+        }
+        Ok(())
+    }
+}
+
+impl Behaviour for GeneralPlanner {
     fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
         self.clock.set(start_time);
     }
@@ -133,18 +147,6 @@ impl DeclaredModel for GeneralPlanner {
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         self.clock.step(self.plan.is_some(), t, h)
-    }
-
-    fn save_dynamics(&self) -> Vec<u8> {
-        self.clock.save()
-    }
-
-    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
-        self.clock.restore(bytes, "planner")?;
-        if initialized {
-            self.plan()?;
-        }
-        Ok(())
     }
 
     fn set_time(&mut self, time: f64) {

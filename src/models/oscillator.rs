@@ -195,30 +195,6 @@ pub fn exact_step(m: f64, c: f64, k: f64, force: f64, x: f64, v: f64, h: f64) ->
 impl DeclaredModel for Oscillator {
     fn changed(&mut self, _causality: Causality) {}
 
-    fn setup_experiment(&mut self, _tolerance: Option<f64>, _start_time: f64) {}
-
-    fn exit_initialization(&mut self, _log: &mut dyn Log) -> Result<(), String> {
-        if self.m.is_nan() || self.m <= 0.0 {
-            return Err(format!("mass m = {} must be > 0", self.m));
-        }
-        if self.k.is_nan() || self.k <= 0.0 {
-            return Err(format!("stiffness k = {} must be > 0", self.k));
-        }
-        self.x = self.x0;
-        self.v = self.v0;
-        self.steps = 0;
-        self.initialized = true;
-        Ok(())
-    }
-
-    fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
-        let (x, v) = exact_step(self.m, self.c, self.k, self.force, self.x, self.v, h);
-        self.x = x;
-        self.v = v;
-        self.steps = self.steps.saturating_add(1);
-        Ok(())
-    }
-
     fn save_dynamics(&self) -> Vec<u8> {
         let d = Dynamics {
             x: self.x,
@@ -241,6 +217,32 @@ impl DeclaredModel for Oscillator {
         self.v = d.v;
         self.steps = d.steps;
         self.initialized = initialized;
+        Ok(())
+    }
+}
+
+impl Behaviour for Oscillator {
+    fn setup_experiment(&mut self, _tolerance: Option<f64>, _start_time: f64) {}
+
+    fn exit_initialization(&mut self, _log: &mut dyn Log) -> Result<(), String> {
+        if self.m.is_nan() || self.m <= 0.0 {
+            return Err(format!("mass m = {} must be > 0", self.m));
+        }
+        if self.k.is_nan() || self.k <= 0.0 {
+            return Err(format!("stiffness k = {} must be > 0", self.k));
+        }
+        self.x = self.x0;
+        self.v = self.v0;
+        self.steps = 0;
+        self.initialized = true;
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
+        let (x, v) = exact_step(self.m, self.c, self.k, self.force, self.x, self.v, h);
+        self.x = x;
+        self.v = v;
+        self.steps = self.steps.saturating_add(1);
         Ok(())
     }
 

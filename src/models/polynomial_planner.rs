@@ -6,8 +6,8 @@ use std::sync::Arc;
 use super::PlanClock;
 use super::robot_parameters::{self, FmiNames};
 use crate::fmi::{
-    Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription, ModelEntry,
-    ModelFactory, Severity,
+    Behaviour, Causality, Declaration, DeclaredFactory, DeclaredModel, Log, ModelDescription,
+    ModelEntry, ModelFactory, Severity,
 };
 use crate::planner::general::{GeneralPlan, GeneralSample, GeneralSpec, TERMS, plan_general};
 use crate::planner::{self, ArmSample, ArmSpec, Plan, PlanSpec, PlanningModel, Sample};
@@ -253,6 +253,20 @@ impl DeclaredModel for PolynomialPlanner {
         self.plan = None;
     }
 
+    fn save_dynamics(&self) -> Vec<u8> {
+        self.clock.save()
+    }
+
+    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
+        self.clock.restore(bytes, "PolynomialPlanner")?;
+        if initialized {
+            self.planned()?;
+        }
+        Ok(())
+    }
+}
+
+impl Behaviour for PolynomialPlanner {
     fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
         self.clock.set(start_time);
     }
@@ -268,18 +282,6 @@ impl DeclaredModel for PolynomialPlanner {
 
     fn do_step(&mut self, t: f64, h: f64, _log: &mut dyn Log) -> Result<(), String> {
         self.clock.step(self.plan.is_some(), t, h)
-    }
-
-    fn save_dynamics(&self) -> Vec<u8> {
-        self.clock.save()
-    }
-
-    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
-        self.clock.restore(bytes, "PolynomialPlanner")?;
-        if initialized {
-            self.planned()?;
-        }
-        Ok(())
     }
 
     /// Model Exchange: the outputs are closed-form functions of the importer's time.

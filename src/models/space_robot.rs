@@ -27,8 +27,8 @@ use serde::{Deserialize, Serialize};
 use super::robot_parameters::{self, FmiNames};
 use crate::dynamics::{BasePose, Drive, Inputs, Outputs, ServoGains, Simulator, State, Tolerance};
 use crate::fmi::{
-    Causality, Declaration, DeclaredFactory, DeclaredModel, Interface, Log, ModelDescription,
-    ModelEntry, ModelFactory, Severity,
+    Behaviour, Causality, Declaration, DeclaredFactory, DeclaredModel, Interface, Log,
+    ModelDescription, ModelEntry, ModelFactory, Severity,
 };
 use crate::robot::Robot;
 use crate::robot::description::{DriveKind, RobotDescription};
@@ -284,6 +284,43 @@ impl DeclaredModel for SpaceRobot {
         }
     }
 
+    fn save_dynamics(&self) -> Vec<u8> {
+        let dynamics = Dynamics {
+            input_age: self.inputs.age,
+            experiment_tolerance: self.experiment_tolerance,
+            state: self.running.as_ref().map(|r| r.state.clone()),
+        };
+        postcard::to_stdvec(&dynamics).expect("always serializes")
+    }
+
+    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
+        let d: Dynamics =
+            postcard::from_bytes(bytes).map_err(|e| format!("SpaceRobot state: {e}"))?;
+        self.inputs.age = match self.interface {
+            Interface::CoSimulation => d.input_age,
+            // the references are those of the current time
+            Interface::ModelExchange => 0.0,
+        };
+        self.experiment_tolerance = d.experiment_tolerance;
+        match (d.state, initialized) {
+            (Some(state), true) => {
+                let mut run = self.build()?;
+                run.sim
+                    .check_state(&state)
+                    .map_err(|e| format!("SpaceRobot state: invalid simulation state: {e}"))?;
+                run.state = state;
+                self.running = Some(run);
+            }
+            (None, true) => {
+                return Err("SpaceRobot state: initialized but no simulation state".into());
+            }
+            (_, false) => self.running = None,
+        }
+        Ok(())
+    }
+}
+
+impl Behaviour for SpaceRobot {
     fn setup_experiment(&mut self, tolerance: Option<f64>, _start_time: f64) {
         self.experiment_tolerance = tolerance.filter(|t| t.is_finite() && *t > 0.0);
         self.running = None;
@@ -322,41 +359,6 @@ impl DeclaredModel for SpaceRobot {
         run.me.dx_fresh = false;
         self.inputs.age += h;
         result
-    }
-
-    fn save_dynamics(&self) -> Vec<u8> {
-        let dynamics = Dynamics {
-            input_age: self.inputs.age,
-            experiment_tolerance: self.experiment_tolerance,
-            state: self.running.as_ref().map(|r| r.state.clone()),
-        };
-        postcard::to_stdvec(&dynamics).expect("always serializes")
-    }
-
-    fn restore_dynamics(&mut self, bytes: &[u8], initialized: bool) -> Result<(), String> {
-        let d: Dynamics =
-            postcard::from_bytes(bytes).map_err(|e| format!("SpaceRobot state: {e}"))?;
-        self.inputs.age = match self.interface {
-            Interface::CoSimulation => d.input_age,
-            // the references are those of the current time
-            Interface::ModelExchange => 0.0,
-        };
-        self.experiment_tolerance = d.experiment_tolerance;
-        match (d.state, initialized) {
-            (Some(state), true) => {
-                let mut run = self.build()?;
-                run.sim
-                    .check_state(&state)
-                    .map_err(|e| format!("SpaceRobot state: invalid simulation state: {e}"))?;
-                run.state = state;
-                self.running = Some(run);
-            }
-            (None, true) => {
-                return Err("SpaceRobot state: initialized but no simulation state".into());
-            }
-            (_, false) => self.running = None,
-        }
-        Ok(())
     }
 
     fn set_interface(&mut self, interface: Interface) {

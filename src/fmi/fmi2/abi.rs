@@ -1,7 +1,9 @@
 //! The FMI 2.0 C functions, Model Exchange and Co-Simulation (44 with `fmi2Instantiate`,
 //! which [`crate::export_fmi2!`] emits with the library's model registry). Each function is
-//! spelled once: its symbol, and beside it its [`Rule`] (interfaces and the modes of the
-//! standard's calling-sequence tables it is legal in).
+//! spelled once: its symbol, and beside it its [`Rule`](crate::fmi::instance::Rule)
+//! (interfaces and the modes of the standard's calling-sequence tables it is legal in). A
+//! function whose work is the same in FMI 3.0 calls the one definition in
+//! [`crate::fmi::functions`].
 //!
 //! Every body runs inside [`call`]: null component check, `catch_unwind` (a panic becomes
 //! `fmi2Fatal` and the instance goes to `fatal`), the interface and call-sequence check,
@@ -22,13 +24,12 @@ use std::path::PathBuf;
 use super::machine::{self, Mode, Mode::*, settable};
 use super::types::*;
 use crate::fmi::calls::{
-    apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
-    set_continuous_states, set_time,
+    apply_experiment, check_experiment, completed_integrator_step, do_step, set_time,
 };
 use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
-use crate::fmi::functions;
+use crate::fmi::functions::{self, StateVector::*};
 use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
-use crate::fmi::log::{self, Environment, LogSink, ModelLog};
+use crate::fmi::log::{self, Environment, LogSink};
 use crate::fmi::model::*;
 use crate::fmi::status::Status;
 
@@ -317,19 +318,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     const RULE: Rule = common("fmi2ExitInitializationMode", &[InitializationMode]);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            let mut log = ModelLog::new(&inst.logger);
-            inst.model.exit_initialization(&mut log)?;
-            let worst = log.worst;
-            inst.mode = match inst.interface {
-                Interface::CoSimulation => StepComplete,
-                Interface::ModelExchange => EventMode,
-            };
-            inst.time_floor = inst.time;
-            Ok(worst)
-        })
-    }
+    unsafe { functions::exit_initialization(c, &RULE, StepComplete, EventMode) }
 }
 
 #[unsafe(no_mangle)]
@@ -349,12 +338,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     const RULE: Rule = common("fmi2Reset", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            inst.reset();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::reset(c, &RULE) }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -984,13 +968,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
     nx: usize,
 ) -> fmi2Status {
     const RULE: Rule = me("fmi2SetContinuousStates", &[ContinuousTimeMode]);
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            set_continuous_states(inst, slice(x, nx, "x")?)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::set_state_vector(c, &RULE, ("nx", "x"), x, nx) }
 }
 
 #[unsafe(no_mangle)]
@@ -1000,14 +978,8 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
     nx: usize,
 ) -> fmi2Status {
     const RULE: Rule = me("fmi2GetDerivatives", machine::ME_QUERIES);
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            inst.model
-                .get_derivatives(slice_mut(derivatives, nx, "derivatives")?)?;
-            Ok(Status::OK)
-        })
-    }
+    let names = ("nx", "derivatives");
+    unsafe { functions::get_state_vector(c, &RULE, Derivatives, names, derivatives, nx) }
 }
 
 #[unsafe(no_mangle)]
@@ -1036,13 +1008,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
     nx: usize,
 ) -> fmi2Status {
     const RULE: Rule = me("fmi2GetContinuousStates", machine::ME_QUERIES);
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            inst.model.get_continuous_states(slice_mut(x, nx, "x")?)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::get_state_vector(c, &RULE, States, ("nx", "x"), x, nx) }
 }
 
 #[unsafe(no_mangle)]
@@ -1062,11 +1028,6 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
             Error,
         ],
     );
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            slice_mut(x_nominal, nx, "x_nominal")?.copy_from_slice(&inst.nominals);
-            Ok(Status::OK)
-        })
-    }
+    let names = ("nx", "x_nominal");
+    unsafe { functions::get_state_vector(c, &RULE, Nominals, names, x_nominal, nx) }
 }

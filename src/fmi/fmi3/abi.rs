@@ -3,7 +3,9 @@
 //! Co-Simulation implemented, Scheduled Execution, clocks, structural parameters, directional
 //! and adjoint derivatives, per-element dependencies and output derivatives declared
 //! unsupported: their functions log why and return `fmi3Error` (the instantiate function of
-//! Scheduled Execution returns NULL). Each function is spelled once, its [`Rule`] beside it.
+//! Scheduled Execution returns NULL). Each function is spelled once, its
+//! [`Rule`](crate::fmi::instance::Rule) beside it; a function whose work is the same in FMI 2.0
+//! calls the one definition in [`crate::fmi::functions`].
 //!
 //! Value references are unique across types: `time` is 0, the description's variables follow
 //! from 1 in their order ([`super::value_reference`]). The variables of the models are
@@ -25,13 +27,12 @@ use super::machine::{self, Mode, Mode::*, settable};
 use super::types::*;
 use super::{TIME_VR, type_name};
 use crate::fmi::calls::{
-    apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
-    set_continuous_states, set_time,
+    apply_experiment, check_experiment, completed_integrator_step, do_step, set_time,
 };
 use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
-use crate::fmi::functions;
+use crate::fmi::functions::{self, StateVector::*};
 use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
-use crate::fmi::log::{self, Environment, LogSink, ModelLog};
+use crate::fmi::log::{self, Environment, LogSink};
 use crate::fmi::model::*;
 use crate::fmi::status::Status;
 
@@ -326,19 +327,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     const RULE: Rule = common("fmi3ExitInitializationMode", &[InitializationMode]);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            let mut log = ModelLog::new(&inst.logger);
-            inst.model.exit_initialization(&mut log)?;
-            let worst = log.worst;
-            inst.mode = match inst.interface {
-                Interface::CoSimulation => StepMode,
-                Interface::ModelExchange => EventMode,
-            };
-            inst.time_floor = inst.time;
-            Ok(worst)
-        })
-    }
+    unsafe { functions::exit_initialization(instance, &RULE, StepMode, EventMode) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -374,12 +363,7 @@ pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     const RULE: Rule = common("fmi3Reset", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            inst.reset();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::reset(instance, &RULE) }.into()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -951,7 +935,7 @@ clock_function!(
 );
 
 // ---------------------------------------------------------------------------------------
-// Capabilities this FMU does not have (see CS_CAPABILITIES and ME_CAPABILITIES).
+// Capabilities this FMU does not have (see cs_capabilities and me_capabilities).
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
@@ -1241,19 +1225,11 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3SetContinuousStates", &[ContinuousTimeMode]);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                set_continuous_states(inst, slice(continuous_states, n, "continuousStates")?)?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (
+        ("nContinuousStates", "continuousStates"),
+        n_continuous_states,
+    );
+    unsafe { functions::set_state_vector(instance, &RULE, names, continuous_states, n) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1263,20 +1239,9 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3GetContinuousStateDerivatives", machine::ME_QUERIES);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                inst.model
-                    .get_derivatives(slice_mut(derivatives, n, "derivatives")?)?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (("nContinuousStates", "derivatives"), n_continuous_states);
+    unsafe { functions::get_state_vector(instance, &RULE, Derivatives, names, derivatives, n) }
+        .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1311,23 +1276,12 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3GetContinuousStates", machine::ME_QUERIES);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                inst.model.get_continuous_states(slice_mut(
-                    continuous_states,
-                    n,
-                    "continuousStates",
-                )?)?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (
+        ("nContinuousStates", "continuousStates"),
+        n_continuous_states,
+    );
+    unsafe { functions::get_state_vector(instance, &RULE, States, names, continuous_states, n) }
+        .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1337,19 +1291,8 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3GetNominalsOfContinuousStates", machine::ME_QUERIES);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                slice_mut(nominals, n, "nominals")?.copy_from_slice(&inst.nominals);
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (("nContinuousStates", "nominals"), n_continuous_states);
+    unsafe { functions::get_state_vector(instance, &RULE, Nominals, names, nominals, n) }.into()
 }
 
 #[unsafe(no_mangle)]

@@ -443,3 +443,76 @@ fn instantiate_refuses_with_a_logged_reason() {
         assert_eq!(messages[0].1, "logStatusError");
     }
 }
+
+/// The FMU-state functions and FreeInstance, written once for both versions, spell their
+/// messages the FMI 3.0 way.
+#[test]
+fn shared_functions_use_the_fmi3_spellings() {
+    let fmu = Fmu::new(Interface::CoSimulation);
+    fmu.init();
+    let mut s: fmi3FMUState = null_mut();
+    unsafe {
+        assert_eq!(fmi3GetFMUState(fmu.c, null_mut()), fmi3Status::Error);
+        assert_eq!(fmu.last(), "fmi3GetFMUState: FMUState is NULL");
+        // Error ends in Terminated, where the FMU-state functions are still legal.
+        assert_eq!(fmu.mode(), Mode::Terminated);
+        assert_eq!(fmi3GetFMUState(fmu.c, &mut s), fmi3Status::OK);
+        let mut size = 0;
+        assert_eq!(
+            fmi3SerializedFMUStateSize(fmu.c, s, &mut size),
+            fmi3Status::OK
+        );
+        let mut bytes = vec![0u8; size + 1];
+        assert_eq!(
+            fmi3SerializeFMUState(fmu.c, s, bytes.as_mut_ptr(), size + 1),
+            fmi3Status::Error
+        );
+        assert_eq!(
+            fmu.last(),
+            format!(
+                "fmi3SerializeFMUState: size {} differs from fmi3SerializedFMUStateSize {size}",
+                size + 1
+            )
+        );
+        assert_eq!(fmi3FreeFMUState(fmu.c, &mut s), fmi3Status::OK);
+        assert!(s.is_null());
+        assert_eq!(fmi3SetDebugLogging(fmu.c, true, 0, null()), fmi3Status::OK);
+    }
+    let messages = fmu.messages.clone();
+    drop(fmu);
+    assert_eq!(
+        messages.lock().unwrap().last().unwrap().2,
+        "fmi3FreeInstance()"
+    );
+}
+
+/// What the neutral layer takes from [`Fmi3`] (for the documentation and the instances) is
+/// what the modelDescription.xml says.
+#[test]
+fn the_version_agrees_with_the_model_description() {
+    use crate::fmi::fmi3::Fmi3;
+    use crate::fmi::version::Version;
+    let desc = oscillator::description();
+    let xml = Fmi3::try_model_description_xml(&desc).unwrap();
+    for (i, v) in desc.variables.iter().enumerate() {
+        let element = format!(
+            "<{} name=\"{}\" valueReference=\"{}\"",
+            Fmi3::type_name(v.ty),
+            v.name,
+            Fmi3::value_reference(i, v)
+        );
+        assert!(xml.contains(&element), "{element}");
+    }
+    let time = format!(
+        "name=\"time\" valueReference=\"{}\"",
+        Fmi3::TIME_VR.unwrap()
+    );
+    assert!(xml.contains(&time));
+    let flags = Fmi3::model_exchange_capabilities()
+        .into_iter()
+        .chain(Fmi3::co_simulation_capabilities());
+    for (flag, value) in flags {
+        assert!(xml.contains(&format!("{flag}=\"{value}\"")), "{flag}");
+    }
+    assert!(xml.contains(&format!("{}=\"{}\"", Fmi3::TOKEN, guid(&desc))));
+}

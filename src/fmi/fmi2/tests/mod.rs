@@ -26,6 +26,7 @@ mod model_exchange;
 mod state_machine;
 mod stepping;
 mod variables;
+mod version;
 
 const R_P_FIXED: u32 = 0;
 const R_P_TUNABLE: u32 = 1;
@@ -168,6 +169,7 @@ impl Model for TestModel {
             _ => return Err(format!("bad vr {vr}")),
         })
     }
+
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         match vr {
             R_P_FIXED => self.p_fixed = value,
@@ -178,6 +180,7 @@ impl Model for TestModel {
         }
         Ok(())
     }
+
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
         match vr {
             I_N => Ok(self.n),
@@ -185,6 +188,7 @@ impl Model for TestModel {
             _ => Err(format!("bad vr {vr}")),
         }
     }
+
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
         match vr {
             I_N => self.n = value,
@@ -193,23 +197,40 @@ impl Model for TestModel {
         }
         Ok(())
     }
+
     fn get_boolean(&mut self, _vr: u32) -> Result<bool, String> {
         Ok(self.flag)
     }
+
     fn set_boolean(&mut self, _vr: u32, value: bool) -> Result<(), String> {
         self.flag = value;
         Ok(())
     }
+
     fn get_string(&mut self, _vr: u32) -> Result<String, String> {
         Ok(self.label.clone())
     }
+
     fn set_string(&mut self, _vr: u32, value: &str) -> Result<(), String> {
         self.label = value.into();
         Ok(())
     }
+
+    fn save_state(&mut self) -> Vec<u8> {
+        postcard::to_stdvec(self).unwrap()
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        *self = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
+        Ok(())
+    }
+}
+
+impl Behaviour for TestModel {
     fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
         self.t = start_time;
     }
+
     fn exit_initialization(&mut self, _log: &mut dyn Log) -> Result<(), String> {
         if self.p_fixed == 7.0 {
             return Err("p_fixed = 7 is refused by the model".into());
@@ -217,6 +238,7 @@ impl Model for TestModel {
         self.y = self.x_exact;
         Ok(())
     }
+
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
         if self.mode == MODE_PANIC {
             panic!("test model panics on purpose");
@@ -229,13 +251,6 @@ impl Model for TestModel {
         }
         self.y += (self.u + self.p_tunable) * h;
         self.t = t + h;
-        Ok(())
-    }
-    fn save_state(&mut self) -> Vec<u8> {
-        postcard::to_stdvec(self).unwrap()
-    }
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        *self = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
         Ok(())
     }
 }
