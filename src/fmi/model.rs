@@ -79,8 +79,8 @@ impl Interface {
 }
 
 /// One scalar variable of the model. Value references (`vr`) are the FMI 2.0 ones, unique per
-/// base type; FMI 3.0 numbers all variables of a description together (see
-/// `fmi3::value_reference`).
+/// base type; FMI 3.0 numbers all variables of a description together (each version's
+/// [`Version::value_reference`](super::version::Version::value_reference)).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Variable {
     pub name: String,
