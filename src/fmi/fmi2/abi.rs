@@ -1,7 +1,9 @@
 //! The FMI 2.0 C functions, Model Exchange and Co-Simulation (44 with `fmi2Instantiate`,
-//! which [`crate::export_fmi!`] emits with the library's model registry). Each function is
-//! spelled once: its symbol, and beside it its [`Rule`] (interfaces and the modes of the
-//! standard's calling-sequence tables it is legal in).
+//! which [`crate::export_fmi2!`] emits with the library's model registry). Each function is
+//! spelled once: its symbol, and beside it its [`Rule`](crate::fmi::instance::Rule)
+//! (interfaces and the modes of the standard's calling-sequence tables it is legal in). A
+//! function whose work is the same in FMI 3.0 calls the one definition in
+//! [`crate::fmi::functions`].
 //!
 //! Every body runs inside [`call`]: null component check, `catch_unwind` (a panic becomes
 //! `fmi2Fatal` and the instance goes to `fatal`), the interface and call-sequence check,
@@ -19,23 +21,23 @@ use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use super::machine::{self, Mode, Mode::*, common, cs, me, settable};
-/// The C types, also under their path of before the split (`fmi2::abi::Status`, ...).
-pub use super::types::*;
+use super::machine::{self, Mode, Mode::*, settable};
+use super::types::*;
 use crate::fmi::calls::{
-    apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
-    set_continuous_states, set_time,
+    apply_experiment, check_experiment, completed_integrator_step, do_step, set_time,
 };
-use crate::fmi::entry::{
-    self, ArgumentNames, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut,
-    store_state,
-};
-use crate::fmi::instance::{Instance, Rule, VarInfo};
-use crate::fmi::log::{self, Environment, LogSink, ModelLog};
+use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
+use crate::fmi::functions::{self, StateVector::*};
+use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
+use crate::fmi::log::{self, Environment, LogSink};
 use crate::fmi::model::*;
+use crate::fmi::status::Status;
 
 /// An FMI 2.0 instance.
 pub type Fmi2Instance = Instance<Mode>;
+
+/// Where an FMI 2.0 function may be called.
+type Rule = instance::Rule<Mode>;
 
 unsafe fn call(
     c: fmi2Component,
@@ -128,13 +130,6 @@ fn percent_decode(text: &str) -> Option<Vec<u8>> {
     Some(out)
 }
 
-/// How FMI 2.0 names the instantiate arguments.
-const NAMES: ArgumentNames = ArgumentNames {
-    guid: "fmuGUID",
-    mismatch: "GUID",
-    resources: "fmuResourceLocation",
-};
-
 /// The Rust side of fmi2Instantiate: pick the model by GUID, check the arguments, make the
 /// instance. Every refusal is logged through `sink`.
 #[allow(clippy::too_many_arguments)]
@@ -169,7 +164,6 @@ pub fn instantiate_with_sink(
         interface,
         instance_name,
         guid,
-        &NAMES,
         resources,
         visible,
         logging_on,
@@ -256,17 +250,7 @@ pub unsafe fn instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: `c` came from instantiate and is freed exactly once (the importer's duty).
-        let instance = unsafe { Box::from_raw(c as *mut Fmi2Instance) };
-        instance
-            .logger
-            .log(Status::OK, log::CATEGORY_CALLS, "fmi2FreeInstance()");
-        drop(instance);
-    }));
+    unsafe { functions::free_instance::<Mode>(c) }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -281,21 +265,13 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2SetDebugLogging", machine::ANY_BUT_FATAL);
     unsafe {
-        call(
+        functions::set_debug_logging(
             c,
             &RULE,
             format_args!("loggingOn={logging_on}, nCategories={n_categories}"),
-            |inst| {
-                let pointers = slice(categories, n_categories, "categories")?;
-                let names = pointers
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &p)| c_str(p, &format!("categories[{i}]")))
-                    .collect::<Result<Vec<_>, _>>()?;
-                inst.logger
-                    .set_debug_logging(logging_on != fmi2False, &names)?;
-                Ok(Status::OK)
-            },
+            logging_on != fmi2False,
+            n_categories,
+            categories,
         )
     }
 }
@@ -342,19 +318,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     const RULE: Rule = common("fmi2ExitInitializationMode", &[InitializationMode]);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            let mut log = ModelLog::new(&inst.logger);
-            inst.model.exit_initialization(&mut log)?;
-            let worst = log.worst;
-            inst.mode = match inst.interface {
-                Interface::CoSimulation => StepComplete,
-                Interface::ModelExchange => EventMode,
-            };
-            inst.time_floor = inst.time;
-            Ok(worst)
-        })
-    }
+    unsafe { functions::exit_initialization(c, &RULE, StepComplete, EventMode) }
 }
 
 #[unsafe(no_mangle)]
@@ -374,12 +338,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     const RULE: Rule = common("fmi2Reset", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            inst.reset();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::reset(c, &RULE) }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -633,25 +592,13 @@ pub unsafe extern "C" fn fmi2SetString(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     const RULE: Rule = common("fmi2GetFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            let slot = out_ref(state, "FMUstate")?;
-            store_state(slot, inst.snapshot());
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::get_fmu_state(c, &RULE, state) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     const RULE: Rule = common("fmi2SetFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |inst| {
-            let saved = fmu_state(state)?;
-            inst.restore(&saved.bytes)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::set_fmu_state(c, &RULE, state) }
 }
 
 #[unsafe(no_mangle)]
@@ -660,12 +607,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2FreeFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            entry::free_state(out_ref(state, "FMUstate")?);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::free_fmu_state(c, &RULE, state) }
 }
 
 #[unsafe(no_mangle)]
@@ -675,13 +617,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     size: *mut usize,
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2SerializedFMUstateSize", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            let saved = fmu_state(state)?;
-            *out_ref(size, "size")? = saved.bytes.len();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialized_fmu_state_size(c, &RULE, state, size) }
 }
 
 #[unsafe(no_mangle)]
@@ -692,20 +628,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2SerializeFMUstate", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(c, &RULE, format_args!("size={size}"), |_| {
-            let saved = fmu_state(state)?;
-            if size != saved.bytes.len() {
-                return Err(format!(
-                    "size {size} differs from fmi2SerializedFMUstateSize {}",
-                    saved.bytes.len()
-                ));
-            }
-            let out = slice_mut(serialized_state as *mut u8, size, "serializedState")?;
-            out.copy_from_slice(&saved.bytes);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialize_fmu_state(c, &RULE, state, serialized_state as *mut u8, size) }
 }
 
 #[unsafe(no_mangle)]
@@ -717,13 +640,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2DeSerializeFMUstate", machine::SETTABLE_FMU_STATE);
     unsafe {
-        call(c, &RULE, format_args!("size={size}"), |inst| {
-            let bytes = slice(serialized_state as *const u8, size, "serializedState")?;
-            let slot = out_ref(state, "FMUstate")?;
-            inst.check_frame(bytes)?;
-            store_state(slot, bytes.to_vec());
-            Ok(Status::OK)
-        })
+        functions::deserialize_fmu_state(c, &RULE, serialized_state as *const u8, size, state)
     }
 }
 
@@ -743,9 +660,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2GetDirectionalDerivative", machine::GET_VALUES);
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("not supported (providesDirectionalDerivative=\"false\")".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "not supported (providesDirectionalDerivative=\"false\")",
+        )
     }
 }
 
@@ -762,9 +682,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
         &[Instantiated, InitializationMode, StepComplete],
     );
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("not supported (canInterpolateInputs=\"false\")".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "not supported (canInterpolateInputs=\"false\")",
+        )
     }
 }
 
@@ -781,9 +704,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
         &[StepComplete, StepFailed, StepCanceled, Terminated, Error],
     );
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("not supported (maxOutputDerivativeOrder=\"0\")".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "not supported (maxOutputDerivativeOrder=\"0\")",
+        )
     }
 }
 
@@ -818,9 +744,12 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
         ..cs("fmi2CancelStep", &[StepInProgress])
     };
     unsafe {
-        call(c, &RULE, format_args!(""), |_| {
-            Err("fmi2DoStep is synchronous, no step is ever in progress to cancel".into())
-        })
+        functions::refuse(
+            c,
+            &RULE,
+            format_args!(""),
+            "fmi2DoStep is synchronous, no step is ever in progress to cancel",
+        )
     }
 }
 
@@ -1039,13 +968,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
     nx: usize,
 ) -> fmi2Status {
     const RULE: Rule = me("fmi2SetContinuousStates", &[ContinuousTimeMode]);
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            set_continuous_states(inst, slice(x, nx, "x")?)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::set_state_vector(c, &RULE, ("nx", "x"), x, nx) }
 }
 
 #[unsafe(no_mangle)]
@@ -1055,14 +978,8 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
     nx: usize,
 ) -> fmi2Status {
     const RULE: Rule = me("fmi2GetDerivatives", machine::ME_QUERIES);
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            inst.model
-                .get_derivatives(slice_mut(derivatives, nx, "derivatives")?)?;
-            Ok(Status::OK)
-        })
-    }
+    let names = ("nx", "derivatives");
+    unsafe { functions::get_state_vector(c, &RULE, Derivatives, names, derivatives, nx) }
 }
 
 #[unsafe(no_mangle)]
@@ -1091,13 +1008,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
     nx: usize,
 ) -> fmi2Status {
     const RULE: Rule = me("fmi2GetContinuousStates", machine::ME_QUERIES);
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            inst.model.get_continuous_states(slice_mut(x, nx, "x")?)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::get_state_vector(c, &RULE, States, ("nx", "x"), x, nx) }
 }
 
 #[unsafe(no_mangle)]
@@ -1117,11 +1028,6 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
             Error,
         ],
     );
-    unsafe {
-        call(c, &RULE, format_args!("nx={nx}"), |inst| {
-            check_nx(inst, "nx", nx)?;
-            slice_mut(x_nominal, nx, "x_nominal")?.copy_from_slice(&inst.nominals);
-            Ok(Status::OK)
-        })
-    }
+    let names = ("nx", "x_nominal");
+    unsafe { functions::get_state_vector(c, &RULE, Nominals, names, x_nominal, nx) }
 }

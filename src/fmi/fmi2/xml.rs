@@ -14,9 +14,9 @@ use quick_xml::events::{BytesDecl, Event};
 
 use crate::fmi::guid;
 use crate::fmi::model::{Causality, ModelDescription, Value, VarType, Variable};
-pub use crate::fmi::xml::*;
+use crate::fmi::xml::*;
 
-use super::{CS_CAPABILITIES, ME_CAPABILITIES};
+use super::{CS_CAPABILITIES, ME_CAPABILITIES, type_name};
 
 /// The modelDescription.xml of `desc`.
 ///

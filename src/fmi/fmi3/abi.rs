@@ -1,9 +1,11 @@
 //! The FMI 3.0 C functions: all 75 of `fmi3Functions.h` (the two instantiate functions that
-//! need the model registry come from [`crate::export_fmi!`]), Model Exchange and
+//! need the model registry come from [`crate::export_fmi3!`]), Model Exchange and
 //! Co-Simulation implemented, Scheduled Execution, clocks, structural parameters, directional
 //! and adjoint derivatives, per-element dependencies and output derivatives declared
 //! unsupported: their functions log why and return `fmi3Error` (the instantiate function of
-//! Scheduled Execution returns NULL). Each function is spelled once, its [`Rule`] beside it.
+//! Scheduled Execution returns NULL). Each function is spelled once, its
+//! [`Rule`](crate::fmi::instance::Rule) beside it; a function whose work is the same in FMI 2.0
+//! calls the one definition in [`crate::fmi::functions`].
 //!
 //! Value references are unique across types: `time` is 0, the description's variables follow
 //! from 1 in their order ([`super::value_reference`]). The variables of the models are
@@ -21,24 +23,24 @@ use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use super::machine::{self, Mode, Mode::*, common, cs, me, settable};
+use super::machine::{self, Mode, Mode::*, settable};
 use super::types::*;
 use super::{TIME_VR, type_name};
 use crate::fmi::calls::{
-    apply_experiment, check_experiment, check_nx, completed_integrator_step, do_step,
-    set_continuous_states, set_time,
+    apply_experiment, check_experiment, completed_integrator_step, do_step, set_time,
 };
-use crate::fmi::entry::{
-    self, ArgumentNames, VrList, c_str, fmu_state, out_ref, set_checked, slice, slice_mut,
-    store_state,
-};
-use crate::fmi::instance::{Instance, Rule, VarInfo};
-use crate::fmi::log::{self, Environment, LogSink, ModelLog};
+use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
+use crate::fmi::functions::{self, StateVector::*};
+use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
+use crate::fmi::log::{self, Environment, LogSink};
 use crate::fmi::model::*;
 use crate::fmi::status::Status;
 
 /// An FMI 3.0 instance.
 pub type Fmi3Instance = Instance<Mode>;
+
+/// Where an FMI 3.0 function may be called.
+type Rule = instance::Rule<Mode>;
 
 unsafe fn call(
     instance: fmi3Instance,
@@ -56,13 +58,6 @@ unsafe fn call(
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
-
-/// How FMI 3.0 names the instantiate arguments.
-const NAMES: ArgumentNames = ArgumentNames {
-    guid: "instantiationToken",
-    mismatch: "instantiationToken",
-    resources: "resourcePath",
-};
 
 /// A sink calling the importer's `logMessage` (none: messages are dropped). The message is
 /// final text (`#` is written `##`, the standard's escape of variable references).
@@ -122,7 +117,6 @@ pub fn new_instance(
         interface,
         instance_name,
         token,
-        &NAMES,
         resources,
         visible,
         logging_on,
@@ -170,7 +164,7 @@ unsafe fn instantiate(
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// fmi3InstantiateModelExchange (the symbol comes from [`crate::export_fmi!`]).
+/// fmi3InstantiateModelExchange (the symbol comes from [`crate::export_fmi3!`]).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_model_exchange(
     registry: &[ModelEntry],
@@ -199,7 +193,7 @@ pub unsafe fn instantiate_model_exchange(
     }
 }
 
-/// fmi3InstantiateCoSimulation (the symbol comes from [`crate::export_fmi!`]). Event Mode and
+/// fmi3InstantiateCoSimulation (the symbol comes from [`crate::export_fmi3!`]). Event Mode and
 /// intermediate variables are refused (`hasEventMode="false"`, no variable has
 /// `intermediateUpdate="true"`); `earlyReturnAllowed` is accepted and never used.
 #[allow(clippy::too_many_arguments)]
@@ -274,17 +268,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    if instance.is_null() {
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: made by instantiate, freed exactly once (the importer's duty).
-        let instance = unsafe { Box::from_raw(instance as *mut Fmi3Instance) };
-        instance
-            .logger
-            .log(Status::OK, log::CATEGORY_CALLS, "fmi3FreeInstance()");
-        drop(instance);
-    }));
+    unsafe { functions::free_instance::<Mode>(instance) }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -299,22 +283,16 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SetDebugLogging", machine::SETTABLE_FMU_STATE);
     unsafe {
-        call(
+        functions::set_debug_logging(
             instance,
             &RULE,
             format_args!("loggingOn={logging_on}, nCategories={n_categories}"),
-            |inst| {
-                let pointers = slice(categories, n_categories, "categories")?;
-                let names = pointers
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &p)| c_str(p, &format!("categories[{i}]")))
-                    .collect::<Result<Vec<_>, _>>()?;
-                inst.logger.set_debug_logging(logging_on, &names)?;
-                Ok(Status::OK)
-            },
+            logging_on,
+            n_categories,
+            categories,
         )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -349,19 +327,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     const RULE: Rule = common("fmi3ExitInitializationMode", &[InitializationMode]);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            let mut log = ModelLog::new(&inst.logger);
-            inst.model.exit_initialization(&mut log)?;
-            let worst = log.worst;
-            inst.mode = match inst.interface {
-                Interface::CoSimulation => StepMode,
-                Interface::ModelExchange => EventMode,
-            };
-            inst.time_floor = inst.time;
-            Ok(worst)
-        })
-    }
+    unsafe { functions::exit_initialization(instance, &RULE, StepMode, EventMode) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -397,12 +363,7 @@ pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     const RULE: Rule = common("fmi3Reset", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            inst.reset();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::reset(instance, &RULE) }.into()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -974,7 +935,7 @@ clock_function!(
 );
 
 // ---------------------------------------------------------------------------------------
-// Capabilities this FMU does not have (see CS_CAPABILITIES and ME_CAPABILITIES).
+// Capabilities this FMU does not have (see cs_capabilities and me_capabilities).
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
@@ -987,15 +948,14 @@ pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
         machine::ANY_BUT_FATAL,
     );
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("valueReference={value_reference}"),
-            |_| {
-                Err("not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)".into())
-            },
+            "not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)",
         )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1010,15 +970,14 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetVariableDependencies", machine::ANY_BUT_FATAL);
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("dependent={dependent}"),
-            |_| {
-                Err("not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)".into())
-            },
+            "not supported (providesPerElementDependencies=\"false\"; see <ModelStructure>)",
         )
     }
+    .into()
 }
 
 const DERIVATIVES: &[Mode] = &[
@@ -1043,10 +1002,14 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetDirectionalDerivative", DERIVATIVES);
     unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("not supported (providesDirectionalDerivatives=\"false\")".into())
-        })
+        functions::refuse(
+            instance,
+            &RULE,
+            format_args!(""),
+            "not supported (providesDirectionalDerivatives=\"false\")",
+        )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1063,11 +1026,19 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetAdjointDerivative", DERIVATIVES);
     unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("not supported (providesAdjointDerivatives=\"false\")".into())
-        })
+        functions::refuse(
+            instance,
+            &RULE,
+            format_args!(""),
+            "not supported (providesAdjointDerivatives=\"false\")",
+        )
     }
+    .into()
 }
+
+/// The refusal of the Configuration and Reconfiguration Mode functions.
+const NO_CONFIGURATION: &str =
+    "this FMU has no structural parameters, so no Configuration or Reconfiguration Mode";
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
@@ -1075,11 +1046,7 @@ pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> f
         "fmi3EnterConfigurationMode",
         &[Instantiated, EventMode, StepMode],
     );
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("this FMU has no structural parameters, so no Configuration or Reconfiguration Mode".into())
-        })
-    }
+    unsafe { functions::refuse(instance, &RULE, format_args!(""), NO_CONFIGURATION) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1088,11 +1055,7 @@ pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fm
         "fmi3ExitConfigurationMode",
         &[ConfigurationMode, ReconfigurationMode],
     );
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            Err("this FMU has no structural parameters, so no Configuration or Reconfiguration Mode".into())
-        })
-    }
+    unsafe { functions::refuse(instance, &RULE, format_args!(""), NO_CONFIGURATION) }.into()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1104,13 +1067,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            let slot = out_ref(state, "FMUState")?;
-            store_state(slot, inst.snapshot());
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::get_fmu_state(instance, &RULE, state) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1119,13 +1076,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(
     state: fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SetFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |inst| {
-            let saved = fmu_state(state)?;
-            inst.restore(&saved.bytes)?;
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::set_fmu_state(instance, &RULE, state) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1134,12 +1085,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3FreeFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            entry::free_state(out_ref(state, "FMUState")?);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::free_fmu_state(instance, &RULE, state) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1149,13 +1095,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     size: *mut usize,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SerializedFMUStateSize", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!(""), |_| {
-            let saved = fmu_state(state)?;
-            *out_ref(size, "size")? = saved.bytes.len();
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialized_fmu_state_size(instance, &RULE, state, size) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1166,19 +1106,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     size: usize,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3SerializeFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!("size={size}"), |_| {
-            let saved = fmu_state(state)?;
-            if size != saved.bytes.len() {
-                return Err(format!(
-                    "size {size} differs from fmi3SerializedFMUStateSize {}",
-                    saved.bytes.len()
-                ));
-            }
-            slice_mut(serialized_state, size, "serializedState")?.copy_from_slice(&saved.bytes);
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::serialize_fmu_state(instance, &RULE, state, serialized_state, size) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1189,15 +1117,8 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3DeserializeFMUState", machine::SETTABLE_FMU_STATE);
-    unsafe {
-        call(instance, &RULE, format_args!("size={size}"), |inst| {
-            let bytes = slice(serialized_state, size, "serializedState")?;
-            let slot = out_ref(state, "FMUState")?;
-            inst.check_frame(bytes)?;
-            store_state(slot, bytes.to_vec());
-            Ok(Status::OK)
-        })
-    }
+    unsafe { functions::deserialize_fmu_state(instance, &RULE, serialized_state, size, state) }
+        .into()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1304,19 +1225,11 @@ pub unsafe extern "C" fn fmi3SetContinuousStates(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3SetContinuousStates", &[ContinuousTimeMode]);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                set_continuous_states(inst, slice(continuous_states, n, "continuousStates")?)?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (
+        ("nContinuousStates", "continuousStates"),
+        n_continuous_states,
+    );
+    unsafe { functions::set_state_vector(instance, &RULE, names, continuous_states, n) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1326,20 +1239,9 @@ pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3GetContinuousStateDerivatives", machine::ME_QUERIES);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                inst.model
-                    .get_derivatives(slice_mut(derivatives, n, "derivatives")?)?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (("nContinuousStates", "derivatives"), n_continuous_states);
+    unsafe { functions::get_state_vector(instance, &RULE, Derivatives, names, derivatives, n) }
+        .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1374,23 +1276,12 @@ pub unsafe extern "C" fn fmi3GetContinuousStates(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3GetContinuousStates", machine::ME_QUERIES);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                inst.model.get_continuous_states(slice_mut(
-                    continuous_states,
-                    n,
-                    "continuousStates",
-                )?)?;
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (
+        ("nContinuousStates", "continuousStates"),
+        n_continuous_states,
+    );
+    unsafe { functions::get_state_vector(instance, &RULE, States, names, continuous_states, n) }
+        .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1400,19 +1291,8 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
     n_continuous_states: usize,
 ) -> fmi3Status {
     const RULE: Rule = me("fmi3GetNominalsOfContinuousStates", machine::ME_QUERIES);
-    let n = n_continuous_states;
-    unsafe {
-        call(
-            instance,
-            &RULE,
-            format_args!("nContinuousStates={n}"),
-            |inst| {
-                check_nx(inst, "nContinuousStates", n)?;
-                slice_mut(nominals, n, "nominals")?.copy_from_slice(&inst.nominals);
-                Ok(Status::OK)
-            },
-        )
-    }
+    let (names, n) = (("nContinuousStates", "nominals"), n_continuous_states);
+    unsafe { functions::get_state_vector(instance, &RULE, Nominals, names, nominals, n) }.into()
 }
 
 #[unsafe(no_mangle)]
@@ -1472,13 +1352,14 @@ pub unsafe extern "C" fn fmi3GetOutputDerivatives(
         &[StepMode, IntermediateUpdateMode, Terminated],
     );
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("nValueReferences={nvr}"),
-            |_| Err("not supported (maxOutputDerivativeOrder=\"0\")".into()),
+            "not supported (maxOutputDerivativeOrder=\"0\")",
         )
     }
+    .into()
 }
 
 #[unsafe(no_mangle)]
@@ -1533,11 +1414,12 @@ pub unsafe extern "C" fn fmi3ActivateModelPartition(
         ..common("fmi3ActivateModelPartition", &[])
     };
     unsafe {
-        call(
+        functions::refuse(
             instance,
             &RULE,
             format_args!("clockReference={clock_reference}, activationTime={activation_time}"),
-            |_| Err("Scheduled Execution is not supported".into()),
+            "Scheduled Execution is not supported",
         )
     }
+    .into()
 }

@@ -11,7 +11,8 @@ use serde::{Deserialize, Serialize};
 use super::CS_CAPABILITIES;
 use super::abi::*;
 use super::machine::{ALL_MODES, Mode};
-use crate::fmi::entry::FmuState;
+use super::types::*;
+use crate::fmi::functions::FmuState;
 use crate::fmi::log::LogSink;
 use crate::fmi::*;
 use crate::models::oscillator;
@@ -25,6 +26,7 @@ mod model_exchange;
 mod state_machine;
 mod stepping;
 mod variables;
+mod version;
 
 const R_P_FIXED: u32 = 0;
 const R_P_TUNABLE: u32 = 1;
@@ -167,6 +169,7 @@ impl Model for TestModel {
             _ => return Err(format!("bad vr {vr}")),
         })
     }
+
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         match vr {
             R_P_FIXED => self.p_fixed = value,
@@ -177,6 +180,7 @@ impl Model for TestModel {
         }
         Ok(())
     }
+
     fn get_integer(&mut self, vr: u32) -> Result<i32, String> {
         match vr {
             I_N => Ok(self.n),
@@ -184,6 +188,7 @@ impl Model for TestModel {
             _ => Err(format!("bad vr {vr}")),
         }
     }
+
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
         match vr {
             I_N => self.n = value,
@@ -192,23 +197,40 @@ impl Model for TestModel {
         }
         Ok(())
     }
+
     fn get_boolean(&mut self, _vr: u32) -> Result<bool, String> {
         Ok(self.flag)
     }
+
     fn set_boolean(&mut self, _vr: u32, value: bool) -> Result<(), String> {
         self.flag = value;
         Ok(())
     }
+
     fn get_string(&mut self, _vr: u32) -> Result<String, String> {
         Ok(self.label.clone())
     }
+
     fn set_string(&mut self, _vr: u32, value: &str) -> Result<(), String> {
         self.label = value.into();
         Ok(())
     }
+
+    fn save_state(&mut self) -> Vec<u8> {
+        postcard::to_stdvec(self).unwrap()
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        *self = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
+        Ok(())
+    }
+}
+
+impl Behaviour for TestModel {
     fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64) {
         self.t = start_time;
     }
+
     fn exit_initialization(&mut self, _log: &mut dyn Log) -> Result<(), String> {
         if self.p_fixed == 7.0 {
             return Err("p_fixed = 7 is refused by the model".into());
@@ -216,6 +238,7 @@ impl Model for TestModel {
         self.y = self.x_exact;
         Ok(())
     }
+
     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn Log) -> Result<(), String> {
         if self.mode == MODE_PANIC {
             panic!("test model panics on purpose");
@@ -228,13 +251,6 @@ impl Model for TestModel {
         }
         self.y += (self.u + self.p_tunable) * h;
         self.t = t + h;
-        Ok(())
-    }
-    fn save_state(&mut self) -> Vec<u8> {
-        postcard::to_stdvec(self).unwrap()
-    }
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        *self = postcard::from_bytes(bytes).map_err(|e| e.to_string())?;
         Ok(())
     }
 }
