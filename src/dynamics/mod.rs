@@ -81,24 +81,16 @@
 
 mod algorithms;
 mod data;
-#[cfg(test)]
-mod energy_tests;
 mod error;
-#[cfg(test)]
-mod fig2_tests;
 mod integrator;
 mod model;
 mod momentum_map;
 mod plant;
 mod servo;
-#[cfg(test)]
-mod servo_tests;
 mod signals;
 mod simulator;
 mod solve;
 mod spatial;
-#[cfg(test)]
-mod step_tests;
 #[cfg(test)]
 mod tests;
 

@@ -422,7 +422,7 @@ def validate_fig2(unzipped, computed):
     """The Fig. 2 case of the demo: elbows locked straight, equal voltage steps on both shoulders,
     heavy base; the tip against the circle of radius D = a1 + a2 - M l/m_T (the sum of the
     virtual link lengths) about the initial virtual ground, and the bound on its deviation from
-    the base's rotation and the other arm's swing (src/dynamics/fig2_tests.rs derives both)."""
+    the base's rotation and the other arm's swing (src/dynamics/tests/fig2.rs derives both)."""
     robot = Model(unzipped["SpaceRobot"], "validation")
     robot.slave.setupExperiment(startTime=0.0)
     params = {"drive": 1, "base.theta": 0.0} | VALIDATION_BASE

@@ -128,7 +128,7 @@ def test_heavy_base_reduces_the_total_base_disturbance(scenario):
 
 
 def test_validation_tips_move_on_the_analytic_circles(scenario):
-    """Fig. 2 (derivation: src/dynamics/fig2_tests.rs, analysis.circle_geometry), recomputed here
+    """Fig. 2 (derivation: src/dynamics/tests/fig2.rs, analysis.circle_geometry), recomputed here
     from the FMU's parameters and the recorded run. Each elbow locked straight makes an arm one
     rigid link (length L = a1 + a2, mass M, first moment M l about the shoulder); then
     tip_A = g_A + D_A u(theta_A) with D_A = L_A - M_A l_A / mT and the virtual ground

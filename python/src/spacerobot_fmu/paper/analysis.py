@@ -28,7 +28,7 @@ from .scenario import (
 
 def circle_geometry(robot_fmu: Path, overrides: dict, arm: str) -> dict:
     """The tip circle of the validation case (Fig. 2; the virtual manipulator of Vafa & Dubowsky,
-    derived in src/dynamics/fig2_tests.rs). With the elbows locked straight each arm is one
+    derived in src/dynamics/tests/fig2.rs). With the elbows locked straight each arm is one
     rigid link: length L = a1 + a2, mass M = m1 + m2, first moment M l = m1 l1 + m2 (a1 + l2)
     about its shoulder. With zero momentum and massless rotors the system CM r_cm stays put, and
     eliminating the base position from the CM definition gives, for any motion,

@@ -20,12 +20,12 @@ use nalgebra::{Matrix4, Vector4};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
-use super::integrator::{DormandPrince, Ode, Span, Step};
-use super::plant::{base_pose_rates, normalize_quaternion};
-use super::tests::{
+use crate::dynamics::integrator::{DormandPrince, Ode, Span, Step};
+use crate::dynamics::plant::{base_pose_rates, normalize_quaternion};
+use super::{
     base, momentum_scales, naive_kinetic_energy, random_robot, random_vec, simulator,
 };
-use super::*;
+use crate::dynamics::*;
 use crate::robot::tests::paper;
 use crate::robot::{Arm, Base, Inertia, Joint, Link, Motor, Pose, Robot};
 

@@ -2,8 +2,8 @@
 //! the integrator's current step, a change ends that step exactly at the communication point,
 //! and a state saved inside a step continues bit for bit.
 
-use super::tests::{DEG, Q_PAPER, base, feedforward_only, simulator};
-use super::*;
+use super::{DEG, Q_PAPER, base, feedforward_only, simulator};
+use crate::dynamics::*;
 use crate::robot::tests::paper;
 
 /// Voltages piecewise constant on 50 ms intervals (bit-identical within one).
@@ -140,7 +140,7 @@ fn a_state_saved_inside_a_step_continues_bit_identically() {
 }
 
 /// Held servo references (sampled once, `age` advancing) step across too, at most
-/// [`SEGMENT`](super::servo::SEGMENT) at a time: the outputs at the communication points
+/// [`SEGMENT`](crate::dynamics::servo::SEGMENT) at a time: the outputs at the communication points
 /// follow the exact reference motion (pure feedforward on the exact model).
 #[test]
 fn held_servo_references_step_across() {

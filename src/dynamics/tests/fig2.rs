@@ -49,8 +49,8 @@
 
 use nalgebra::{Rotation3, Vector3};
 
-use super::tests::{DEG, base, simulator};
-use super::*;
+use super::{DEG, base, simulator};
+use crate::dynamics::*;
 use crate::robot::tests::paper;
 use crate::robot::{Arm, Base, Inertia, Robot};
 

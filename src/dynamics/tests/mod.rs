@@ -4,6 +4,11 @@
 // Index loops over parallel per-joint arrays read closer to the equations than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+mod energy;
+mod fig2;
+mod servo;
+mod step;
+
 use super::*;
 use crate::robot::tests::paper;
 use crate::robot::{Arm, Base, Inertia, Joint, Link, Motor, Pose, Robot};

@@ -1,8 +1,8 @@
 //! Tests of the servo drive written for the mutation run (`make mutants`): the reference
 //! extrapolation against exact polynomials, and the feedforward with a snap reference.
 
-use super::servo::extrapolate;
-use super::*;
+use crate::dynamics::servo::extrapolate;
+use crate::dynamics::*;
 
 /// A quartic in time, `q(t) = Σ c_i t^i`: its value and first three derivatives at `t`,
 /// written out term by term (not as a Taylor series about another point).
@@ -68,7 +68,7 @@ fn a_reference_step_saturates_the_feedback_current_at_its_design_bound() {
     let gains = ServoGains::default();
     let motor = &params.arms[0].joints[0].motor;
     let bound = gains.v_max / (motor.L * gains.kp.sqrt());
-    let mut sim = super::tests::simulator(&params, Drive::Servo);
+    let mut sim = super::simulator(&params, Drive::Servo);
     let q0 = [
         0.0,
         30f64.to_radians(),
@@ -76,7 +76,7 @@ fn a_reference_step_saturates_the_feedback_current_at_its_design_bound() {
         -30f64.to_radians(),
     ];
     let mut state = sim
-        .initial_state(&super::tests::base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
+        .initial_state(&super::base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     inputs.q_ref.copy_from_slice(&q0);
@@ -130,11 +130,11 @@ fn designed_error(kp: f64, kd: f64, p: f64, times: &[f64]) -> Vec<f64> {
 /// the servo linear (no saturation).
 #[test]
 fn small_errors_decay_as_the_designed_feedback_loop() {
-    let params = super::tests::geared_paper();
+    let params = super::geared_paper();
     let gains = ServoGains::default();
     let motor = params.arms[0].joints[0].motor.clone();
     let p = gains.current_gain + motor.R / motor.L;
-    let mut sim = super::tests::simulator(&params, Drive::Servo);
+    let mut sim = super::simulator(&params, Drive::Servo);
     let q_ref = [
         0.0,
         30f64.to_radians(),
@@ -144,7 +144,7 @@ fn small_errors_decay_as_the_designed_feedback_loop() {
     let e0 = [1e-5, -0.7e-5, 0.5e-5, -1.2e-5];
     let q0: Vec<f64> = (0..4).map(|k| q_ref[k] + e0[k]).collect();
     let mut state = sim
-        .initial_state(&super::tests::base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
+        .initial_state(&super::base(0.0, 0.0, 0.0), &q0, &[0.0; 4])
         .unwrap();
     let mut inputs = Inputs::zeros(4);
     inputs.q_ref.copy_from_slice(&q_ref);
@@ -186,7 +186,7 @@ fn servo_voltages_do_not_depend_on_earlier_references() {
     let params = crate::robot::tests::paper();
     let q0 = [0.1, 0.5, 3.0, -0.4];
     let dq0 = [0.02, -0.03, 0.01, 0.04];
-    let base = super::tests::base(0.0, 0.0, 0.0);
+    let base = super::base(0.0, 0.0, 0.0);
     let voltages = |sim: &mut Simulator, inputs: &Inputs| -> Vec<f64> {
         let state = sim.initial_state(&base, &q0, &dq0).unwrap();
         let out = sim.outputs(&state, inputs).unwrap();
@@ -226,10 +226,10 @@ fn servo_voltages_do_not_depend_on_earlier_references() {
     }
     variants.push(all);
     for (i, r2) in variants.iter().enumerate() {
-        let mut used = super::tests::simulator(&params, Drive::Servo);
+        let mut used = super::simulator(&params, Drive::Servo);
         let before = voltages(&mut used, &r1);
         let after = voltages(&mut used, r2);
-        let fresh = voltages(&mut super::tests::simulator(&params, Drive::Servo), r2);
+        let fresh = voltages(&mut super::simulator(&params, Drive::Servo), r2);
         assert_ne!(before, fresh, "variant {i}: the references must matter");
         assert!(
             after
