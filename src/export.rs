@@ -2,7 +2,8 @@
 //! robot and its planner: the paper's for a robot that suits it, the general one otherwise),
 //! each carrying the normalized description in `resources/robot.toml` and a copy of this
 //! library, in both FMI versions: `DIR/<model>.fmu` (FMI 2.0) and `DIR/fmi3/<model>.fmu` (FMI 3.0), each for
-//! Co-Simulation and Model Exchange.
+//! Co-Simulation and Model Exchange. Imports the models (what each FMU is) and the FMI layer's
+//! packaging; the top of the dependency graph beside the binary.
 
 use std::fmt::Write as _;
 use std::fs;

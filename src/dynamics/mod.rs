@@ -1,5 +1,5 @@
 //! Floating-base multibody dynamics of the robot with its DC motors (docs/design.md §3), as plain
-//! Rust (no FMI here).
+//! Rust (no FMI here). Imports the robot core ([`crate::robot`]), nalgebra and serde only.
 //!
 //! # Model
 //! - Base: 6 DOF, position of its CM and a unit quaternion in the state (never Euler angles);

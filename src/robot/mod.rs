@@ -2,6 +2,9 @@
 //! an armature-controlled DC motor. Shared by the dynamics, the planner and both FMUs so that
 //! the planner's model and the simulated robot cannot drift apart. No FMI here.
 //!
+//! Holds the robot's types and physical rules (this file) and its description from URDF + TOML
+//! ([`description`]). Imports nalgebra, serde and the parsing crates only: no other room.
+//!
 //! Frames and conventions (docs/design.md §1, §5):
 //! - The base frame is the root link's frame moved to the base CM (same orientation); the base
 //!   inertia is the full tensor about that CM in the base frame.
