@@ -20,11 +20,9 @@ use nalgebra::{Matrix4, Vector4};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 
+use super::{base, momentum_scales, naive_kinetic_energy, random_robot, random_vec, simulator};
 use crate::dynamics::integrator::{DormandPrince, Ode, Span, Step};
 use crate::dynamics::plant::{base_pose_rates, normalize_quaternion};
-use super::{
-    base, momentum_scales, naive_kinetic_energy, random_robot, random_vec, simulator,
-};
 use crate::dynamics::*;
 use crate::robot::tests::paper;
 use crate::robot::{Arm, Base, Inertia, Joint, Link, Motor, Pose, Robot};
