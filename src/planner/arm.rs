@@ -22,6 +22,7 @@
 
 use super::math::{Deltas, ElbowBranch, EndpointCubic, sin_of_acos};
 use super::numerics::{bisect_boundary, feasible_interval, golden_min};
+use super::refusal::MotionRefusal;
 
 /// Rounding allowance on constraint (23): a plan is accepted when `max |c| ≤ 1 + C_TOLERANCE`
 /// along its whole path (computed exactly from the cubic), and the sampled `acos` argument is
@@ -212,40 +213,28 @@ fn widen(a: f64, b: f64) -> Interval {
 /// The problem of one arm from its joint angles: `None` for an arm that stays still; refuses
 /// elbow-only motion and singular or changing elbow branches.
 pub(crate) fn arm_problem(
-    name: &str,
     d: Deltas,
     start: [f64; 2],
     end: [f64; 2],
-) -> Result<Option<ArmProblem>, String> {
+) -> Result<Option<ArmProblem>, MotionRefusal> {
     if start == end {
         return Ok(None);
     }
     if start[0] == end[0] {
-        return Err(format!(
-            "{name}: only the elbow moves (theta[1] stays at {}, theta[2] goes {} -> {}): w = \
-             theta[1] is the path parameter of the planner, an elbow-only motion cannot be planned",
-            fmt_angle(start[0]),
-            fmt_angle(start[1]),
-            fmt_angle(end[1])
-        ));
+        return Err(MotionRefusal::ElbowOnly {
+            theta1: start[0],
+            theta2: [start[1], end[1]],
+        });
     }
-    let elbow = |t: [f64; 2]| fmt_angle(t[1] - t[0]);
+    let elbow = [start[1] - start[0], end[1] - end[0]];
     let Some(branch) = ElbowBranch::of(start[0], start[1]) else {
-        return Err(format!(
-            "{name}: the start elbow angle theta[2] - theta[1] = {} is singular (0: stretched, \
-             ±180°: folded): the elbow branch of the inverse transform (24)/(25) is undefined",
-            elbow(start)
-        ));
+        return Err(MotionRefusal::SingularStartElbow(elbow[0]));
     };
     if ElbowBranch::of(end[0], end[1]) != Some(branch) {
-        return Err(format!(
-            "{name}: elbow branch change: theta[2] - theta[1] goes {} -> {}; the inverse transform \
-             keeps the branch sign(theta[2] - theta[1]) = {:+} of the start, so the final elbow angle \
-             must have the same sign, not be 0 or ±180°, and not wind by a full turn",
-            elbow(start),
-            elbow(end),
-            branch.sigma
-        ));
+        return Err(MotionRefusal::BranchChange {
+            elbow,
+            sigma: branch.sigma,
+        });
     }
     Ok(Some(ArmProblem::new(d, branch, start, end)))
 }
@@ -253,15 +242,3 @@ pub(crate) fn arm_problem(
 #[cfg(test)]
 #[path = "arm_tests.rs"]
 mod tests;
-
-pub(crate) fn fmt_angle(x: f64) -> String {
-    format!("{x:.9} rad ({:.4}°)", x.to_degrees())
-}
-
-pub(crate) fn fmt_interval((a, b): Interval) -> String {
-    format!("[{}, {}]", fmt_angle(a), fmt_angle(b))
-}
-
-pub(crate) fn fmt_plain((a, b): Interval) -> String {
-    format!("[{a:.6}, {b:.6}]")
-}

@@ -167,16 +167,19 @@ fn the_centred_b4_has_equal_margins_to_both_edges() {
     assert!(checked > 10);
 }
 
-/// The refusals quote the elbow angle `θ2 − θ1` they are about.
+/// The refusals carry the elbow angle `θ2 − θ1` they are about, and the start's branch.
 #[test]
-fn the_elbow_refusals_quote_the_elbow_angles() {
+fn the_elbow_refusals_carry_the_elbow_angles() {
     let d = Deltas::of_arm(&crate::robot::tests::paper(), 0).unwrap();
-    let err = arm_problem("mission", d, [0.3, 0.3], [0.5, 0.9]).unwrap_err();
-    assert!(
-        err.contains(&format!("= {} is singular", fmt_angle(0.0))),
-        "{err}"
+    assert_eq!(
+        arm_problem(d, [0.3, 0.3], [0.5, 0.9]),
+        Err(MotionRefusal::SingularStartElbow(0.0))
     );
-    let err = arm_problem("mission", d, [0.2, 0.7], [0.4, 0.1]).unwrap_err();
-    let goes = format!("goes {} -> {}", fmt_angle(0.7 - 0.2), fmt_angle(0.1 - 0.4));
-    assert!(err.contains(&goes), "{err}");
+    assert_eq!(
+        arm_problem(d, [0.2, 0.7], [0.4, 0.1]),
+        Err(MotionRefusal::BranchChange {
+            elbow: [0.7 - 0.2, 0.1 - 0.4],
+            sigma: 1
+        })
+    );
 }

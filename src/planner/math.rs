@@ -5,6 +5,7 @@
 
 use std::f64::consts::PI;
 
+use super::refusal::{Arm, ArmRefusal, Refusal};
 use crate::robot::Robot;
 
 /// The inertial constants Δ0..Δ3 of eq. (17) for one two-link planar arm.
@@ -39,15 +40,16 @@ impl Deltas {
     /// exactly two joints, a joint axis other than +z, or `l[2] = 0` (then Δ3 = 0 and the elbow
     /// drops out of the momentum, eq. (23) is undefined). Does not run
     /// [`Robot::validate`]; [`super::plan`] does.
-    pub fn of_arm(robot: &Robot, arm: usize) -> Result<Self, String> {
-        let spec = robot
-            .arms
-            .get(arm)
-            .ok_or_else(|| format!("arm index {arm}: the robot has {} arms", robot.arms.len()))?;
+    pub fn of_arm(robot: &Robot, arm: usize) -> Result<Self, Refusal> {
+        let spec = robot.arms.get(arm).ok_or_else(|| {
+            Refusal::Model(format!(
+                "arm index {arm}: the robot has {} arms",
+                robot.arms.len()
+            ))
+        })?;
         if let Some(why) = spec.paper_planner_unsuitability() {
-            return Err(why);
+            return Err(Refusal::Model(why));
         }
-        let name = &spec.name;
         let (link1, link2) = (&spec.joints[0].link, &spec.joints[1].link);
         let m0 = robot.base.mass;
         let mt = robot.total_mass();
@@ -63,11 +65,10 @@ impl Deltas {
         };
         let all = [deltas.d0, deltas.d1, deltas.d2, deltas.d3];
         if !all.iter().all(|d| d.is_finite() && *d > 0.0) {
-            return Err(format!(
-                "{name}: Δ0..Δ3 = {:?} must be finite and > 0 (Δ3 = 0 when {name}.l[2] = 0: the \
-                 planner needs the link-2 CM off the elbow)",
-                all
-            ));
+            return Err(Refusal::Arms(vec![Arm {
+                arm,
+                refusal: ArmRefusal::Deltas(all),
+            }]));
         }
         Ok(deltas)
     }

@@ -5,6 +5,7 @@ use rand::{Rng, SeedableRng, rngs::StdRng};
 
 use super::math::{Deltas, ElbowBranch, EndpointCubic, forward, inverse, quadratic_roots};
 use super::numerics::{feasible_interval, golden_min};
+use super::refusal::{Arm, ArmRefusal, Refusal};
 
 /// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
 /// grid misses an interior extreme by `O(step²)` (the slope is zero there).
@@ -163,8 +164,10 @@ fn the_deltas_refuse_each_non_planar_or_degenerate_arm() {
     let refused = |change: &dyn Fn(&mut crate::robot::Robot), needle: &str| {
         let mut robot = paper.clone();
         change(&mut robot);
-        let err = Deltas::of_arm(&robot, 1).expect_err(needle);
-        assert!(err.contains(needle), "{err:?} lacks {needle:?}");
+        match Deltas::of_arm(&robot, 1).expect_err(needle) {
+            Refusal::Model(m) => assert!(m.contains(needle), "{m:?} lacks {needle:?}"),
+            other => panic!("{other:?}: not the robot's refusal {needle:?}"),
+        }
     };
     refused(
         &|r| r.arms[1].joints[1].axis = [1.0, 0.0, 0.0],
@@ -179,12 +182,19 @@ fn the_deltas_refuse_each_non_planar_or_degenerate_arm() {
         },
         "exactly 2 joints per arm, the robot has 3",
     );
-    refused(&|r| r.arms[1].joints[1].link.cm[0] = 0.0, "Δ3 = 0");
-    assert!(
-        Deltas::of_arm(&paper, 2)
-            .unwrap_err()
-            .contains("the robot has 2 arms")
-    );
+    let mut on_elbow = paper.clone();
+    on_elbow.arms[1].joints[1].link.cm[0] = 0.0;
+    match Deltas::of_arm(&on_elbow, 1) {
+        Err(Refusal::Arms(arms)) => assert!(
+            matches!(&arms[..], [Arm { arm: 1, refusal: ArmRefusal::Deltas(d) }] if d[3] == 0.0),
+            "{arms:?}"
+        ),
+        other => panic!("Δ3 = 0 must be refused: {other:?}"),
+    }
+    match Deltas::of_arm(&paper, 2) {
+        Err(Refusal::Model(m)) => assert!(m.contains("the robot has 2 arms"), "{m}"),
+        other => panic!("{other:?}"),
+    }
 }
 
 /// The inverse transform refuses only `|c| > 1`: at `c = ±1` exactly (the stretched and the

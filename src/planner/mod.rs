@@ -27,9 +27,10 @@
 //!
 //! Feasibility is exact: `c = (v − Δ1)/(2Δ3)` is a cubic along the path, its extremes are in
 //! closed form, and the feasible `(b4, share)` pairs of an arm form a convex set
-//! ([`ArmProblem`]). An infeasible plan is refused with a message that names the arm, the
+//! ([`ArmProblem`]). An infeasible plan is refused with a [`Refusal`] that names the arm, the
 //! violated condition and what would be feasible; outputs are never NaN and `acos` is never
-//! clipped.
+//! clipped. The planner spells no parameter name: its messages and log name them through
+//! [`PlanNames`], which the caller implements (the FMU with its variable names).
 //!
 //! Decisions (each is tested):
 //! - `mT` in the Δ's is the whole robot's mass and `m0` the base mass, as in the paper and
@@ -70,7 +71,7 @@
 //! };
 //! let plan = plan(&params, &spec).unwrap();
 //! assert!((plan.exact().unwrap().final_attitude() - spec.base_theta_final).abs() < 1e-10);
-//! println!("{}", plan.summary());
+//! println!("{:?}", plan.arms());
 //! let mut sample = plan.new_sample();
 //! plan.sample_into(5.0, &mut sample);
 //! let mission = &sample.arms[0];
@@ -85,6 +86,7 @@ mod math;
 mod math_tests;
 mod numerics;
 mod plan;
+mod refusal;
 mod sample;
 mod spec;
 #[cfg(test)]
@@ -94,5 +96,8 @@ pub use arm::{ArmProblem, C_TOLERANCE, Interval};
 pub use exact::ExactRotation;
 pub use math::{Deltas, ElbowBranch, forward, inverse};
 pub use plan::{Plan, plan};
+pub use refusal::{
+    Arm, ArmRefusal, FreeArm, MotionRefusal, Parameter, PlanNames, Refusal, Setting,
+};
 pub use sample::{ArmSample, Sample};
 pub use spec::{ArmReport, ArmSpec, B4Choice, PlanSpec, PlanningModel};

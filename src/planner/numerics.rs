@@ -73,13 +73,14 @@ pub(crate) fn feasible_interval(
 
 /// A root of the continuous `f` in `[lo, hi]` where `f(lo)` and `f(hi)` have opposite signs
 /// (Brent's method: bisection safeguarding secant and inverse quadratic steps), to `x_tol`.
-pub(crate) fn brent(
-    mut f: impl FnMut(f64) -> Result<f64, String>,
+/// `f`'s errors pass through; a bracket without a sign change is refused as one of them.
+pub(crate) fn brent<E: From<String>>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
     lo: f64,
     hi: f64,
     (f_lo, f_hi): (f64, f64),
     x_tol: f64,
-) -> Result<f64, String> {
+) -> Result<f64, E> {
     let (mut a, mut b, mut fa, mut fb) = (lo, hi, f_lo, f_hi);
     if fa == 0.0 {
         return Ok(a);
@@ -88,7 +89,9 @@ pub(crate) fn brent(
         return Ok(b);
     }
     if fa.signum() == fb.signum() {
-        return Err("brent: the interval does not bracket a root".into());
+        return Err(E::from(
+            "brent: the interval does not bracket a root".to_string(),
+        ));
     }
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;

@@ -4,10 +4,14 @@
 
 use std::fmt::Write as _;
 
-use super::arm::{ArmProblem, Interval, arm_problem, fmt_angle, fmt_interval, fmt_plain};
+use super::arm::{ArmProblem, Interval, arm_problem};
 use super::exact::{ExactRotation, Path};
 use super::math::{Deltas, EndpointCubic};
 use super::numerics::brent;
+use super::refusal::{
+    Arm, ArmRefusal, FreeArm, MotionRefusal, Parameter, PlanNames, Refusal, Setting, fmt_angle,
+    fmt_interval, fmt_plain,
+};
 use super::spec::{ArmReport, ArmSpec, B4Choice, PlanSpec, PlanningModel, check_spec};
 use crate::dynamics::MomentumMap;
 use crate::robot::{JointNames, Robot};
@@ -46,9 +50,9 @@ pub(crate) struct MovingPath {
     pub(super) cubic: EndpointCubic,
 }
 
-/// Plans the motion of `spec` for the robot `params`, or refuses it with a message that names
-/// the arm, the violated condition and what would be feasible.
-pub fn plan(params: &Robot, spec: &PlanSpec) -> Result<Plan, String> {
+/// Plans the motion of `spec` for the robot `params`, or refuses it naming the arm, the
+/// violated condition and what would be feasible.
+pub fn plan(params: &Robot, spec: &PlanSpec) -> Result<Plan, Refusal> {
     Plan::new(params, spec)
 }
 
@@ -100,15 +104,22 @@ impl Arms<'_> {
         self.sum(&all, true)
     }
 
-    fn reachable_final(&self, r: Interval) -> String {
+    /// The final base attitudes of the total rotations `r`.
+    fn final_attitudes(&self, r: Interval) -> Interval {
         let t0 = self.spec.base_theta_start;
-        format!("base.theta_final in {}", fmt_interval((t0 + r.0, t0 + r.1)))
+        (t0 + r.0, t0 + r.1)
+    }
+
+    fn arm_refusal(k: usize, refusal: ArmRefusal) -> Arm {
+        Arm { arm: k, refusal }
     }
 }
 
 impl Plan {
-    pub fn new(params: &Robot, spec: &PlanSpec) -> Result<Plan, String> {
-        params.validate(&JointNames(params))?;
+    pub fn new(params: &Robot, spec: &PlanSpec) -> Result<Plan, Refusal> {
+        params
+            .validate(&JointNames(params))
+            .map_err(Refusal::Model)?;
         check_spec(params, spec)?;
         let arms = analyse_arms(params, spec)?;
         let yaw: Vec<[f64; 2]> = params
@@ -169,7 +180,7 @@ impl Plan {
 
     /// A few lines for the initialization log: per arm the Δ's, `b4`, share, their feasible
     /// intervals and the range of `c`; the reachable final base attitudes.
-    pub fn summary(&self) -> String {
+    pub fn summary(&self, names: &dyn PlanNames) -> String {
         let mut s = String::new();
         for r in &self.reports {
             let d = &r.deltas;
@@ -201,9 +212,10 @@ impl Plan {
         let t0 = self.base_theta_start;
         let (a, b) = self.reachable_nominal;
         let (c, d) = self.reachable_nominal_at_b4;
+        let final_attitude = names.parameter(Parameter::BaseThetaFinal);
         let _ = write!(
             s,
-            "reachable base.theta_final: {} ({} at the b4 used)",
+            "reachable {final_attitude}: {} ({} at the b4 used)",
             fmt_interval((t0 + a, t0 + b)),
             fmt_interval((t0 + c, t0 + d))
         );
@@ -211,8 +223,9 @@ impl Plan {
             let (a, b) = self.reachable_total;
             let _ = write!(
                 s,
-                " in the paper's model;\nexact model (planning_model = 2): reachable base.theta_final {}; \
-                 nominal rotation {} for the target; exact final attitude {} ({} segments)",
+                " in the paper's model;\nexact model ({}): reachable {final_attitude} {}; nominal \
+                 rotation {} for the target; exact final attitude {} ({} segments)",
+                names.setting(Setting::ExactModel),
                 fmt_interval((t0 + a, t0 + b)),
                 fmt_angle(self.nominal_total),
                 fmt_angle(exact.final_attitude()),
@@ -248,7 +261,7 @@ fn nominal_paths(
     arms: &Arms,
     total: f64,
     intervals: bool,
-) -> Result<(Vec<ArmPath>, Vec<ArmReport>), String> {
+) -> Result<(Vec<ArmPath>, Vec<ArmReport>), Refusal> {
     let shares = split(arms, total)?;
     arm_paths(arms, &shares, intervals)
 }
@@ -268,24 +281,23 @@ struct ExactSolution {
 /// whose exact final rotation is `target`. Brent's method on `S ↦ θ0_exact(S) − target` over
 /// the totals the paper's model reaches, after checking the map is monotone there (ends and
 /// middle) and the target inside its range.
-fn solve_exact(arms: &Arms, yaw: &[[f64; 2]], target: f64) -> Result<ExactSolution, String> {
+fn solve_exact(arms: &Arms, yaw: &[[f64; 2]], target: f64) -> Result<ExactSolution, Refusal> {
     let (params, spec) = (arms.params, arms.spec);
     let reachable_nominal = arms.reachable();
     if let Some(k) = spec.arms.iter().position(|a| a.share.is_some()) {
-        return Err(format!(
-            "{}: a given share: planning model 2 (exact) chooses the split of the base \
-                 rotation itself; let it (split_auto = true) or plan with the paper's model \
-                 (planning_model = 1)",
-            arms.name(k)
-        ));
+        return Err(Refusal::Arms(vec![Arms::arm_refusal(
+            k,
+            ArmRefusal::ShareInExactModel,
+        )]));
     }
-    let mut map = MomentumMap::new(params)?;
+    let mut map = MomentumMap::new(params).map_err(Refusal::Model)?;
     // The exact final attitude of the paper's plan for the nominal total `s`.
     let mut exact_plan = |s: f64, intervals: bool| {
         let (paths, reports) = nominal_paths(arms, s, intervals)?;
         let mut path = Path::new(&paths, yaw, &mut map);
-        let exact = ExactRotation::integrate(&mut path, spec.base_theta_start)?;
-        Ok::<_, String>((paths, reports, exact))
+        let exact =
+            ExactRotation::integrate(&mut path, spec.base_theta_start).map_err(Refusal::Model)?;
+        Ok::<_, Refusal>((paths, reports, exact))
     };
     let (lo, hi) = reachable_nominal;
     let f_lo = exact_plan(lo, false)?.2.final_attitude() - spec.base_theta_start;
@@ -293,31 +305,24 @@ fn solve_exact(arms: &Arms, yaw: &[[f64; 2]], target: f64) -> Result<ExactSoluti
     let f_mid = exact_plan(0.5 * (lo + hi), false)?.2.final_attitude() - spec.base_theta_start;
     let range = (f_lo.min(f_hi), f_lo.max(f_hi));
     if f_mid < range.0 || f_mid > range.1 {
-        return Err(format!(
-            "planning model 2: the exact final attitude is not monotone in the nominal \
-                 rotation for this motion (ends {} and {}, middle {}); plan it with the \
-                 paper's model (planning_model = 1)",
-            fmt_angle(f_lo),
-            fmt_angle(f_hi),
-            fmt_angle(f_mid)
-        ));
+        return Err(Refusal::NotMonotone {
+            ends: [f_lo, f_hi],
+            middle: f_mid,
+        });
     }
     let slack = 1e-12 * (1.0 + range.0.abs().max(range.1.abs()));
     if target < range.0 - slack || target > range.1 + slack {
-        return Err(format!(
-            "base.theta_final = {}: out of reach of the exact model of the robot; \
-                 reachable: {} with the paper's polynomials (the paper's simplified model \
-                 would claim {})",
-            fmt_angle(spec.base_theta_final),
-            arms.reachable_final(range),
-            fmt_interval((
-                spec.base_theta_start + reachable_nominal.0,
-                spec.base_theta_start + reachable_nominal.1
-            ))
-        ));
+        return Err(Refusal::OutOfReachExact {
+            target: spec.base_theta_final,
+            reachable_final: arms.final_attitudes(range),
+            paper_final: arms.final_attitudes(reachable_nominal),
+        });
     }
     let s = brent(
-        |s| Ok(exact_plan(s, false)?.2.final_attitude() - spec.base_theta_start - target),
+        |s| {
+            let exact = exact_plan(s, false)?.2;
+            Ok::<_, Refusal>(exact.final_attitude() - spec.base_theta_start - target)
+        },
         lo,
         hi,
         (f_lo - target, f_hi - target),
@@ -335,7 +340,7 @@ fn solve_exact(arms: &Arms, yaw: &[[f64; 2]], target: f64) -> Result<ExactSoluti
 
 /// Per arm: the model, its motion and its feasible sets; refuses arms that cannot be planned
 /// and given `b4` that no share makes feasible.
-fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, String> {
+fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, Refusal> {
     let mut arms = Arms {
         params,
         spec,
@@ -346,16 +351,16 @@ fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, S
     for (k, arm) in spec.arms.iter().enumerate() {
         let d = Deltas::of_arm(params, k)?;
         arms.deltas.push(d);
-        match analyse_arm(arms.name(k), d, arm) {
+        match analyse_arm(d, arm) {
             Ok(a) => arms.analyses.push(a),
-            Err(e) => {
-                errors.push(e);
+            Err(refusal) => {
+                errors.push(Arms::arm_refusal(k, ArmRefusal::Motion(refusal)));
                 arms.analyses.push(None);
             }
         }
     }
     if !errors.is_empty() {
-        return Err(errors.join("\n"));
+        return Err(Refusal::Arms(errors));
     }
     // What the arms reach when the planner chooses every b4.
     let free_b4_total = arms.analyses.iter().flatten().fold((0.0, 0.0), |acc, a| {
@@ -365,18 +370,18 @@ fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, S
         if let (Some(a), Some(b4)) = (a, spec.arms[k].b4)
             && let Err(least) = a.slice
         {
-            errors.push(b4_refusal(
-                arms.name(k),
+            let refusal = b4_refusal(
                 a,
                 b4,
                 least,
                 spec.arms[k].share,
-                &arms.reachable_final(free_b4_total),
-            ));
+                arms.final_attitudes(free_b4_total),
+            );
+            errors.push(Arms::arm_refusal(k, refusal));
         }
     }
     if !errors.is_empty() {
-        return Err(errors.join("\n"));
+        return Err(Refusal::Arms(errors));
     }
     Ok(arms)
 }
@@ -384,19 +389,17 @@ fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, S
 /// Each arm's share of the nominal `total` rotation: stationary arms 0, given shares as
 /// given, the others split the rest at the same relative position in their feasible share
 /// intervals (at their own `b4` if that reaches, else with `b4` free).
-fn split(arms: &Arms, total: f64) -> Result<Vec<f64>, String> {
+fn split(arms: &Arms, total: f64) -> Result<Vec<f64>, Refusal> {
     let spec = arms.spec;
     let mut shares: Vec<Option<f64>> = spec.arms.iter().map(|a| a.share).collect();
     for (k, a) in arms.analyses.iter().enumerate() {
         if a.is_none() {
             match shares[k] {
                 Some(s) if s != 0.0 => {
-                    return Err(format!(
-                        "{}: start = final configuration, the arm stays still and its share of \
-                         the base rotation is 0, not {}",
-                        arms.name(k),
-                        fmt_angle(s)
-                    ));
+                    return Err(Refusal::Arms(vec![Arms::arm_refusal(
+                        k,
+                        ArmRefusal::StillArmShare(s),
+                    )]));
                 }
                 _ => shares[k] = Some(0.0),
             }
@@ -410,13 +413,11 @@ fn split(arms: &Arms, total: f64) -> Result<Vec<f64>, String> {
     let reachable_total = arms.reachable();
     if free.is_empty() {
         if (remaining).abs() > 1e-9 * (1.0 + total.abs()) {
-            return Err(format!(
-                "the given shares add up to {} but base.theta_final - base.theta_start = {}; \
-                 reachable: {}",
-                fmt_angle(given_sum),
-                fmt_angle(total),
-                arms.reachable_final(reachable_total)
-            ));
+            return Err(Refusal::SharesDoNotAdd {
+                given_sum,
+                total,
+                reachable_final: arms.final_attitudes(reachable_total),
+            });
         }
     } else {
         let mut split = None;
@@ -430,31 +431,21 @@ fn split(arms: &Arms, total: f64) -> Result<Vec<f64>, String> {
             }
         }
         let Some(b4_free) = split else {
-            let mut msg = format!(
-                "base.theta_final = {}: out of reach, the base rotation {} needed from the \
-                 arms {} is outside the reachable {} (given shares: {}); reachable: {}",
-                fmt_angle(spec.base_theta_start + total),
-                fmt_angle(remaining),
-                free.iter()
-                    .map(|&k| arms.name(k))
-                    .collect::<Vec<_>>()
-                    .join(" + "),
-                fmt_interval(arms.sum(&free, true)),
-                fmt_angle(given_sum),
-                arms.reachable_final(reachable_total)
-            );
-            for &k in &free {
-                let _ = write!(
-                    msg,
-                    "; {}: shares in {}",
-                    arms.name(k),
-                    fmt_interval(arms.interval(k, true))
-                );
-                if let Some(b4) = spec.arms[k].b4 {
-                    let _ = write!(msg, " at the given b4 = {b4}");
-                }
-            }
-            return Err(msg);
+            return Err(Refusal::OutOfReach {
+                target: spec.base_theta_start + total,
+                needed: remaining,
+                free: free
+                    .iter()
+                    .map(|&k| FreeArm {
+                        arm: k,
+                        shares: arms.interval(k, true),
+                        given_b4: spec.arms[k].b4,
+                    })
+                    .collect(),
+                free_reach: arms.sum(&free, true),
+                given_sum,
+                reachable_final: arms.final_attitudes(reachable_total),
+            });
         };
         let (lo, hi) = arms.sum(&free, b4_free);
         // the same relative position λ in every free arm's interval
@@ -481,7 +472,7 @@ fn arm_paths(
     arms: &Arms,
     shares: &[f64],
     intervals: bool,
-) -> Result<(Vec<ArmPath>, Vec<ArmReport>), String> {
+) -> Result<(Vec<ArmPath>, Vec<ArmReport>), Refusal> {
     let spec = arms.spec;
     let reachable_total = arms.reachable();
     let mut errors = Vec::new();
@@ -521,27 +512,20 @@ fn arm_paths(
             (None, _) => match p.centred_b4(share) {
                 Ok(b4) => (b4, B4Choice::CentredAtShare),
                 Err(least) => {
-                    errors.push(format!(
-                        "{name}: share {}: constraint (23) -1 <= c <= 1 fails for every b4 (at \
-                         best max|c| = {:.6}); feasible shares for {name}: {}; reachable: {}",
-                        fmt_angle(share),
-                        1.0 + least,
-                        fmt_interval(a.share_range),
-                        arms.reachable_final(reachable_total)
-                    ));
+                    let refusal = ArmRefusal::ShareInfeasible {
+                        share,
+                        least,
+                        share_range: a.share_range,
+                        reachable_final: arms.final_attitudes(reachable_total),
+                    };
+                    errors.push(Arms::arm_refusal(k, refusal));
                     continue;
                 }
             },
         };
         if !p.is_feasible(b4, share) {
-            errors.push(refusal_at(
-                name,
-                p,
-                a,
-                b4,
-                share,
-                &arms.reachable_final(reachable_total),
-            ));
+            let refusal = refusal_at(a, b4, share, arms.final_attitudes(reachable_total));
+            errors.push(Arms::arm_refusal(k, refusal));
             continue;
         }
         let (b4_at_share, share_at_b4) = if intervals {
@@ -573,24 +557,20 @@ fn arm_paths(
         }));
     }
     if !errors.is_empty() {
-        return Err(errors.join("\n"));
+        return Err(Refusal::Arms(errors));
     }
     Ok((paths, reports))
 }
 
 /// `None` for an arm that stays still; refuses what [`arm_problem`] refuses and arms for which
 /// no `(b4, share)` (or no share at a given `b4`) is feasible.
-fn analyse_arm(name: &str, d: Deltas, arm: &ArmSpec) -> Result<Option<Analysis>, String> {
-    let Some(problem) = arm_problem(name, d, arm.theta_start, arm.theta_final)? else {
+fn analyse_arm(d: Deltas, arm: &ArmSpec) -> Result<Option<Analysis>, MotionRefusal> {
+    let Some(problem) = arm_problem(d, arm.theta_start, arm.theta_final)? else {
         return Ok(None);
     };
-    let b4_range = problem.b4_range().map_err(|least| {
-        format!(
-            "{name}: constraint (23) -1 <= c <= 1 fails for every b4 and every share (at best \
-             max|c| = {:.6} along the path): these start and final joint angles cannot be planned",
-            1.0 + least
-        )
-    })?;
+    let b4_range = problem
+        .b4_range()
+        .map_err(|least| MotionRefusal::NoFeasiblePair { least })?;
     let share_range = problem.share_range().unwrap_or((0.0, 0.0));
     let paper = if arm.b4.is_none() {
         Some(problem.paper_b4(b4_range))
@@ -613,72 +593,35 @@ fn analyse_arm(name: &str, d: Deltas, arm: &ArmSpec) -> Result<Option<Analysis>,
 
 /// The refusal of a given `b4` that violates (23) for every share.
 fn b4_refusal(
-    name: &str,
     a: &Analysis,
     b4: f64,
     least: f64,
     share: Option<f64>,
-    reachable: &str,
-) -> String {
+    reachable_final: Interval,
+) -> ArmRefusal {
     let p = &a.problem;
-    let mut msg = format!(
-        "{name}: b4 = {b4}: constraint (23) -1 <= c <= 1 fails for every share of the base \
-         rotation (at best max|c| = {:.6} along the path); feasible b4 for {name}: {} (paper's \
-         rule: {:.6})",
-        1.0 + least,
-        fmt_plain(a.b4_range),
-        p.paper_b4(a.b4_range).0
-    );
-    if let Some(share) = share {
-        let _ = write!(msg, "; at the given share {}: ", fmt_angle(share));
-        match p.b4_interval(share) {
-            Ok(i) => {
-                let _ = write!(msg, "b4 in {}", fmt_plain(i));
-            }
-            Err(_) => {
-                let _ = write!(msg, "no b4 is feasible");
-            }
-        }
+    ArmRefusal::GivenB4Infeasible {
+        b4,
+        least,
+        b4_range: a.b4_range,
+        paper_b4: p.paper_b4(a.b4_range).0,
+        given_share: share.map(|share| (share, p.b4_interval(share).ok())),
+        share_range: a.share_range,
+        reachable_final,
     }
-    let _ = write!(
-        msg,
-        "; with b4 free {name} reaches shares {}; with every b4 free, reachable: {reachable}",
-        fmt_interval(a.share_range)
-    );
-    msg
 }
 
 /// The refusal of a `(b4, share)` pair that violates (23) for an arm with a feasible set.
-fn refusal_at(
-    name: &str,
-    p: &ArmProblem,
-    a: &Analysis,
-    b4: f64,
-    share: f64,
-    reachable: &str,
-) -> String {
-    let (lo, hi) = p.c_range(b4, share);
-    let mut msg = format!(
-        "{name}: b4 = {b4}, share {}: constraint (23) -1 <= c <= 1 violated, c ranges over \
-         [{lo:.9}, {hi:.9}] along the path",
-        fmt_angle(share)
-    );
-    match p.b4_interval(share) {
-        Ok(i) => {
-            let _ = write!(msg, "; at this share feasible b4: {}", fmt_plain(i));
-        }
-        Err(_) => {
-            let _ = write!(msg, "; no b4 is feasible at this share");
-        }
+fn refusal_at(a: &Analysis, b4: f64, share: f64, reachable_final: Interval) -> ArmRefusal {
+    let p = &a.problem;
+    ArmRefusal::PairInfeasible {
+        b4,
+        share,
+        c_range: p.c_range(b4, share),
+        b4_at_share: p.b4_interval(share).ok(),
+        share_at_b4: p.share_interval(b4).ok(),
+        b4_range: a.b4_range,
+        share_range: a.share_range,
+        reachable_final,
     }
-    if let Ok(i) = p.share_interval(b4) {
-        let _ = write!(msg, "; at this b4 feasible shares: {}", fmt_interval(i));
-    }
-    let _ = write!(
-        msg,
-        "; feasible b4 for some share: {}; shares with some b4: {}; reachable: {reachable}",
-        fmt_plain(a.b4_range),
-        fmt_interval(a.share_range)
-    );
-    msg
 }

@@ -2,6 +2,7 @@
 
 use super::arm::Interval;
 use super::math::Deltas;
+use super::refusal::{Parameter, Refusal};
 use crate::robot::Robot;
 
 /// Which model of the robot the plan is made with.
@@ -89,41 +90,38 @@ pub struct ArmReport {
     pub c_range: Interval,
 }
 
-pub(super) fn check_spec(params: &Robot, spec: &PlanSpec) -> Result<(), String> {
-    fn finite(name: &str, v: f64) -> Result<(), String> {
+/// Refuses non-finite numbers, a duration that is not positive and a plan for another
+/// number of arms than the robot has.
+pub(super) fn check_spec(params: &Robot, spec: &PlanSpec) -> Result<(), Refusal> {
+    let finite = |parameter: Parameter, v: f64| {
         if v.is_finite() {
             Ok(())
         } else {
-            Err(format!("{name} = {v}: must be finite"))
+            Err(Refusal::NotFinite(parameter, v))
         }
-    }
+    };
     if !(spec.duration.is_finite() && spec.duration > 0.0) {
-        return Err(format!(
-            "T = {}: the motion duration must be finite and > 0",
-            spec.duration
-        ));
+        return Err(Refusal::Duration(spec.duration));
     }
-    finite("t_start", spec.t_start)?;
-    finite("base.theta_start", spec.base_theta_start)?;
-    finite("base.theta_final", spec.base_theta_final)?;
+    finite(Parameter::TStart, spec.t_start)?;
+    finite(Parameter::BaseThetaStart, spec.base_theta_start)?;
+    finite(Parameter::BaseThetaFinal, spec.base_theta_final)?;
     if spec.arms.len() != params.arms.len() {
-        return Err(format!(
-            "the plan specifies {} arms but the robot has {}",
-            spec.arms.len(),
-            params.arms.len()
-        ));
+        return Err(Refusal::ArmCount {
+            given: spec.arms.len(),
+            robot: params.arms.len(),
+        });
     }
-    for (arm, robot_arm) in spec.arms.iter().zip(&params.arms) {
-        let n = &robot_arm.name;
-        for i in 0..2 {
-            finite(&format!("{n}.theta_start[{}]", i + 1), arm.theta_start[i])?;
-            finite(&format!("{n}.theta_final[{}]", i + 1), arm.theta_final[i])?;
+    for (a, arm) in spec.arms.iter().enumerate() {
+        for link in 1..=2 {
+            finite(Parameter::ThetaStart(a, link), arm.theta_start[link - 1])?;
+            finite(Parameter::ThetaFinal(a, link), arm.theta_final[link - 1])?;
         }
         if let Some(b4) = arm.b4 {
-            finite(&format!("{n}.b4"), b4)?;
+            finite(Parameter::B4(a), b4)?;
         }
         if let Some(share) = arm.share {
-            finite(&format!("{n}.share"), share)?;
+            finite(Parameter::Share(a), share)?;
         }
     }
     Ok(())

@@ -102,6 +102,48 @@ fn sampled_c_extremes(plan: &Plan, arm: usize) -> ((f64, f64), (f64, f64)) {
     (result[0], result[1])
 }
 
+/// The arm refusals in a refusal, in the robot's order of arms.
+fn arm_refusals(refusal: &Refusal) -> Vec<(usize, &ArmRefusal)> {
+    match refusal {
+        Refusal::Arms(arms) => arms.iter().map(|a| (a.arm, &a.refusal)).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// The refusal of a single arm, or a panic naming what was refused instead.
+fn only_arm_refusal(refusal: &Refusal) -> (usize, &ArmRefusal) {
+    match arm_refusals(refusal)[..] {
+        [one] => one,
+        _ => panic!("not one arm refused: {refusal:?}"),
+    }
+}
+
+/// An arm refused because constraint (23) fails.
+fn violates_constraint_23(refusal: &ArmRefusal) -> bool {
+    matches!(
+        refusal,
+        ArmRefusal::Motion(MotionRefusal::NoFeasiblePair { .. })
+            | ArmRefusal::GivenB4Infeasible { .. }
+            | ArmRefusal::ShareInfeasible { .. }
+            | ArmRefusal::PairInfeasible { .. }
+    )
+}
+
+/// The message of the robot or the momentum map inside a refusal.
+fn model_message(refusal: &Refusal) -> &str {
+    match refusal {
+        Refusal::Model(m) => m,
+        other => panic!("not the robot's refusal: {other:?}"),
+    }
+}
+
+/// A refused arm of a refusal because constraint (23) fails.
+fn refused_by_constraint_23(refusal: &Refusal, arm: usize) -> bool {
+    arm_refusals(refusal)
+        .iter()
+        .any(|&(k, r)| k == arm && violates_constraint_23(r))
+}
+
 // ---- 1. boundary conditions ----
 
 #[test]
@@ -124,7 +166,7 @@ fn boundary_values_and_rest_at_both_ends() {
     s.arms[1].theta_final = [deg(140.0), deg(100.0 + 360.0)];
     cases.push(s);
     for spec in &cases {
-        let plan = plan(&p, spec).unwrap_or_else(|e| panic!("{e}"));
+        let plan = plan(&p, spec).unwrap_or_else(|e| panic!("{e:?}"));
         let total_final = spec.base_theta_final;
         let ends = [
             (plan.t_start(), spec.base_theta_start, false),
@@ -511,9 +553,9 @@ fn path_c_agrees_with_the_papers_quartic_and_stays_in_bounds_for_every_accepted_
                         // the refusal is real: the paper's own quartic leaves [-1, 1]
                         assert!(
                             independent_max > 1.0,
-                            "refused but |c| <= {independent_max}: {e}"
+                            "refused but |c| <= {independent_max}: {e:?}"
                         );
-                        assert!(e.contains(&p.arms[arm].name) && e.contains("(23)"), "{e}");
+                        assert!(refused_by_constraint_23(&e, arm), "{e:?}");
                     }
                 }
             }
@@ -545,7 +587,7 @@ fn touching_c_bound_is_accepted_and_exceeding_by_1e_6_is_refused() {
         ];
         for (b4, share, outward) in edges {
             let at_edge =
-                plan(&p, &single_arm_spec(arm, b4, share)).unwrap_or_else(|e| panic!("{e}"));
+                plan(&p, &single_arm_spec(arm, b4, share)).unwrap_or_else(|e| panic!("{e:?}"));
             let ((t_min, c_min), (t_max, c_max)) = sampled_c_extremes(&at_edge, arm);
             let (t_touch, c_touch) = if c_max.abs() > c_min.abs() {
                 (t_max, c_max)
@@ -574,10 +616,7 @@ fn touching_c_bound_is_accepted_and_exceeding_by_1e_6_is_refused() {
             let step = 1e-6 / slope;
             let out = single_arm_spec(arm, b4 + step * dir.0, share + step * dir.1);
             let err = plan(&p, &out).expect_err("exceeding by 1e-6 must be refused");
-            assert!(
-                err.contains(&p.arms[arm].name) && err.contains("(23)"),
-                "{err}"
-            );
+            assert!(refused_by_constraint_23(&err, arm), "{err:?}");
             // and the same step inward is fine
             let back = single_arm_spec(arm, b4 - step * dir.0, share - step * dir.1);
             assert!(plan(&p, &back).is_ok());
@@ -592,8 +631,8 @@ fn paper_configuration_plans_with_automatic_b4_and_refuses_the_printed_example()
     let p = params();
     let plan = plan(&p, &paper_spec(deg(5.0))).unwrap();
     eprintln!(
-        "paper configuration, base 0° -> 5°, automatic b4 and split:\n{}",
-        plan.summary()
+        "paper configuration, base 0° -> 5°, automatic b4 and split:\n{:?}",
+        plan.arms()
     );
     let reach = plan.reachable_total();
     assert!(reach.0 < deg(5.0) && deg(5.0) < reach.1);
@@ -638,48 +677,54 @@ fn paper_configuration_plans_with_automatic_b4_and_refuses_the_printed_example()
         deg(10.0),
     );
     let err = super::plan(&p, &per_arm).unwrap_err();
-    eprintln!("the paper's printed example (b4 = 20, 5° per arm):\n{err}");
-    for name in ["mission", "balance"] {
-        let r = plan.arms().iter().find(|r| r.name == name).unwrap();
-        let line = err
-            .lines()
-            .find(|l| l.starts_with(name))
-            .unwrap_or_else(|| panic!("{name}: {err}"));
-        assert!(line.contains("b4 = 20") && line.contains("(23)"), "{line}");
-        assert!(
-            line.contains(&format!("[{:.6}, {:.6}]", r.b4_range.0, r.b4_range.1)),
-            "{line}"
-        );
-        assert!(
-            line.contains("no b4 is feasible") && line.contains("reaches shares"),
-            "{line}"
-        );
-        let (lo, hi) = plan.reachable_total();
-        let reach = format!("reachable: base.theta_final in [{lo:.9} rad");
-        assert!(
-            line.contains(&reach) && line.contains(&format!("{hi:.9} rad")),
-            "{line}"
-        );
+    eprintln!("the paper's printed example (b4 = 20, 5° per arm):\n{err:?}");
+    let refused = arm_refusals(&err);
+    assert_eq!(refused.len(), 2, "{err:?}");
+    for (k, refusal) in refused {
+        let r = &plan.arms()[k];
+        let ArmRefusal::GivenB4Infeasible {
+            b4,
+            b4_range,
+            given_share,
+            reachable_final,
+            ..
+        } = refusal
+        else {
+            panic!("{refusal:?}");
+        };
+        assert_eq!(*b4, 20.0);
+        assert_eq!(*b4_range, r.b4_range);
+        // no b4 is feasible at the given share
+        assert_eq!(*given_share, Some((deg(5.0), None)));
+        assert_eq!(*reachable_final, plan.reachable_total());
     }
     // b4 = 20 with the total 5° split by the planner: refused the same way
     let total = spec_with([Some(20.0), Some(20.0)], [None, None], deg(5.0));
     let err = super::plan(&p, &total).unwrap_err();
-    assert!(
-        err.contains("mission: b4 = 20") && err.contains("balance: b4 = 20"),
-        "{err}"
-    );
+    let refused = arm_refusals(&err);
+    assert_eq!(refused.iter().map(|r| r.0).collect::<Vec<_>>(), [0, 1]);
+    for (_, refusal) in refused {
+        assert!(
+            matches!(refusal, ArmRefusal::GivenB4Infeasible { b4, .. } if *b4 == 20.0),
+            "{refusal:?}"
+        );
+    }
     // 5° per arm with automatic b4: the mission arm cannot turn the base positively
     let auto_b4 = spec_with([None, None], [Some(deg(5.0)), Some(deg(5.0))], deg(10.0));
     let err = super::plan(&p, &auto_b4).unwrap_err();
-    eprintln!("5° per arm, automatic b4:\n{err}");
-    assert!(
-        err.starts_with("mission: share") && err.contains("feasible shares for mission"),
-        "{err}"
-    );
-    assert!(
-        err.contains("\nbalance: share") && err.contains("feasible shares for balance"),
-        "{err}"
-    );
+    eprintln!("5° per arm, automatic b4:\n{err:?}");
+    let refused = arm_refusals(&err);
+    assert_eq!(refused.iter().map(|r| r.0).collect::<Vec<_>>(), [0, 1]);
+    for (k, refusal) in refused {
+        let ArmRefusal::ShareInfeasible {
+            share, share_range, ..
+        } = refusal
+        else {
+            panic!("{refusal:?}");
+        };
+        assert_eq!(*share, deg(5.0));
+        assert_eq!(*share_range, plan.arms()[k].share_range);
+    }
 }
 
 // ---- 7. refusals ----
@@ -688,111 +733,175 @@ fn paper_configuration_plans_with_automatic_b4_and_refuses_the_printed_example()
 fn refusals_name_the_arm_the_condition_and_what_is_feasible() {
     let p = params();
     let ok = spec_with([None, None], [None, None], deg(5.0));
-    let refuse = |spec: &PlanSpec, params: &Robot, needles: &[&str]| {
-        let err = plan(params, spec).expect_err("must be refused");
-        for n in needles {
-            assert!(err.contains(n), "{err:?} lacks {n:?}");
-        }
-    };
+    let refuse = |spec: &PlanSpec, params: &Robot| plan(params, spec).expect_err("must be refused");
     for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let mut s = ok.clone();
         s.duration = t;
-        refuse(&s, &p, &["T = ", "duration must be finite and > 0"]);
+        let err = refuse(&s, &p);
+        assert!(
+            matches!(err, Refusal::Duration(d) if d.to_bits() == t.to_bits()),
+            "{err:?}"
+        );
     }
+    let not_finite = |err: Refusal, parameter: Parameter| {
+        assert!(
+            matches!(err, Refusal::NotFinite(q, v) if q == parameter && v.is_nan()),
+            "{err:?}"
+        );
+    };
     let mut s = ok.clone();
     s.arms[1].theta_final[0] = f64::NAN;
-    refuse(&s, &p, &["balance.theta_final[1] = NaN"]);
+    not_finite(refuse(&s, &p), Parameter::ThetaFinal(1, 1));
     let mut s = ok.clone();
     s.arms[0].b4 = Some(f64::NAN);
-    refuse(&s, &p, &["mission.b4 = NaN"]);
+    not_finite(refuse(&s, &p), Parameter::B4(0));
     let mut s = ok.clone();
     s.base_theta_final = f64::NAN;
-    refuse(&s, &p, &["base.theta_final = NaN"]);
+    not_finite(refuse(&s, &p), Parameter::BaseThetaFinal);
     // elbow-only motion
     let mut s = ok.clone();
     s.arms[0].theta_final = [s.arms[0].theta_start[0], deg(60.0)];
-    refuse(
-        &s,
-        &p,
-        &["mission", "only the elbow moves", "cannot be planned"],
+    let err = refuse(&s, &p);
+    assert_eq!(
+        only_arm_refusal(&err),
+        (
+            0,
+            &ArmRefusal::Motion(MotionRefusal::ElbowOnly {
+                theta1: s.arms[0].theta_start[0],
+                theta2: [s.arms[0].theta_start[1], deg(60.0)]
+            })
+        )
     );
     // branch change: the balance elbow from -30° to +30°
     let mut s = ok.clone();
     s.arms[1].theta_final = [deg(140.0), deg(170.0)];
-    refuse(&s, &p, &["balance", "elbow branch change", "same sign"]);
+    let err = refuse(&s, &p);
+    let (k, refusal) = only_arm_refusal(&err);
+    assert_eq!(k, 1);
+    assert!(
+        matches!(
+            refusal,
+            ArmRefusal::Motion(MotionRefusal::BranchChange { sigma: -1, .. })
+        ),
+        "{refusal:?}"
+    );
     // a full winding of the elbow
     let mut s = ok.clone();
     s.arms[0].theta_final = [deg(30.0), deg(60.0 + 360.0)];
-    refuse(&s, &p, &["mission", "elbow branch change"]);
+    let err = refuse(&s, &p);
+    let (k, refusal) = only_arm_refusal(&err);
+    assert_eq!(k, 0);
+    assert!(
+        matches!(
+            refusal,
+            ArmRefusal::Motion(MotionRefusal::BranchChange { sigma: 1, .. })
+        ),
+        "{refusal:?}"
+    );
     // singular start elbows: stretched and folded
     for e in [0.0, 180.0, -180.0] {
         let mut s = ok.clone();
         s.arms[0].theta_start = [0.0, deg(e)];
-        refuse(&s, &p, &["mission", "start elbow angle", "singular"]);
+        let err = refuse(&s, &p);
+        assert_eq!(
+            only_arm_refusal(&err),
+            (
+                0,
+                &ArmRefusal::Motion(MotionRefusal::SingularStartElbow(deg(e)))
+            )
+        );
     }
-    // out of range totals, both sides, with the reachable range in the message
-    let reach = plan(&p, &ok).unwrap().reachable_total();
+    // out of range totals, both sides, with the reachable range and each arm's shares
+    let auto = plan(&p, &ok).unwrap();
+    let reach = auto.reachable_total();
     for target in [reach.1 + deg(0.5), reach.0 - deg(0.5), deg(20.0)] {
         let mut s = ok.clone();
         s.base_theta_final = target;
-        refuse(
-            &s,
-            &p,
-            &[
-                "out of reach",
-                "mission: shares in",
-                "balance: shares in",
-                "reachable: base.theta_final in",
-            ],
-        );
+        let err = refuse(&s, &p);
+        let Refusal::OutOfReach {
+            target: refused_target,
+            free,
+            reachable_final,
+            ..
+        } = &err
+        else {
+            panic!("{err:?}");
+        };
+        assert_eq!(*refused_target, target);
+        assert_eq!(*reachable_final, reach);
+        let free_shares: Vec<_> = free.iter().map(|f| (f.arm, f.shares)).collect();
+        let arm_shares: Vec<_> = (0..2).map(|k| (k, auto.arms()[k].share_range)).collect();
+        assert_eq!(free_shares, arm_shares);
     }
     // the reachable ends themselves are accepted
     for target in [reach.0, reach.1] {
         let mut s = ok.clone();
         s.base_theta_final = target;
-        let plan = plan(&p, &s).unwrap_or_else(|e| panic!("{e}"));
+        let plan = plan(&p, &s).unwrap_or_else(|e| panic!("{e:?}"));
         assert!((plan.sample(plan.t_end()).base_theta_plan - target).abs() < 1e-12);
     }
     // a still arm cannot take a share; given shares must add up
     let mut s = ok.clone();
     s.arms[1].theta_final = s.arms[1].theta_start;
     s.arms[1].share = Some(deg(1.0));
-    refuse(
-        &s,
-        &p,
-        &["balance", "stays still", "share of the base rotation is 0"],
+    let err = refuse(&s, &p);
+    assert_eq!(
+        only_arm_refusal(&err),
+        (1, &ArmRefusal::StillArmShare(deg(1.0)))
     );
     let s = spec_with([None, None], [Some(deg(-8.0)), Some(deg(12.0))], deg(5.0));
-    refuse(&s, &p, &["given shares add up to", "reachable"]);
+    let err = refuse(&s, &p);
+    assert!(
+        matches!(
+            err,
+            Refusal::SharesDoNotAdd { given_sum, total, reachable_final }
+                if given_sum == deg(-8.0) + deg(12.0)
+                    && total == deg(5.0)
+                    && reachable_final == reach
+        ),
+        "{err:?}"
+    );
     // a given share out of reach for the given b4
     let s = spec_with([Some(0.0), None], [Some(deg(-6.0)), None], deg(5.0));
-    refuse(
-        &s,
-        &p,
-        &[
-            "mission: b4 = 0",
-            "(23)",
-            "at this b4 feasible shares",
-            "reachable",
-        ],
+    let err = refuse(&s, &p);
+    let (k, refusal) = only_arm_refusal(&err);
+    assert_eq!(k, 0);
+    assert!(
+        matches!(
+            refusal,
+            ArmRefusal::PairInfeasible { b4: 0.0, share, share_at_b4: Some(_), .. }
+                if *share == deg(-6.0)
+        ),
+        "{refusal:?}"
     );
-    // robot parameters
+    // robot parameters: the robot's own messages
     let mut bad = p.clone();
     bad.arms[0].joints[1].link.mass = f64::NAN;
-    refuse(&ok, &bad, &["mass of the link of joint mission_elbow"]);
+    let err = refuse(&ok, &bad);
+    assert!(model_message(&err).contains("mass of the link of joint mission_elbow"));
     let mut bad = p.clone();
     bad.arms[1].joints[0].axis = [1.0, 0.0, 0.0];
-    refuse(&ok, &bad, &["balance: joint 1", "+z"]);
+    let err = refuse(&ok, &bad);
+    let message = model_message(&err);
+    assert!(message.contains("balance: joint 1") && message.contains("+z"));
     let mut bad = p.clone();
     let extra = bad.arms[0].joints[1].clone();
     bad.arms[0].joints.push(extra);
-    refuse(&ok, &bad, &["mission", "exactly 2 joints"]);
+    let err = refuse(&ok, &bad);
+    let message = model_message(&err);
+    assert!(message.contains("mission") && message.contains("exactly 2 joints"));
     let mut bad = p.clone();
     bad.arms[0].joints[1].link.cm[0] = 0.0;
-    refuse(&ok, &bad, &["mission", "Δ3 = 0"]);
+    let err = refuse(&ok, &bad);
+    let (k, refusal) = only_arm_refusal(&err);
+    assert_eq!(k, 0);
+    assert!(
+        matches!(refusal, ArmRefusal::Deltas(d) if d[3] == 0.0),
+        "{refusal:?}"
+    );
     let mut s = ok.clone();
     s.arms.pop();
-    refuse(&s, &p, &["1 arms but the robot has 2"]);
+    assert_eq!(refuse(&s, &p), Refusal::ArmCount { given: 1, robot: 2 });
 }
 
 // ---- behaviour around the motion ----
@@ -869,17 +978,16 @@ fn the_arm_problem_gives_the_plans_ranges() {
     let spec = paper_spec(deg(5.0));
     let a = &spec.arms[1];
     let d = Deltas::of_arm(&p, 1).unwrap();
-    let problem = arm::arm_problem("balance", d, a.theta_start, a.theta_final)
+    let problem = arm::arm_problem(d, a.theta_start, a.theta_final)
         .unwrap()
         .unwrap();
     let plan = plan(&p, &spec).unwrap();
     assert_eq!(problem.b4_range().unwrap(), plan.arms()[1].b4_range);
     assert!(
-        arm::arm_problem("balance", d, a.theta_start, a.theta_start)
+        arm::arm_problem(d, a.theta_start, a.theta_start)
             .unwrap()
             .is_none()
     );
-    assert!(plan.summary().contains("reachable base.theta_final"));
 }
 
 // ---- planning model 2: the exact base rotation ----
@@ -941,7 +1049,7 @@ fn the_exact_plan_ends_on_the_target_by_an_independent_integral() {
         ("joint origins turned in yaw, 4°", turned_origins(), 4.0),
     ];
     for (name, p, target) in cases {
-        let plan = plan(&p, &exact_spec(deg(target))).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let plan = plan(&p, &exact_spec(deg(target))).unwrap_or_else(|e| panic!("{name}: {e:?}"));
         let exact = plan.exact().unwrap().final_attitude();
         let independent = base_rotation_along_samples(&p, &plan);
         println!(
@@ -1042,29 +1150,43 @@ impl ArmSample {
 fn targets_outside_the_exact_range_and_the_printed_example_are_refused() {
     let p = params();
     let err = plan(&p, &exact_spec(deg(6.0))).unwrap_err();
-    for needle in [
-        "base.theta_final = ",
-        "out of reach of the exact model",
-        "1.0317°",
-        "5.3231°",
-        "paper's simplified model would claim",
-        "6.9236°",
-    ] {
-        assert!(err.contains(needle), "{needle:?} in {err}");
-    }
+    let degrees = |(a, b): (f64, f64)| {
+        (
+            format!("{:.4}", a.to_degrees()),
+            format!("{:.4}", b.to_degrees()),
+        )
+    };
+    let Refusal::OutOfReachExact {
+        target,
+        reachable_final,
+        paper_final,
+    } = err
+    else {
+        panic!("{err:?}");
+    };
+    assert_eq!(target, deg(6.0));
+    assert_eq!(degrees(reachable_final), ("1.0317".into(), "5.3231".into()));
+    assert_eq!(degrees(paper_final).1, "6.9236");
     let printed = spec_with([Some(20.0), Some(20.0)], [None, None], deg(5.0));
     let printed = PlanSpec {
         model: PlanningModel::Exact,
         ..printed
     };
     let err = plan(&p, &printed).unwrap_err();
+    let (k, refusal) = arm_refusals(&err)[0];
+    assert_eq!(k, 0);
     assert!(
-        err.contains("b4 = 20") && err.contains("max|c| = 19.542458"),
-        "{err}"
+        matches!(
+            refusal,
+            ArmRefusal::GivenB4Infeasible { b4: 20.0, least, .. }
+                if format!("{:.6}", 1.0 + least) == "19.542458"
+        ),
+        "{refusal:?}"
     );
     let given = PlanSpec {
         model: PlanningModel::Exact,
         ..spec_with([None, None], [Some(deg(-7.0)), Some(deg(12.0))], deg(5.0))
     };
-    assert!(plan(&p, &given).unwrap_err().contains("split_auto = true"));
+    let err = plan(&p, &given).unwrap_err();
+    assert_eq!(only_arm_refusal(&err), (0, &ArmRefusal::ShareInExactModel));
 }

@@ -1,5 +1,7 @@
 //! PolynomialPlanner.fmu: the paper's polynomial path planner (section 3) for a planar robot
-//! with two-link arms, whose outputs are the robot FMU's servo inputs of the same names.
+//! with two-link arms, whose outputs are the robot FMU's servo inputs of the same names. The
+//! planner's refusals and log name its parameters here, as this FMU's variables
+//! ([`PlanNames`] for [`FmiNames`]).
 
 use std::sync::Arc;
 
@@ -11,7 +13,10 @@ use crate::fmi2::{
     ModelFactory, Severity,
 };
 use crate::planner::general::{GeneralPlan, GeneralSample, GeneralSpec, TERMS, plan_general};
-use crate::planner::{self, ArmSample, ArmSpec, Plan, PlanSpec, PlanningModel, Sample};
+use crate::planner::{
+    self, ArmSample, ArmSpec, Parameter, Plan, PlanNames, PlanSpec, PlanningModel, Refusal, Sample,
+    Setting,
+};
 use crate::robot::Robot;
 
 pub const ENTRY: ModelEntry = ModelEntry {
@@ -27,6 +32,41 @@ pub const PAPER_MODEL: i32 = 1;
 pub const EXACT_MODEL: i32 = 2;
 /// The general method (the planner of every other robot) on the paper's robot.
 pub const GENERAL_MODEL: i32 = 3;
+
+/// The paper planner's parameters and settings by their variable names.
+impl PlanNames for FmiNames<'_> {
+    fn parameter(&self, parameter: Parameter) -> String {
+        let arm = |a: usize| &self.0.arms[a].name;
+        match parameter {
+            Parameter::Duration => "T".into(),
+            Parameter::TStart => "t_start".into(),
+            Parameter::BaseThetaStart => "base.theta_start".into(),
+            Parameter::BaseThetaFinal => "base.theta_final".into(),
+            Parameter::ThetaStart(a, link) => format!("{}.theta_start[{link}]", arm(a)),
+            Parameter::ThetaFinal(a, link) => format!("{}.theta_final[{link}]", arm(a)),
+            Parameter::B4(a) => format!("{}.b4", arm(a)),
+            Parameter::Share(a) => format!("{}.share", arm(a)),
+        }
+    }
+
+    fn setting(&self, setting: Setting) -> String {
+        match setting {
+            Setting::SplitAuto => "split_auto = true".into(),
+            Setting::PaperModel => format!("planning_model = {PAPER_MODEL}"),
+            Setting::ExactModel => format!("planning_model = {EXACT_MODEL}"),
+        }
+    }
+}
+
+/// A refusal of the paper's planner in the FMU's names.
+pub fn refusal_message(robot: &Robot, refusal: &Refusal) -> String {
+    refusal.message(robot, &FmiNames(robot))
+}
+
+/// The paper planner's initialization log in the FMU's names.
+pub fn summary(robot: &Robot, plan: &Plan) -> String {
+    plan.summary(&FmiNames(robot))
+}
 
 /// The plan's own parameters.
 #[derive(Clone, Debug, PartialEq)]
@@ -184,7 +224,8 @@ impl PolynomialPlanner {
                 };
                 Planned::General(plan)
             } else {
-                let plan = planner::plan(&self.robot, &self.parameters.spec())?;
+                let plan = planner::plan(&self.robot, &self.parameters.spec())
+                    .map_err(|r| refusal_message(&self.robot, &r))?;
                 self.sample = plan.new_sample();
                 Planned::Paper(plan)
             };
@@ -258,8 +299,9 @@ impl DeclaredModel for PolynomialPlanner {
     }
 
     fn exit_initialization(&mut self, log: &mut dyn Log) -> Result<(), String> {
-        let summary = match self.planned()? {
-            Planned::Paper(plan) => plan.summary(),
+        self.planned()?;
+        let summary = match self.plan.as_ref().expect("built by planned()") {
+            Planned::Paper(plan) => summary(&self.robot, plan),
             Planned::General(plan) => plan.summary(),
         };
         log.log(Severity::Info, "logModel", &summary);
@@ -599,3 +641,6 @@ fn general_declarations(robot_desc: &Robot) -> Vec<Declaration<PolynomialPlanner
     );
     v
 }
+
+#[cfg(test)]
+mod tests;
