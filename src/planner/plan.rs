@@ -109,10 +109,6 @@ impl Arms<'_> {
         let t0 = self.spec.base_theta_start;
         (t0 + r.0, t0 + r.1)
     }
-
-    fn arm_refusal(k: usize, refusal: ArmRefusal) -> Arm {
-        Arm { arm: k, refusal }
-    }
 }
 
 impl Plan {
@@ -285,10 +281,10 @@ fn solve_exact(arms: &Arms, yaw: &[[f64; 2]], target: f64) -> Result<ExactSoluti
     let (params, spec) = (arms.params, arms.spec);
     let reachable_nominal = arms.reachable();
     if let Some(k) = spec.arms.iter().position(|a| a.share.is_some()) {
-        return Err(Refusal::Arms(vec![Arms::arm_refusal(
-            k,
-            ArmRefusal::ShareInExactModel,
-        )]));
+        return Err(Refusal::Arms(vec![Arm {
+            arm: k,
+            refusal: ArmRefusal::ShareInExactModel,
+        }]));
     }
     let mut map = MomentumMap::new(params).map_err(Refusal::Model)?;
     // The exact final attitude of the paper's plan for the nominal total `s`.
@@ -354,7 +350,10 @@ fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, R
         match analyse_arm(d, arm) {
             Ok(a) => arms.analyses.push(a),
             Err(refusal) => {
-                errors.push(Arms::arm_refusal(k, ArmRefusal::Motion(refusal)));
+                errors.push(Arm {
+                    arm: k,
+                    refusal: ArmRefusal::Motion(refusal),
+                });
                 arms.analyses.push(None);
             }
         }
@@ -377,7 +376,7 @@ fn analyse_arms<'a>(params: &'a Robot, spec: &'a PlanSpec) -> Result<Arms<'a>, R
                 spec.arms[k].share,
                 arms.final_attitudes(free_b4_total),
             );
-            errors.push(Arms::arm_refusal(k, refusal));
+            errors.push(Arm { arm: k, refusal });
         }
     }
     if !errors.is_empty() {
@@ -396,10 +395,10 @@ fn split(arms: &Arms, total: f64) -> Result<Vec<f64>, Refusal> {
         if a.is_none() {
             match shares[k] {
                 Some(s) if s != 0.0 => {
-                    return Err(Refusal::Arms(vec![Arms::arm_refusal(
-                        k,
-                        ArmRefusal::StillArmShare(s),
-                    )]));
+                    return Err(Refusal::Arms(vec![Arm {
+                        arm: k,
+                        refusal: ArmRefusal::StillArmShare(s),
+                    }]));
                 }
                 _ => shares[k] = Some(0.0),
             }
@@ -518,14 +517,14 @@ fn arm_paths(
                         share_range: a.share_range,
                         reachable_final: arms.final_attitudes(reachable_total),
                     };
-                    errors.push(Arms::arm_refusal(k, refusal));
+                    errors.push(Arm { arm: k, refusal });
                     continue;
                 }
             },
         };
         if !p.is_feasible(b4, share) {
             let refusal = refusal_at(a, b4, share, arms.final_attitudes(reachable_total));
-            errors.push(Arms::arm_refusal(k, refusal));
+            errors.push(Arm { arm: k, refusal });
             continue;
         }
         let (b4_at_share, share_at_b4) = if intervals {

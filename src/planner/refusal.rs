@@ -38,7 +38,7 @@ pub enum Setting {
 /// How the planner's messages name its parameters and settings, and the robot's quantities.
 pub trait PlanNames: Names {
     fn parameter(&self, parameter: Parameter) -> String;
-    /// The setting as an assignment the user can make (e.g. `split_auto = true`).
+    /// The setting as an assignment the user can make (an FMU: a variable and its value).
     fn setting(&self, setting: Setting) -> String;
 }
 
@@ -238,7 +238,8 @@ impl Refusal {
                     reachable(reachable_final)
                 );
                 for (f, name) in free.iter().zip(arm_names) {
-                    msg += &format!("; {name}: shares in {}", fmt_interval(f.shares));
+                    let shares = fmt_interval(f.shares);
+                    msg += &format!("; {name}: shares in {shares}");
                     if let Some(b4) = f.given_b4 {
                         msg += &format!(" at the given b4 = {b4}");
                     }
