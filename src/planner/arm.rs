@@ -240,5 +240,4 @@ pub(crate) fn arm_problem(
 }
 
 #[cfg(test)]
-#[path = "arm_tests.rs"]
 mod tests;

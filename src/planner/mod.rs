@@ -1,5 +1,7 @@
 //! The paper's polynomial path planner (section 3, after Papadopoulos et al. 2005), for every
-//! two-link planar arm of a [`Robot`](crate::robot::Robot).
+//! two-link planar arm of a [`Robot`](crate::robot::Robot). Imports the robot and dynamics
+//! cores (the exact model integrates the whole robot's momentum map); no FMI names: refusals
+//! are typed ([`Refusal`]) and worded through the caller's [`PlanNames`].
 //!
 //! Per arm, in absolute link angles θ1, θ2 (from the inertial x axis) and base attitude θ0:
 //! the momentum constraint (18) `Δ0 dθ0 + D1 dθ1 + D2 dθ2 = 0` ([`Deltas`], eq. 16/17)
@@ -82,8 +84,6 @@ pub(crate) mod arm;
 mod exact;
 pub mod general;
 mod math;
-#[cfg(test)]
-mod math_tests;
 mod numerics;
 mod plan;
 mod refusal;

@@ -3,9 +3,9 @@
 
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
-use super::math::{Deltas, ElbowBranch, EndpointCubic, forward, inverse, quadratic_roots};
-use super::numerics::{feasible_interval, golden_min};
-use super::refusal::{Arm, ArmRefusal, Refusal};
+use crate::planner::math::{Deltas, ElbowBranch, EndpointCubic, forward, inverse, quadratic_roots};
+use crate::planner::numerics::{feasible_interval, golden_min};
+use crate::planner::refusal::{Arm, ArmRefusal, Refusal};
 
 /// `(min, max)` of the cubic over `[0, 1]` by brute force: the ends and a dense grid. The
 /// grid misses an interior extreme by `O(step²)` (the slope is zero there).

@@ -1,3 +1,8 @@
+//! Tests of the paper planner: plans, refusals, the exact model (`math` the transform and the
+//! numerics; the search brackets of `arm` are tested in `arm/tests.rs`, beside their privates).
+
+mod math;
+
 use std::f64::consts::PI;
 
 use nalgebra::{Matrix4, Vector2, Vector4};
