@@ -15,7 +15,7 @@ TARGET_DIR := $(or $(CARGO_TARGET_DIR),target)
 DEB_PACKAGES := libclang-dev binutils chromium
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup deb-packages viewer fmus model-descriptions test rust-test python-test demo \
+.PHONY: setup deb-packages viewer fmus wheel model-descriptions test rust-test python-test demo \
   animation-pictures study lint bench mutants clean distclean
 
 setup: deb-packages $(PACKAGE_STAMP) viewer
@@ -68,6 +68,20 @@ fmus:
 	$(EXPORTER) export robots/example3d.toml --out dist
 	$(EXPORTER) oscillator --out dist
 
+# The wheel for Python users (maturin, python/pyproject.toml's [tool.maturin]):
+# WHEEL_DIR/spacerobot_fmu-<version>-py3-none-manylinux_2_35_x86_64.whl, the Python package with
+# the `spacerobot-fmu` command and the FMU library it packs (staged in python/build/wheel-data/
+# as the wheel's <prefix>/lib/spacerobot_fmu/). Reuses the cargo build of `make fmus`.
+WHEEL_DIR ?= dist/wheels
+WHEEL_LIBRARY_DIR := python/build/wheel-data/data/lib/spacerobot_fmu
+wheel: $(VENV_STAMP)
+	cargo build --release --lib --bin spacerobot-fmu
+	rm -rf python/build/wheel-data
+	mkdir -p $(WHEEL_LIBRARY_DIR)
+	cp $(TARGET_DIR)/release/libspacerobot_fmu.so $(WHEEL_LIBRARY_DIR)/
+	cd python && $(CURDIR)/$(VENV)/bin/maturin build --release --target-dir $(abspath $(TARGET_DIR)) \
+	  --out $(abspath $(WHEEL_DIR))
+
 # Rewrites the committed golden files modelDescription/<modelIdentifier>.xml (FMI 2.0) and
 # modelDescription/fmi3/<modelIdentifier>.xml (FMI 3.0).
 model-descriptions:
@@ -116,7 +130,7 @@ mutants:
 
 clean:
 	cargo clean
-	rm -rf dist .pytest_cache tests/python/__pycache__ web/dist
+	rm -rf dist python/build .pytest_cache tests/python/__pycache__ web/dist
 
 distclean: clean
 	rm -rf $(VENV) web/node_modules

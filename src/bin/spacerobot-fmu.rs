@@ -39,7 +39,8 @@ enum Command {
         robot: PathBuf,
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
-        /// The spacerobot_fmu shared library to pack (default: the one next to this program).
+        /// The spacerobot_fmu shared library to pack (default: the one next to this program,
+        /// else <prefix>/lib/spacerobot_fmu/ when it is installed in <prefix>/bin/).
         #[arg(long, value_name = "PATH")]
         lib: Option<PathBuf>,
     },
@@ -59,21 +60,36 @@ enum Command {
     },
 }
 
-/// The shared library next to this executable (cargo puts both in `target/<profile>/`).
+/// The folder under `<prefix>/lib/` that holds the shared library when this program is
+/// installed in `<prefix>/bin/` (the wheel, `make wheel`, installs both so).
+const INSTALLED_LIBRARY_FOLDER: &str = "spacerobot_fmu";
+
+/// The shared library this program packs by default: next to it (cargo puts both in
+/// `target/<profile>/`), else in `<prefix>/lib/spacerobot_fmu/` of the prefix it is installed in.
 fn default_library() -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| format!("cannot locate this program: {e}"))?;
-    let lib = exe
-        .parent()
-        .map(|dir| dir.join(cdylib_file_name()))
-        .ok_or("cannot locate this program's folder")?;
-    if lib.is_file() {
-        Ok(lib)
-    } else {
-        Err(format!(
-            "no library at {} (build it with `cargo build --release`, or pass --lib PATH)",
-            lib.display()
-        ))
-    }
+    let dir = exe.parent().ok_or("cannot locate this program's folder")?;
+    find_library(dir)
+}
+
+/// The first of the library's places relative to the program's folder `exe_dir` that holds it.
+fn find_library(exe_dir: &Path) -> Result<PathBuf, String> {
+    let name = cdylib_file_name();
+    let places = [
+        exe_dir.join(&name),
+        exe_dir
+            .join("..")
+            .join("lib")
+            .join(INSTALLED_LIBRARY_FOLDER)
+            .join(&name),
+    ];
+    places.iter().find(|p| p.is_file()).cloned().ok_or_else(|| {
+        format!(
+            "no library at {} nor at {} (build it with `cargo build --release`, or pass --lib PATH)",
+            places[0].display(),
+            places[1].display()
+        )
+    })
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -132,5 +148,49 @@ fn main() -> ExitCode {
             eprintln!("spacerobot-fmu: {message}");
             ExitCode::FAILURE
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh folder holding `files` (paths relative to it, empty files).
+    fn folder_with(test: &str, files: &[PathBuf]) -> PathBuf {
+        let root =
+            std::env::temp_dir().join(format!("spacerobot-fmu-{test}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        for file in files {
+            let path = root.join(file);
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(path, b"").unwrap();
+        }
+        std::fs::create_dir_all(root.join("bin")).unwrap();
+        root
+    }
+
+    #[test]
+    fn the_library_is_found_beside_the_program_first_then_in_the_installed_prefix() {
+        let beside = PathBuf::from("bin").join(cdylib_file_name());
+        let installed = PathBuf::from("lib/spacerobot_fmu").join(cdylib_file_name());
+
+        let root = folder_with("installed", std::slice::from_ref(&installed));
+        assert_eq!(
+            find_library(&root.join("bin")).unwrap(),
+            root.join("bin").join("..").join(&installed)
+        );
+        std::fs::remove_dir_all(&root).unwrap();
+
+        let root = folder_with("both", &[beside.clone(), installed]);
+        assert_eq!(find_library(&root.join("bin")).unwrap(), root.join(&beside));
+        std::fs::remove_dir_all(&root).unwrap();
+
+        let root = folder_with("none", &[]);
+        let err = find_library(&root.join("bin")).unwrap_err();
+        assert!(
+            err.contains("lib/spacerobot_fmu") && err.contains("--lib PATH"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(&root).unwrap();
     }
 }
