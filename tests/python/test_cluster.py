@@ -7,7 +7,8 @@ however fast this machine is). A client killed with SIGKILL mid-study: the same 
 `--resume` (here in this process) finishes the same table.
 
 Bounded in time: every wait has a deadline, and every process started here is killed in a
-finally (the module's cluster fixture, and each test's client)."""
+finally (the module's cluster fixture, and each test's client); should this process die first,
+the scheduler stops after 5 idle minutes and its workers a minute later."""
 
 import json
 import os
@@ -69,7 +70,7 @@ class LoopbackCluster:
         self.processes: dict[str, subprocess.Popen] = {}
         scheduler_file = directory / "scheduler.json"
         self._start("scheduler", [DASK, "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                                  "--scheduler-file", scheduler_file])
+                                  "--idle-timeout", "300", "--scheduler-file", scheduler_file])
         wait_until(lambda: scheduler_address(scheduler_file), "the scheduler's address",
                    processes=self.processes.values())
         self.address = scheduler_address(scheduler_file)
@@ -175,6 +176,7 @@ def test_a_worker_killed_mid_study_is_replaced_and_the_table_is_the_serial_one(c
         cluster.signal("worker-2", signal.SIGCONT)
         stdout = finish(client, out)
     finally:
+        cluster.signal("worker-2", signal.SIGCONT)
         client.kill()
         client.wait()
     assert f"on scheduler {cluster.address}: {CHUNKS} chunks run" in stdout, stdout
