@@ -244,6 +244,7 @@ mod tests {
     fn desc() -> ModelDescription {
         ModelDescription {
             identity: String::new(),
+            provides_derivatives: false,
             model_name: "Pendulum <test>".into(),
             model_identifier: "Pendulum".into(),
             description: "A & B".into(),

@@ -15,10 +15,10 @@ use std::fmt;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::calls::{check_nx, set_continuous_states};
-use super::entry::{c_str, call, out_ref, slice, slice_mut};
-use super::instance::{Instance, Mode, Rule};
+use super::entry::{VrList, c_str, call, out_ref, slice, slice_mut};
+use super::instance::{Instance, Mode, PartialsScratch, Rule};
 use super::log::{self, ModelLog};
-use super::model::Interface;
+use super::model::{Causality, Interface, VarType};
 use super::status::Status;
 use super::version::Version;
 
@@ -149,6 +149,133 @@ pub unsafe fn get_state_vector<S: Mode>(
             Ok(Status::OK)
         })
     }
+}
+
+/// Which product of the Jacobian `J` (of unknowns with respect to knowns) a call asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Product {
+    /// `sensitivity = J seed` (fmi2GetDirectionalDerivative, fmi3GetDirectionalDerivative).
+    Directional,
+    /// `sensitivity = seed^T J` (fmi3GetAdjointDerivative), column by column of `J`.
+    Adjoint,
+}
+
+/// The arguments of a partial-derivative call: value references (the version's), seed and
+/// sensitivity with their lengths.
+pub struct PartialsCall {
+    pub unknowns: *const u32,
+    pub n_unknowns: usize,
+    pub knowns: *const u32,
+    pub n_knowns: usize,
+    pub seed: *const f64,
+    pub n_seed: usize,
+    pub sensitivity: *mut f64,
+    pub n_sensitivity: usize,
+}
+
+/// fmi2GetDirectionalDerivative, fmi3GetDirectionalDerivative, fmi3GetAdjointDerivative:
+/// refused unless the model provides derivatives (`flag` names the capability); every unknown
+/// must be a Real output or state derivative, every known a Real input or (Model Exchange) a
+/// continuous state; the seed and sensitivity lengths must fit.
+pub unsafe fn partial_derivatives<S: Mode>(
+    c: *mut c_void,
+    rule: &Rule<S>,
+    flag: &str,
+    product: Product,
+    a: PartialsCall,
+) -> Status {
+    let args = (
+        VrList(a.unknowns, a.n_unknowns),
+        VrList(a.knowns, a.n_knowns),
+    );
+    unsafe {
+        call(
+            c,
+            rule,
+            format_args!(
+                "nUnknowns={}, unknowns=[{}], nKnowns={}, knowns=[{}]",
+                a.n_unknowns, args.0, a.n_knowns, args.1
+            ),
+            |inst| {
+                if !inst.factory.description().provides_derivatives {
+                    return Err(format!("not supported ({flag}=\"false\")"));
+                }
+                let (seed_length, sensitivity_length) = match product {
+                    Product::Directional => (a.n_knowns, a.n_unknowns),
+                    Product::Adjoint => (a.n_unknowns, a.n_knowns),
+                };
+                if a.n_seed != seed_length || a.n_sensitivity != sensitivity_length {
+                    return Err(format!(
+                        "nSeed = {} and nSensitivity = {} must be {seed_length} and {sensitivity_length} (nKnowns = {}, nUnknowns = {}; every variable is a scalar)",
+                        a.n_seed, a.n_sensitivity, a.n_knowns, a.n_unknowns
+                    ));
+                }
+                let unknowns = slice(a.unknowns, a.n_unknowns, "unknowns")?;
+                let knowns = slice(a.knowns, a.n_knowns, "knowns")?;
+                let seed = slice(a.seed, a.n_seed, "seed")?;
+                let sensitivity = slice_mut(a.sensitivity, a.n_sensitivity, "sensitivity")?;
+                let mut scratch = std::mem::take(&mut inst.partials);
+                let result = model_partials(inst, &mut scratch, unknowns, knowns).and_then(|()| {
+                    let (u, k) = (&scratch.unknowns, &scratch.knowns);
+                    match product {
+                        Product::Directional => {
+                            inst.model.directional_derivative(u, k, seed, sensitivity)
+                        }
+                        Product::Adjoint => {
+                            scratch.column.resize(u.len(), 0.0);
+                            for (j, out) in sensitivity.iter_mut().enumerate() {
+                                let column = &mut scratch.column;
+                                let one_known = &k[j..j + 1];
+                                inst.model
+                                    .directional_derivative(u, one_known, &[1.0], column)?;
+                                *out = column.iter().zip(seed).map(|(c, s)| c * s).sum();
+                            }
+                            Ok(())
+                        }
+                    }
+                });
+                inst.partials = scratch;
+                result?;
+                Ok(Status::OK)
+            },
+        )
+    }
+}
+
+/// The model's value references of the unknowns and knowns into `scratch`, each checked.
+fn model_partials<S: Mode>(
+    inst: &Instance<S>,
+    scratch: &mut PartialsScratch,
+    unknowns: &[u32],
+    knowns: &[u32],
+) -> Result<(), String> {
+    scratch.unknowns.clear();
+    for &vr in unknowns {
+        let info = inst.var(VarType::Real, vr)?;
+        if info.causality != Causality::Output && info.derivative.is_none() {
+            return Err(format!(
+                "unknown vr {vr} (\"{}\") is neither an output nor a state derivative",
+                info.name
+            ));
+        }
+        scratch.unknowns.push(info.model_vr);
+    }
+    scratch.knowns.clear();
+    let model_exchange = inst.interface == Interface::ModelExchange;
+    for &vr in knowns {
+        let info = inst.var(VarType::Real, vr)?;
+        let state = model_exchange && info.state.is_some();
+        if info.causality != Causality::Input && !state {
+            let what = if model_exchange {
+                "neither an input nor a continuous state"
+            } else {
+                "no input (a Co-Simulation FMU's knowns are its inputs)"
+            };
+            return Err(format!("known vr {vr} (\"{}\") is {what}", info.name));
+        }
+        scratch.knowns.push(info.model_vr);
+    }
+    Ok(())
 }
 
 /// A function this FMU does not support: the call is checked against its rule like any other,

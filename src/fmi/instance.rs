@@ -95,6 +95,8 @@ pub struct VarInfo {
     pub max: Option<f64>,
     /// Model Exchange: this variable is the continuous state `x[k]`.
     pub state: Option<usize>,
+    /// This variable is the time derivative of the continuous state `x[k]`.
+    pub derivative: Option<usize>,
 }
 
 /// The default of `initial` for a causality/variability combination (FMI 2.0, table in
@@ -112,7 +114,7 @@ pub fn default_initial(causality: Causality, variability: Variability) -> Option
 }
 
 impl VarInfo {
-    fn new(v: &Variable, vr: u32, state: Option<usize>) -> Self {
+    fn new(v: &Variable, vr: u32, state: Option<usize>, derivative: Option<usize>) -> Self {
         VarInfo {
             name: v.name.clone(),
             vr,
@@ -124,6 +126,7 @@ impl VarInfo {
             min: v.min,
             max: v.max,
             state,
+            derivative,
         }
     }
 
@@ -197,6 +200,17 @@ pub struct Instance<S> {
     pub time_floor: f64,
     /// FMI 3.0: the time of the last completed integrator step (the floor is the one before).
     pub last_step_time: f64,
+    /// Scratch of the partial-derivative functions (kept to allocate only on the first call).
+    pub partials: PartialsScratch,
+}
+
+/// The model's value references of a partial-derivative call and one column of the Jacobian
+/// (the adjoint's).
+#[derive(Default)]
+pub struct PartialsScratch {
+    pub unknowns: Vec<u32>,
+    pub knowns: Vec<u32>,
+    pub column: Vec<f64>,
 }
 
 impl<S: Mode> Instance<S> {
@@ -214,11 +228,15 @@ impl<S: Mode> Instance<S> {
         let description = factory.description();
         let states = description.continuous_states();
         let state_of = |i: usize| states.iter().position(|&(s, _)| s == i);
+        let derivative_of = |i: usize| states.iter().position(|&(_, d)| d == i);
         let vars: Vec<VarInfo> = description
             .variables
             .iter()
             .enumerate()
-            .map(|(i, v)| VarInfo::new(v, S::Version::value_reference(i, v), state_of(i)))
+            .map(|(i, v)| {
+                let vr = S::Version::value_reference(i, v);
+                VarInfo::new(v, vr, state_of(i), derivative_of(i))
+            })
             .collect();
         let by_vr = vars
             .iter()
@@ -256,6 +274,7 @@ impl<S: Mode> Instance<S> {
             state_names,
             time_floor: 0.0,
             last_step_time: 0.0,
+            partials: PartialsScratch::default(),
         }
     }
 

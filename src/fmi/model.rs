@@ -174,6 +174,10 @@ pub struct ModelDescription {
     /// What identifies the model beyond the description (e.g. the normalized robot it was
     /// built from); part of the GUID, not of the XML.
     pub identity: String,
+    /// The model computes partial derivatives ([`Behaviour::directional_derivative`]): FMI 2.0
+    /// `providesDirectionalDerivative`, FMI 3.0 `providesDirectionalDerivatives` and
+    /// `providesAdjointDerivatives`.
+    pub provides_derivatives: bool,
 }
 
 impl ModelDescription {
@@ -251,6 +255,22 @@ pub trait Behaviour: Send {
     /// Model Exchange: the importer accepted an integrator step at the current time and states.
     fn completed_integrator_step(&mut self) -> Result<(), String> {
         Ok(())
+    }
+
+    /// Partial derivatives at the current time, states and inputs (a model whose description
+    /// says `provides_derivatives`): `sensitivity = J seed`, `J[i][j]` the partial derivative
+    /// of `unknowns[i]` with respect to `knowns[j]`, both given by the Real value references
+    /// the model numbers its variables with. The layer has checked the lengths, that every
+    /// unknown is an output or (Model Exchange) a state derivative, and that every known is an
+    /// input or (Model Exchange) a continuous state.
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this model provides no partial derivatives".into())
     }
 }
 

@@ -136,6 +136,7 @@ mod tests {
             },
             log_categories: vec![],
             identity: String::new(),
+            provides_derivatives: false,
             variables: vec![Variable {
                 unit: Some("m"),
                 ..Variable::new(

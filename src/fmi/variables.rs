@@ -751,4 +751,15 @@ impl<M: DeclaredModel> Behaviour for Declared<M> {
     fn completed_integrator_step(&mut self) -> Result<(), String> {
         self.model.completed_integrator_step()
     }
+
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        self.model
+            .directional_derivative(unknowns, knowns, seed, sensitivity)
+    }
 }

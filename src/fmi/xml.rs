@@ -14,6 +14,31 @@ use super::LAYER_LOG_CATEGORIES;
 use super::model::{Causality, Initial, ModelDescription, Value, VarType, Variability, Variable};
 use super::units::{UNITS, unit_definition};
 
+/// The flags that say a model computes partial derivatives (FMI 2.0's, FMI 3.0's).
+const DERIVATIVE_FLAGS: [&str; 3] = [
+    "providesDirectionalDerivative",
+    "providesDirectionalDerivatives",
+    "providesAdjointDerivatives",
+];
+
+/// The attributes of `<ModelExchange>` or `<CoSimulation>`: the model identifier and a
+/// version's capability flags, the derivative flags "true" for a model that provides them.
+pub fn capability_attributes(
+    desc: &ModelDescription,
+    flags: &[(&'static str, &'static str)],
+) -> Vec<(&'static str, String)> {
+    let mut attrs = vec![("modelIdentifier", desc.model_identifier.clone())];
+    attrs.extend(flags.iter().map(|&(flag, value)| {
+        let value = if desc.provides_derivatives && DERIVATIVE_FLAGS.contains(&flag) {
+            "true"
+        } else {
+            value
+        };
+        (flag, value.to_owned())
+    }));
+    attrs
+}
+
 /// The `initial` that applies to a variable (the given one, or the standard's default for its
 /// causality and variability), or an error if the combination is not allowed (FMI 2.0,
 /// section 2.2.7, the tables of causality/variability and initial). `Ok(None)`: the variable

@@ -179,6 +179,7 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<GeneralPlanner
         )],
         variables: Vec::new(),
         identity: desc.to_resource(),
+        provides_derivatives: false,
     };
     let parameters = spec_of(desc, planner);
     let robot = desc.robot.clone();

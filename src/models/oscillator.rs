@@ -18,6 +18,9 @@ pub const VR_V0: u32 = 4;
 pub const VR_F: u32 = 5;
 pub const VR_X: u32 = 6;
 pub const VR_V: u32 = 7;
+/// Model Exchange: the derivatives of the states `x` and `v` (added after the declarations).
+pub const VR_DER_X: u32 = 8;
+pub const VR_DER_V: u32 = 9;
 /// Integer output: the number of steps taken.
 pub const VR_STEPS: u32 = 0;
 
@@ -54,6 +57,7 @@ fn meta() -> ModelDescription {
         log_categories: vec![],
         variables: vec![],
         identity: String::new(),
+        provides_derivatives: true,
     }
 }
 
@@ -192,6 +196,26 @@ pub fn exact_step(m: f64, c: f64, k: f64, force: f64, x: f64, v: f64, h: f64) ->
     (y + force / k, v_new)
 }
 
+impl Oscillator {
+    /// The partial derivative of the Real `unknown` with respect to the Real `known` (a state or
+    /// the input): `der(x) = v`, `der(v) = (F - c v - k x) / m`; the outputs `x` and `v` are
+    /// the states, functions of no input at the same instant.
+    fn partial(&self, unknown: u32, known: u32) -> Result<f64, String> {
+        let by_itself = f64::from(u8::from(unknown == known));
+        match (unknown, known) {
+            (VR_X | VR_V, VR_X | VR_V | VR_F) => Ok(by_itself),
+            (VR_DER_X, VR_X | VR_F) => Ok(0.0),
+            (VR_DER_X, VR_V) => Ok(1.0),
+            (VR_DER_V, VR_X) => Ok(-self.k / self.m),
+            (VR_DER_V, VR_V) => Ok(-self.c / self.m),
+            (VR_DER_V, VR_F) => Ok(1.0 / self.m),
+            _ => Err(format!(
+                "no partial derivative of vr {unknown} with respect to vr {known}"
+            )),
+        }
+    }
+}
+
 impl DeclaredModel for Oscillator {
     fn changed(&mut self, _causality: Causality) {}
 
@@ -264,6 +288,22 @@ impl Behaviour for Oscillator {
         }
         let (x, v) = self.current();
         dx.copy_from_slice(&[v, (self.force - self.c * v - self.k * x) / self.m]);
+        Ok(())
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        for (out, &unknown) in sensitivity.iter_mut().zip(unknowns) {
+            *out = 0.0;
+            for (&known, &s) in knowns.iter().zip(seed) {
+                *out += self.partial(unknown, known)? * s;
+            }
+        }
         Ok(())
     }
 }

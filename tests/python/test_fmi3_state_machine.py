@@ -477,7 +477,9 @@ def call(inst: Instance, function: str, var: Var | None, type_name: str | None) 
     if function == "fmi3GetVariableDependencies":
         return fn(c, fmu.first("output").vr, None, None, None, None, 0)
     if function in ("fmi3GetDirectionalDerivative", "fmi3GetAdjointDerivative"):
-        out, known = fmu.first("output"), fmu.first("parameter")
+        # A valid known is an input (or, in Model Exchange, a continuous state).
+        out = fmu.first("output")
+        known = next((v for v in fmu.variables if v.type == "Float64" and v.causality == "input"), out)
         return fn(c, vrs(out), 1, vrs(known), 1, (c_double * 1)(1.0), 1, (c_double * 1)(), 1)
     if function == "fmi3UpdateDiscreteStates":
         flags = [c_bool() for _ in range(5)]

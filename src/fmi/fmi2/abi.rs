@@ -27,7 +27,7 @@ use crate::fmi::calls::{
     apply_experiment, check_experiment, completed_integrator_step, do_step, set_time,
 };
 use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
-use crate::fmi::functions::{self, StateVector::*};
+use crate::fmi::functions::{self, PartialsCall, Product, StateVector::*};
 use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
 use crate::fmi::log::{self, Environment, LogSink};
 use crate::fmi::model::*;
@@ -645,29 +645,36 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 // ---------------------------------------------------------------------------------------
-// Capabilities this FMU does not have (see CS_CAPABILITIES and ME_CAPABILITIES).
+// Partial derivatives.
 
 #[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _unknown: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _known: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     const RULE: Rule = common("fmi2GetDirectionalDerivative", machine::GET_VALUES);
-    unsafe {
-        functions::refuse(
-            c,
-            &RULE,
-            format_args!(""),
-            "not supported (providesDirectionalDerivative=\"false\")",
-        )
-    }
+    let call = PartialsCall {
+        unknowns: unknown,
+        n_unknowns: n_unknown,
+        knowns: known,
+        n_knowns: n_known,
+        seed: dv_known,
+        n_seed: n_known,
+        sensitivity: dv_unknown,
+        n_sensitivity: n_unknown,
+    };
+    let flag = "providesDirectionalDerivative";
+    unsafe { functions::partial_derivatives(c, &RULE, flag, Product::Directional, call) }
 }
+
+// ---------------------------------------------------------------------------------------
+// Capabilities this FMU does not have (see CS_CAPABILITIES and ME_CAPABILITIES).
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(

@@ -73,9 +73,7 @@ fn write_description(desc: &ModelDescription) -> String {
         ("ModelExchange", ME_CAPABILITIES),
         ("CoSimulation", CS_CAPABILITIES),
     ] {
-        let mut attrs: Attrs = vec![("modelIdentifier", desc.model_identifier.clone())];
-        attrs.extend(flags.iter().map(|(k, v)| (*k, (*v).to_owned())));
-        out.empty(element, &attrs);
+        out.empty(element, &capability_attributes(desc, flags));
     }
 
     write_units(&mut out, desc);

@@ -30,7 +30,7 @@ use crate::fmi::calls::{
     apply_experiment, check_experiment, completed_integrator_step, do_step, set_time,
 };
 use crate::fmi::entry::{self, VrList, c_str, out_ref, set_checked, slice, slice_mut};
-use crate::fmi::functions::{self, StateVector::*};
+use crate::fmi::functions::{self, PartialsCall, Product, StateVector::*};
 use crate::fmi::instance::{self, Instance, VarInfo, common, cs, me};
 use crate::fmi::log::{self, Environment, LogSink};
 use crate::fmi::model::*;
@@ -988,52 +988,61 @@ const DERIVATIVES: &[Mode] = &[
     Terminated,
 ];
 
+#[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     instance: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _n_unknowns: usize,
-    _knowns: *const fmi3ValueReference,
-    _n_knowns: usize,
-    _seed: *const fmi3Float64,
-    _n_seed: usize,
-    _sensitivity: *mut fmi3Float64,
-    _n_sensitivity: usize,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut fmi3Float64,
+    n_sensitivity: usize,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetDirectionalDerivative", DERIVATIVES);
-    unsafe {
-        functions::refuse(
-            instance,
-            &RULE,
-            format_args!(""),
-            "not supported (providesDirectionalDerivatives=\"false\")",
-        )
-    }
-    .into()
+    let call = PartialsCall {
+        unknowns,
+        n_unknowns,
+        knowns,
+        n_knowns,
+        seed,
+        n_seed,
+        sensitivity,
+        n_sensitivity,
+    };
+    let flag = "providesDirectionalDerivatives";
+    unsafe { functions::partial_derivatives(instance, &RULE, flag, Product::Directional, call) }
+        .into()
 }
 
+#[allow(clippy::too_many_arguments)]
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     instance: fmi3Instance,
-    _unknowns: *const fmi3ValueReference,
-    _n_unknowns: usize,
-    _knowns: *const fmi3ValueReference,
-    _n_knowns: usize,
-    _seed: *const fmi3Float64,
-    _n_seed: usize,
-    _sensitivity: *mut fmi3Float64,
-    _n_sensitivity: usize,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut fmi3Float64,
+    n_sensitivity: usize,
 ) -> fmi3Status {
     const RULE: Rule = common("fmi3GetAdjointDerivative", DERIVATIVES);
-    unsafe {
-        functions::refuse(
-            instance,
-            &RULE,
-            format_args!(""),
-            "not supported (providesAdjointDerivatives=\"false\")",
-        )
-    }
-    .into()
+    let call = PartialsCall {
+        unknowns,
+        n_unknowns,
+        knowns,
+        n_knowns,
+        seed,
+        n_seed,
+        sensitivity,
+        n_sensitivity,
+    };
+    let flag = "providesAdjointDerivatives";
+    unsafe { functions::partial_derivatives(instance, &RULE, flag, Product::Adjoint, call) }.into()
 }
 
 /// The refusal of the Configuration and Reconfiguration Mode functions.

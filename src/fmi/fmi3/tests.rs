@@ -339,6 +339,93 @@ fn fmu_states_do_not_cross_fmi_versions_or_interfaces() {
     );
 }
 
+/// `sensitivity` of fmi3GetDirectionalDerivative (`Directional`) or fmi3GetAdjointDerivative.
+fn partials(
+    fmu: &Fmu,
+    adjoint: bool,
+    unknowns: &[&str],
+    knowns: &[&str],
+    seed: &[f64],
+) -> (fmi3Status, Vec<f64>) {
+    let (u, k): (Vec<u32>, Vec<u32>) = (
+        unknowns.iter().map(|n| vr(n)).collect(),
+        knowns.iter().map(|n| vr(n)).collect(),
+    );
+    let n_out = if adjoint { k.len() } else { u.len() };
+    let mut out = vec![f64::NAN; n_out];
+    let f = if adjoint {
+        fmi3GetAdjointDerivative
+    } else {
+        fmi3GetDirectionalDerivative
+    };
+    let status = unsafe {
+        f(
+            fmu.c,
+            u.as_ptr(),
+            u.len(),
+            k.as_ptr(),
+            k.len(),
+            seed.as_ptr(),
+            seed.len(),
+            out.as_mut_ptr(),
+            n_out,
+        )
+    };
+    (status, out)
+}
+
+/// Model Exchange at the start state (x = 1, v = 0, m = 1, c = 0.5, k = 4): the Jacobian of
+/// (der(x), der(v)) with respect to (x, v, F), forward and as its transpose; wrong lengths
+/// and knowns that are no state or input are refused.
+#[test]
+fn directional_and_adjoint_derivatives_are_the_jacobian_and_its_transpose() {
+    let fmu = Fmu::new(Interface::ModelExchange);
+    fmu.init();
+    let (unknowns, knowns) = (["der(x)", "der(v)"], ["x", "v", "F"]);
+    let jacobian = [[0.0, 1.0, 0.0], [-4.0, -0.5, 1.0]];
+    let seed = [0.3, -1.1, 2.0];
+    let (status, forward) = partials(&fmu, false, &unknowns, &knowns, &seed);
+    assert_eq!(status, fmi3Status::OK, "{}", fmu.last());
+    for (row, value) in jacobian.iter().zip(&forward) {
+        assert_eq!(
+            *value,
+            row.iter().zip(&seed).map(|(j, s)| j * s).sum::<f64>()
+        );
+    }
+    let (status, adjoint) = partials(&fmu, true, &unknowns, &knowns, &[2.0, -3.0]);
+    assert_eq!(status, fmi3Status::OK, "{}", fmu.last());
+    for (j, value) in adjoint.iter().enumerate() {
+        assert_eq!(*value, 2.0 * jacobian[0][j] - 3.0 * jacobian[1][j]);
+    }
+    let mut out = [0.0; 2];
+    let r = [vr("der(x)"), vr("x")];
+    let status = unsafe {
+        fmi3GetDirectionalDerivative(
+            fmu.c,
+            r.as_ptr(),
+            1,
+            r[1..].as_ptr(),
+            1,
+            seed.as_ptr(),
+            2,
+            out.as_mut_ptr(),
+            1,
+        )
+    };
+    assert_eq!(status, fmi3Status::Error);
+    assert!(
+        fmu.last()
+            .contains("nSeed = 2 and nSensitivity = 1 must be 1 and 1"),
+        "{}",
+        fmu.last()
+    );
+    let fmu = Fmu::new(Interface::ModelExchange);
+    fmu.init();
+    let (status, _) = partials(&fmu, true, &["der(v)"], &["k"], &[1.0]);
+    assert_eq!(status, fmi3Status::Error);
+    assert!(fmu.last().contains("fmi3GetAdjointDerivative: known vr 3 (\"k\") is neither an input nor a continuous state"), "{}", fmu.last());
+}
+
 #[test]
 fn unsupported_capabilities_say_why() {
     for (what, words) in [
@@ -347,7 +434,6 @@ fn unsupported_capabilities_say_why() {
         ("configuration", "no structural parameters"),
         ("event mode", "no Event Mode in Co-Simulation"),
         ("output derivatives", "maxOutputDerivativeOrder"),
-        ("directional", "providesDirectionalDerivatives"),
         ("partition", "Scheduled Execution"),
     ] {
         let fmu = Fmu::new(Interface::CoSimulation);
@@ -367,20 +453,6 @@ fn unsupported_capabilities_say_why() {
                 "output derivatives" => {
                     fmu.init();
                     fmi3GetOutputDerivatives(fmu.c, &r, 1, null(), null_mut(), 1)
-                }
-                "directional" => {
-                    fmu.init();
-                    fmi3GetDirectionalDerivative(
-                        fmu.c,
-                        null(),
-                        0,
-                        null(),
-                        0,
-                        null(),
-                        0,
-                        null_mut(),
-                        0,
-                    )
                 }
                 _ => fmi3ActivateModelPartition(fmu.c, 0, 0.0),
             }
@@ -508,10 +580,19 @@ fn the_version_agrees_with_the_model_description() {
         Fmi3::TIME_VR.unwrap()
     );
     assert!(xml.contains(&time));
+    // The oscillator provides partial derivatives: those flags say "true".
     let flags = Fmi3::model_exchange_capabilities()
         .into_iter()
-        .chain(Fmi3::co_simulation_capabilities());
-    for (flag, value) in flags {
+        .chain(Fmi3::co_simulation_capabilities())
+        .collect::<Vec<_>>();
+    let attributes = crate::fmi::xml::capability_attributes(&desc, &flags);
+    for (flag, value) in &attributes[1..] {
+        let derivatives = flag.starts_with("provides") && flag.contains("Derivative");
+        assert_eq!(
+            value == "true",
+            derivatives || flags.contains(&(flag, "true")),
+            "{flag}"
+        );
         assert!(xml.contains(&format!("{flag}=\"{value}\"")), "{flag}");
     }
     assert!(xml.contains(&format!("{}=\"{}\"", Fmi3::TOKEN, guid(&desc))));

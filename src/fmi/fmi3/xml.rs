@@ -84,9 +84,7 @@ fn write_description(desc: &ModelDescription) -> String {
         ("ModelExchange", me_capabilities()),
         ("CoSimulation", cs_capabilities()),
     ] {
-        let mut attrs: Attrs = vec![("modelIdentifier", desc.model_identifier.clone())];
-        attrs.extend(flags.iter().map(|(k, v)| (*k, (*v).to_owned())));
-        out.empty(element, &attrs);
+        out.empty(element, &capability_attributes(desc, &flags));
     }
 
     write_units(&mut out, desc);

@@ -356,6 +356,7 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlan
         )],
         variables: Vec::new(),
         identity: desc.to_resource(),
+        provides_derivatives: false,
     };
     let parameters = PlanParameters::of(desc, planner);
     let robot = desc.robot.clone();

@@ -379,6 +379,7 @@ pub fn factory(desc: &RobotDescription) -> DeclaredFactory<SpaceRobot> {
         )],
         variables: Vec::new(),
         identity: desc.to_resource(),
+        provides_derivatives: false,
     };
     let owned = desc.clone();
     let mut variables = declarations(&desc.robot);

@@ -65,6 +65,7 @@ fn test_description() -> ModelDescription {
         },
         log_categories: vec![("logModel".into(), "model messages".into())],
         identity: String::new(),
+        provides_derivatives: false,
         variables: vec![
             Variable {
                 min: Some(-10.0),

@@ -219,3 +219,117 @@ fn a_model_exchange_state_restores_bit_identically_and_not_into_co_simulation() 
         cs.last_message()
     );
 }
+
+fn directional(fmu: &Fmu, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> (Status, Vec<f64>) {
+    let mut out = vec![f64::NAN; unknowns.len()];
+    let status = unsafe {
+        fmi2GetDirectionalDerivative(
+            fmu.c,
+            unknowns.as_ptr(),
+            unknowns.len(),
+            knowns.as_ptr(),
+            knowns.len(),
+            seed.as_ptr(),
+            out.as_mut_ptr(),
+        )
+    };
+    (status, out)
+}
+
+/// The oscillator's Jacobian through fmi2GetDirectionalDerivative against central
+/// differences of its own fmi2GetReal of `der(x)`, `der(v)` and the outputs, for several seeds.
+#[test]
+fn directional_derivatives_match_central_differences_of_the_derivatives() {
+    use oscillator::{VR_DER_V, VR_DER_X, VR_F, VR_V, VR_X};
+    let fmu = me_oscillator();
+    assert_eq!(
+        fmu.set_r(&[oscillator::VR_M, VR_F], &[2.0, 1.5]),
+        Status::OK
+    );
+    to_continuous_time(&fmu);
+    let (x0, f0) = ([0.3, -0.2], 1.5);
+    let unknowns = [VR_DER_X, VR_DER_V, VR_X, VR_V];
+    let knowns = [VR_X, VR_V, VR_F];
+    let values = |x: [f64; 2], f: f64| {
+        unsafe { fmi2SetContinuousStates(fmu.c, x.as_ptr(), 2) };
+        assert_eq!(fmu.set_r(&[VR_F], &[f]), Status::OK);
+        unknowns.map(|vr| fmu.get_r(vr))
+    };
+    for seed in [
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [0.7, -1.3, 2.1],
+    ] {
+        let h = 1e-6;
+        let plus = values([x0[0] + h * seed[0], x0[1] + h * seed[1]], f0 + h * seed[2]);
+        let minus = values([x0[0] - h * seed[0], x0[1] - h * seed[1]], f0 - h * seed[2]);
+        values(x0, f0);
+        let (status, exact) = directional(&fmu, &unknowns, &knowns, &seed);
+        assert_eq!(status, Status::OK, "{}", fmu.last_message());
+        for i in 0..unknowns.len() {
+            let central = (plus[i] - minus[i]) / (2.0 * h);
+            assert!(
+                (exact[i] - central).abs() <= 1e-6 * central.abs().max(1.0),
+                "seed {seed:?}, unknown {}: {} vs {central}",
+                unknowns[i],
+                exact[i]
+            );
+        }
+    }
+    // The closed form: der(v) = (F - c v - k x) / m with m = 2, c = 0.5, k = 4.
+    let (_, row) = directional(&fmu, &[VR_DER_V], &knowns, &[1.0, 10.0, 100.0]);
+    assert_eq!(row, [-4.0 / 2.0 - 0.5 / 2.0 * 10.0 + 100.0 / 2.0]);
+}
+
+/// Co-Simulation: outputs with respect to the input only (no feedthrough: 0); every argument
+/// checked, with a message; a model that provides no derivatives refuses.
+#[test]
+fn directional_derivative_arguments_are_checked() {
+    use oscillator::{VR_DER_X, VR_F, VR_M, VR_V, VR_X};
+    let fmu = Fmu::osc();
+    fmu.init();
+    let (status, out) = directional(&fmu, &[VR_X, VR_V], &[VR_F], &[1.0]);
+    assert_eq!((status, out), (Status::OK, vec![0.0, 0.0]));
+    let refusals: [(&[u32], &[u32], &str); 4] = [
+        (&[VR_X], &[VR_X], "known vr 6 (\"x\") is no input"),
+        (
+            &[VR_M],
+            &[VR_F],
+            "unknown vr 0 (\"m\") is neither an output nor a state derivative",
+        ),
+        (&[VR_X], &[VR_M], "known vr 0 (\"m\") is no input"),
+        (&[77], &[VR_F], "no Real variable with value reference 77"),
+    ];
+    for (unknowns, knowns, words) in refusals {
+        fmu.inst().mode = Mode::StepComplete;
+        let (status, _) = directional(&fmu, unknowns, knowns, &[1.0]);
+        assert_eq!(status, Status::Error);
+        assert!(fmu.last_message().contains(words), "{}", fmu.last_message());
+    }
+    fmu.inst().mode = Mode::StepComplete;
+    let mut out = [0.0];
+    let status = unsafe {
+        fmi2GetDirectionalDerivative(fmu.c, &VR_X, 1, &VR_F, 1, null(), out.as_mut_ptr())
+    };
+    assert_eq!(status, Status::Error);
+    assert!(
+        fmu.last_message().contains("seed is NULL"),
+        "{}",
+        fmu.last_message()
+    );
+
+    let me = me_oscillator();
+    to_continuous_time(&me);
+    let (status, out) = directional(&me, &[VR_DER_X], &[VR_V], &[2.0]);
+    assert_eq!((status, out), (Status::OK, vec![2.0]));
+
+    let test = Fmu::test();
+    test.init();
+    let (status, _) = directional(&test, &[R_Y], &[R_U], &[1.0]);
+    assert_eq!(status, Status::Error);
+    assert_eq!(
+        test.last_message(),
+        "fmi2GetDirectionalDerivative: not supported (providesDirectionalDerivative=\"false\")"
+    );
+}

@@ -24,10 +24,19 @@ fn the_version_agrees_with_the_model_description() {
         );
     }
     assert_eq!(Fmi2::TIME_VR, None);
+    // The oscillator provides partial derivatives: those flags say "true".
     let flags = Fmi2::model_exchange_capabilities()
         .into_iter()
-        .chain(Fmi2::co_simulation_capabilities());
-    for (flag, value) in flags {
+        .chain(Fmi2::co_simulation_capabilities())
+        .collect::<Vec<_>>();
+    let attributes = crate::fmi::xml::capability_attributes(&desc, &flags);
+    for (flag, value) in &attributes[1..] {
+        let derivatives = flag.starts_with("provides") && flag.contains("Derivative");
+        assert_eq!(
+            value == "true",
+            derivatives || flags.contains(&(flag, "true")),
+            "{flag}"
+        );
         assert!(xml.contains(&format!("{flag}=\"{value}\"")), "{flag}");
     }
     assert!(xml.contains(&format!("guid=\"{}\"", guid(&desc))));
@@ -50,13 +59,15 @@ fn shared_functions_use_the_fmi2_spellings() {
             fmu.last_message(),
             "fmi2DeSerializeFMUstate: FMUstate is NULL"
         );
+        fmu.inst().mode = Mode::StepComplete;
+        let (m, mut out) = (oscillator::VR_M, 0.0);
         assert_eq!(
-            fmi2GetDirectionalDerivative(fmu.c, null(), 0, null(), 0, null(), null_mut()),
+            fmi2GetDirectionalDerivative(fmu.c, &m, 1, &m, 1, &1.0, &mut out),
             Status::Error
         );
         assert_eq!(
             fmu.last_message(),
-            "fmi2GetDirectionalDerivative: not supported (providesDirectionalDerivative=\"false\")"
+            "fmi2GetDirectionalDerivative: unknown vr 0 (\"m\") is neither an output nor a state derivative"
         );
     }
     let messages = fmu.messages.clone();

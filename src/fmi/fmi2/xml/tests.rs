@@ -91,6 +91,7 @@ fn sample() -> ModelDescription {
     use Variability as V;
     ModelDescription {
         identity: String::new(),
+        provides_derivatives: false,
         model_name: "Sample model".into(),
         model_identifier: "Sample".into(),
         description: TRICKY.into(),
