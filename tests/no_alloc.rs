@@ -440,3 +440,61 @@ fn fmi3_do_step_and_the_model_exchange_loop_do_not_allocate() {
     assert_eq!(n, 0, "fmi3 Model Exchange loop: {n} allocations");
     unsafe { dll::fmi3FreeInstance(c) };
 }
+
+/// fmi2GetDirectionalDerivative (Model Exchange, the Oscillator's Jacobian of its derivatives
+/// and outputs with respect to its states and input) once warm.
+#[test]
+fn fmi2_get_directional_derivative_does_not_allocate() {
+    use spacerobot_fmu::fmi::fmi2::abi::instantiate_with_sink;
+    use spacerobot_fmu::fmi::fmi2::types::{fmi2EventInfo, fmi2ModelExchange};
+    use spacerobot_fmu::models::oscillator;
+    let description = oscillator::description();
+    let instance = instantiate_with_sink(
+        dll::ALL,
+        Some("alloc-partials"),
+        fmi2ModelExchange,
+        Some(&spacerobot_fmu::fmi::guid(&description)),
+        None,
+        false,
+        false,
+        Box::new(|_, _, _| {}),
+    )
+    .expect("instantiates");
+    let c = Box::into_raw(instance) as spacerobot_fmu::fmi::fmi2::types::fmi2Component;
+    let unknowns = [
+        oscillator::VR_DER_X,
+        oscillator::VR_DER_V,
+        oscillator::VR_X,
+        oscillator::VR_V,
+    ];
+    let knowns = [oscillator::VR_X, oscillator::VR_V, oscillator::VR_F];
+    let mut sensitivity = [0.0; 4];
+    let mut partials = |seed: &[f64; 3]| unsafe {
+        let status = dll::fmi2GetDirectionalDerivative(
+            c,
+            unknowns.as_ptr(),
+            unknowns.len(),
+            knowns.as_ptr(),
+            knowns.len(),
+            seed.as_ptr(),
+            sensitivity.as_mut_ptr(),
+        );
+        assert_eq!(status, Status::OK);
+    };
+    unsafe {
+        assert_eq!(dll::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::OK);
+        assert_eq!(dll::fmi2EnterInitializationMode(c), Status::OK);
+        assert_eq!(dll::fmi2ExitInitializationMode(c), Status::OK);
+        let mut info = fmi2EventInfo::default();
+        assert_eq!(dll::fmi2NewDiscreteStates(c, &mut info), Status::OK);
+        assert_eq!(dll::fmi2EnterContinuousTimeMode(c), Status::OK);
+    }
+    partials(&[1.0, 0.0, 0.0]); // warm-up: the layer's scratch grows once
+    let n = allocations(|| {
+        for k in 0..100 {
+            partials(&[1.0, f64::from(k), -0.5]);
+        }
+    });
+    unsafe { dll::fmi2FreeInstance(c) };
+    assert_eq!(n, 0, "{n} allocations in 100 calls");
+}
