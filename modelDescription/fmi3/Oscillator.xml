@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Oscillator" instantiationToken="{94950859-4ac7-596f-ac60-73c586325c1b}" description="Damped spring-mass oscillator m x&apos;&apos; + c x&apos; + k x = F, solved exactly over each communication step" version="1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Oscillator" instantiationToken="{0fa075b5-ae12-5c7b-8a3b-210c7fbbdf4c}" description="Damped spring-mass oscillator m x&apos;&apos; + c x&apos; + k x = F, solved exactly over each communication step" version="1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Oscillator" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Oscillator" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -56,9 +56,9 @@
     <Float64 name="der(v)" valueReference="11" description="time derivative of v" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="8"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="7" dependencies="0 7 8"/>
-    <Output valueReference="8" dependencies="0 7 8"/>
-    <Output valueReference="9" dependencies="0 7 8"/>
+    <Output valueReference="7" dependencies="7 8"/>
+    <Output valueReference="8" dependencies="7 8"/>
+    <Output valueReference="9" dependencies="7 8"/>
     <ContinuousStateDerivative valueReference="10"/>
     <ContinuousStateDerivative valueReference="11"/>
     <InitialUnknown valueReference="7"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{6dcf5298-77b8-5453-a0d4-1beb63807c15}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{1b7a940d-09f5-5c99-ad84-26e66436c438}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -280,49 +280,49 @@
     <Float64 name="der(balance.current[2])" valueReference="161" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="110"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="60" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="61" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="62" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="63" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="64" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="65" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="66" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="67" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="68" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="69" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="70" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="95" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="96" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="97" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="98" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="99" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="100" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="101" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="102" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="103" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="104" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="105" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="106" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="107" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="108" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="109" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="110" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="111" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="112" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="113" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="114" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="60" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="61" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="62" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="63" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="64" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="65" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="66" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="67" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="68" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="69" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="70" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="95" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="96" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="97" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="98" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="99" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="100" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="101" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="102" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="103" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="104" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="105" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="106" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="107" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="108" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="109" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="110" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="111" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="112" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="113" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="114" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
     <Output valueReference="115"/>
     <Output valueReference="116"/>
     <Output valueReference="117"/>
     <Output valueReference="118"/>
-    <Output valueReference="119" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="120" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="121" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="122" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="123" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="124" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="125" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="126" dependencies="0 60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="119" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="120" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="121" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="122" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="123" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="124" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="125" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="126" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
     <ContinuousStateDerivative valueReference="137"/>
     <ContinuousStateDerivative valueReference="138"/>
     <ContinuousStateDerivative valueReference="139"/>

@@ -104,6 +104,10 @@ pub struct Variable {
     /// (ModelStructure). `None`: depends on everything (attribute left out);
     /// `Some(vec![])`: depends on nothing.
     pub dependencies: Option<Vec<String>>,
+    /// An output that is a function of time itself, not only through the continuous states
+    /// and inputs (a planner's sample of its plan): FMI 3.0 lists `time` among its
+    /// dependencies. A model's outputs that depend on time only through its states do not.
+    pub explicit_time: bool,
     /// Model Exchange: this variable is the time derivative of the continuous state named here
     /// (FMI `derivative`). The order of these variables in the description is the order of the
     /// state vector `x`.
@@ -135,6 +139,7 @@ impl Variable {
             min: None,
             max: None,
             dependencies: None,
+            explicit_time: false,
             derivative_of: None,
             nominal: None,
         }

@@ -78,6 +78,8 @@ pub struct Declaration<M> {
     pub max: Option<f64>,
     /// For outputs: `None` depends on every input, `Some(vec![])` on none.
     pub dependencies: Option<Vec<String>>,
+    /// An output that is a function of time itself (see [`Variable::explicit_time`]).
+    pub explicit_time: bool,
     /// Model Exchange: this variable is the continuous state `x[k]`.
     pub state: Option<usize>,
     pub nominal: Option<f64>,
@@ -127,6 +129,7 @@ impl<M: 'static> Declaration<M> {
             min: None,
             max: None,
             dependencies: None,
+            explicit_time: false,
             state: None,
             nominal: None,
             typed: T::typed(AccessOf(access)).0,
@@ -283,6 +286,15 @@ impl<M: 'static> Declaration<M> {
     pub fn variability(self, variability: Variability) -> Self {
         Declaration {
             variability,
+            ..self
+        }
+    }
+
+    /// An output that is a function of time itself, not only through the states (a sample of
+    /// a plan at the current time).
+    pub fn explicit_time(self) -> Self {
+        Declaration {
+            explicit_time: true,
             ..self
         }
     }
@@ -453,6 +465,7 @@ impl<M: DeclaredModel> Declarations<M> {
                     min: d.min,
                     max: d.max,
                     dependencies: d.dependencies.clone(),
+                    explicit_time: d.explicit_time,
                     derivative_of: match &d.typed {
                         Typed::Real(Access::Derivative(k)) => self
                             .list

@@ -364,6 +364,12 @@ fn check_dependencies(desc: &ModelDescription, problems: &mut Vec<String>) {
         .map(|v| (v.name.as_str(), v))
         .collect();
     for v in &desc.variables {
+        if v.explicit_time && v.causality != Causality::Output {
+            problems.push(format!(
+                "variable {:?}: only an output is declared a function of time itself",
+                v.name
+            ));
+        }
         let Some(deps) = &v.dependencies else {
             continue;
         };

@@ -188,8 +188,8 @@ fn write_variable(out: &mut XmlOut, vr: u32, v: &Variable, derivative: Option<u3
     }
 }
 
-/// Outputs (every output, its dependencies: the declared inputs, every continuous state and
-/// `time`, or all knowns), the continuous-state derivatives in the order of the state vector,
+/// Outputs (every output, its dependencies: the declared inputs, every continuous state and,
+/// for an output of time itself, `time`; or all knowns), the continuous-state derivatives in the order of the state vector,
 /// and the initial unknowns (the set of both standards), each in ascending value reference.
 fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
     out.start("ModelStructure", &vec![]);
@@ -199,7 +199,9 @@ fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
         }
         let mut attrs: Attrs = vec![("valueReference", value_reference(i).to_string())];
         if let Some(deps) = output_dependencies(desc, v) {
-            let list: Vec<String> = std::iter::once(TIME_VR)
+            let time = v.explicit_time.then_some(TIME_VR);
+            let list: Vec<String> = time
+                .into_iter()
                 .chain(deps.into_iter().map(value_reference))
                 .map(|vr| vr.to_string())
                 .collect();

@@ -368,7 +368,14 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlan
         sample: Sample::default(),
         general_sample: GeneralSample::default(),
     };
-    let mut variables = declarations(&desc.robot);
+    // The planner has no states: its outputs sample the plan at the current time.
+    let mut variables: Vec<_> = declarations(&desc.robot)
+        .into_iter()
+        .map(|d| match d.causality {
+            Causality::Output => d.explicit_time(),
+            _ => d,
+        })
+        .collect();
     robot_parameters::name_joints(&desc.robot, &mut variables);
     Ok(DeclaredFactory::new(meta, variables, make))
 }
