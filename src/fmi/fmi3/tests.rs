@@ -597,3 +597,33 @@ fn the_version_agrees_with_the_model_description() {
     }
     assert!(xml.contains(&format!("{}=\"{}\"", Fmi3::TOKEN, guid(&desc))));
 }
+
+/// `time` is listed among an output's dependencies exactly when the output is a function of
+/// time itself (OMSimulator reads a listed value reference 0 as a bad index).
+#[test]
+fn only_outputs_of_time_itself_list_time() {
+    use crate::fmi::fmi3::Fmi3;
+    use crate::fmi::version::Version;
+    let mut desc = oscillator::description();
+    let v = desc.variables.iter_mut().find(|v| v.name == "v").unwrap();
+    v.explicit_time = true;
+    let xml = Fmi3::try_model_description_xml(&desc).unwrap();
+    let output = |name: &str| {
+        let line = format!("<Output valueReference=\"{}\"", vr(name));
+        xml.lines().find(|l| l.contains(&line)).unwrap().to_string()
+    };
+    assert!(
+        output("x").contains("dependencies=\"7 8\""),
+        "{}",
+        output("x")
+    );
+    assert!(
+        output("v").contains("dependencies=\"0 7 8\""),
+        "{}",
+        output("v")
+    );
+    let local = desc.variables.iter_mut().find(|v| v.name == "x0").unwrap();
+    local.explicit_time = true;
+    let problems = Fmi3::try_model_description_xml(&desc).unwrap_err();
+    assert!(problems.contains("only an output is declared a function of time itself"));
+}
