@@ -104,6 +104,10 @@ pub struct Variable {
     /// (ModelStructure). `None`: depends on everything (attribute left out);
     /// `Some(vec![])`: depends on nothing.
     pub dependencies: Option<Vec<String>>,
+    /// An output that is a function of time itself, not only through the continuous states
+    /// and inputs (a planner's sample of its plan): FMI 3.0 lists `time` among its
+    /// dependencies. A model's outputs that depend on time only through its states do not.
+    pub explicit_time: bool,
     /// Model Exchange: this variable is the time derivative of the continuous state named here
     /// (FMI `derivative`). The order of these variables in the description is the order of the
     /// state vector `x`.
@@ -135,6 +139,7 @@ impl Variable {
             min: None,
             max: None,
             dependencies: None,
+            explicit_time: false,
             derivative_of: None,
             nominal: None,
         }
@@ -174,6 +179,10 @@ pub struct ModelDescription {
     /// What identifies the model beyond the description (e.g. the normalized robot it was
     /// built from); part of the GUID, not of the XML.
     pub identity: String,
+    /// The model computes partial derivatives ([`Behaviour::directional_derivative`]): FMI 2.0
+    /// `providesDirectionalDerivative`, FMI 3.0 `providesDirectionalDerivatives` and
+    /// `providesAdjointDerivatives`.
+    pub provides_derivatives: bool,
 }
 
 impl ModelDescription {
@@ -251,6 +260,22 @@ pub trait Behaviour: Send {
     /// Model Exchange: the importer accepted an integrator step at the current time and states.
     fn completed_integrator_step(&mut self) -> Result<(), String> {
         Ok(())
+    }
+
+    /// Partial derivatives at the current time, states and inputs (a model whose description
+    /// says `provides_derivatives`): `sensitivity = J seed`, `J[i][j]` the partial derivative
+    /// of `unknowns[i]` with respect to `knowns[j]`, both given by the Real value references
+    /// the model numbers its variables with. The layer has checked the lengths, that every
+    /// unknown is an output or (Model Exchange) a state derivative, and that every known is an
+    /// input or (Model Exchange) a continuous state.
+    fn directional_derivative(
+        &mut self,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _seed: &[f64],
+        _sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this model provides no partial derivatives".into())
     }
 }
 

@@ -179,6 +179,7 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<GeneralPlanner
         )],
         variables: Vec::new(),
         identity: desc.to_resource(),
+        provides_derivatives: false,
     };
     let parameters = spec_of(desc, planner);
     let robot = desc.robot.clone();
@@ -189,7 +190,14 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<GeneralPlanner
         plan: None,
         sample: GeneralSample::default(),
     };
-    let mut variables = declarations(&desc.robot);
+    // The planner has no states: its outputs sample the plan at the current time.
+    let mut variables: Vec<_> = declarations(&desc.robot)
+        .into_iter()
+        .map(|d| match d.causality {
+            Causality::Output => d.explicit_time(),
+            _ => d,
+        })
+        .collect();
     robot_parameters::name_joints(&desc.robot, &mut variables);
     Ok(DeclaredFactory::new(meta, variables, make))
 }
