@@ -128,7 +128,8 @@ def test_refused_samples_carry_the_fmus_message_and_the_study_completes(study, s
 
 
 def test_zero_spread_gives_the_nominal_run_and_the_demos_attitude_error(tmp_path):
-    nominal_study = uncertainty.make_study(FMU_DIR, samples=4, spread=0.0, chunk_size=2)
+    # at the demo's step (the studies' default is coarser)
+    nominal_study = uncertainty.make_study(FMU_DIR, samples=4, spread=0.0, chunk_size=2, step=scenario.STEP)
     df = engine.run_study(nominal_study, tmp_path, workers=0, progress=False).table.to_pandas()
     nominal = uncertainty.nominal_row(nominal_study)
     for name, value in nominal_study.config["nominal"].items():

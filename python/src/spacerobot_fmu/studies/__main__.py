@@ -7,11 +7,11 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..paper.scenario import fmu_paths
-from ..paths import default_fmu_dir, default_out_dir, require
+from ..paths import default_fmu_dir, default_out_dir
 from . import engine
 from .arguments import assignments
 from .kinds import KINDS
+from .system import DEFAULT_ROBOT, fmu_paths
 
 
 def parser() -> argparse.ArgumentParser:
@@ -20,12 +20,16 @@ def parser() -> argparse.ArgumentParser:
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--out", help="output directory (default dist/studies/<kind>)")
     common.add_argument("--fmus", default=str(default_fmu_dir()), help="directory holding the FMUs")
+    common.add_argument("--robot", default=DEFAULT_ROBOT,
+                        help=f"the robot FMU's model identifier, <ROBOT>.fmu in --fmus (default {DEFAULT_ROBOT}, the "
+                             "paper's); its planner is the one its robot.toml names")
     common.add_argument("--workers", type=int, default=None,
                         help="LocalCluster worker processes (default: one per core); 0 = serially in this process")
     common.add_argument("--scheduler", default=None,
                         help=f"address of an existing Dask scheduler (default ${engine.SCHEDULER_ENV} if set; "
                              "'' for none)")
-    common.add_argument("--chunk-size", type=int, default=16, help="samples per task")
+    common.add_argument("--chunk-size", type=int, default=None,
+                        help="samples per task (default 16; 2 for a 3D reachability map, whose points take seconds)")
     common.add_argument("--resume", action="store_true", help="continue the study in --out, skipping finished chunks")
     common.add_argument("--overwrite", action="store_true", help="discard a study already in --out")
     common.add_argument("--planner-param", action="append", metavar="NAME=VALUE",
@@ -40,8 +44,7 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
-    paths = fmu_paths(args.fmus)
-    require(paths.values())
+    paths = fmu_paths(args.fmus, args.robot)
     out = Path(args.out) if args.out else default_out_dir() / "studies" / args.kind
     planner_params = assignments(args.planner_param, paths["planner"], "--planner-param")
     kind = KINDS[args.kind]

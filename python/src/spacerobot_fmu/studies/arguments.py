@@ -19,6 +19,14 @@ def grid(text: str) -> list[float]:
     return [float(v) for v in text.split(",") if v.strip()]
 
 
+def linear_grid(text: str) -> list[float]:
+    """'-20,0,20' or 'START:STOP:N' (N values spaced evenly from START to STOP)."""
+    if ":" in text:
+        start, stop, n = text.split(":")
+        return [float(v) for v in np.round(np.linspace(float(start), float(stop), int(n)), 9)]
+    return [float(v) for v in text.split(",") if v.strip()]
+
+
 def assignments(items: list[str], fmu: Path, what: str) -> dict:
     """NAME=VALUE pairs for parameters the FMU declares, each converted to its FMI type."""
     declared = variables(fmu)

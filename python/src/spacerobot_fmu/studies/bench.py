@@ -1,7 +1,8 @@
-"""Throughput of the uncertainty study's sample (10 s planner -> robot co-simulation at 1 ms) and
-where its time goes.
+"""Throughput of the uncertainty study's sample (the planner -> robot co-simulation to the end of
+the motion at the studies' default step) and where its time goes, for each robot (default the
+paper's SpaceRobot, 10 s, and the 3D Servicer, 20 s).
 
-    python -m spacerobot_fmu.studies.bench [--samples 32] [--out dist/studies/bench.json]
+    python -m spacerobot_fmu.studies.bench [--robots SpaceRobot,Servicer] [--samples 32] [--out dist/studies/bench.json]
 
 1. bare loop: the same co-simulation (CoSimulation.reset + run, the study's recorder) in one
    process, no engine: the cost of a sample itself;
@@ -10,7 +11,9 @@ where its time goes.
 3. what a sample's time is: the FMUs' own work (the same calls with the recorded inputs, bare
    ctypes), the price of a ctypes call, the same loop through FMPy's wrapper methods, and the
    master's Python around the calls;
-4. communication steps larger than 1 ms: time per sample and how far the results move.
+4. communication steps from 1 ms up: time per sample and how far the results move against 1 ms
+   (the final base yaw, a 3D robot's final base attitude as the angle between the two, the
+   final joints, the peak current and voltage).
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 
 from ..paths import default_fmu_dir, default_out_dir
 from . import engine, uncertainty, worker
@@ -161,6 +165,10 @@ def profile(sim, config) -> dict:
     }
 
 
+def _error_vector(m: dict) -> np.ndarray:
+    return m["base.attitude_error"] * np.array([m[f"base.attitude_error_axis.{c}"] for c in "xyz"])
+
+
 def step_sizes(sim, config, steps=(1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1)) -> list[dict]:
     params = {"planner": config["planner"], "robot": config["robot"]}
     joint_list = [tuple(j) for j in config["joints"]]
@@ -170,13 +178,16 @@ def step_sizes(sim, config, steps=(1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1)) -> 
         t0 = time.perf_counter()
         sim.run(config["stop_time"], h)
         dt = time.perf_counter() - t0
-        m = uncertainty.metrics(sim.results(), joint_list, config["V_max"])
+        m = uncertainty.metrics(sim.results(), joint_list, config["V_max"], config["attitude"])
         if ref is None:
             ref = m
         joints = [k for k in m if ".q_error" in k]
         rows.append({
             "step": h, "sample_s": dt,
             "d_base_theta_final": abs(m["base.theta_final"] - ref["base.theta_final"]),
+            # the plan is the same at every step: the change of the error rotation is the robot's
+            "d_base_attitude": float(np.linalg.norm(_error_vector(m) - _error_vector(ref))) if config["attitude"]
+            else math.nan,
             "d_joints_final": max(abs(m[k] - ref[k]) for k in joints),
             "d_peak_current": m["peak_current"] - ref["peak_current"],
             "d_peak_voltage": m["peak_voltage"] - ref["peak_voltage"],
@@ -184,47 +195,59 @@ def step_sizes(sim, config, steps=(1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1)) -> 
     return rows
 
 
+def bench_robot(fmu_dir: str, robot: str, samples: int, repeat: int, with_steps: bool) -> dict:
+    """The bench of one robot, printed as it goes."""
+    study = uncertainty.make_study(fmu_dir, robot=robot, samples=2 * samples, chunk_size=8)
+    step_ms = study.config["step"] * 1e3
+    print(f"== {robot}: {study.config['stop_time']:g} s sample at {step_ms:g} ms")
+    bare, sim = bare_loop(study, 8, repeat)
+    print(f"bare loop, one process: {bare * 1e3:.0f} ms per sample ({1 / bare:.2f} samples/s)")
+    serial = engine_rate(study, 0, samples // 2)
+    serial["overhead_per_sample_ms"] = (1 / serial["samples_per_s"] - bare) * 1e3
+    print(f"engine, serial in this process: {serial['samples_per_s']:.2f} samples/s; overhead per sample "
+          f"{serial['overhead_per_sample_ms']:+.0f} ms (Parquet per chunk, metrics)")
+    runs = [engine_rate(study, 1, samples, repeat), engine_rate(study, 2, 2 * samples, repeat)]
+    for r in runs:
+        r["overhead_per_sample_ms"] = (r["workers"] / r["samples_per_s"] - bare) * 1e3
+        r["samples_per_s_per_worker"] = r["samples_per_s"] / r["workers"]
+        print(f"LocalCluster {r['workers']} worker(s): {r['samples_per_s']:.2f} samples/s over {r['samples']} samples, "
+              f"{r['samples_per_s_per_worker']:.2f} per worker (cluster start-up and warm-up "
+              f"{r['cluster_startup_s']:.1f} s apart); overhead per sample {r['overhead_per_sample_ms']:+.0f} ms of "
+              "worker time")
+    runs.insert(0, serial)
+    ratio = runs[2]["samples_per_s"] / runs[1]["samples_per_s"]
+    print(f"scaling 1 -> 2 workers: x{ratio:.2f}")
+    prof = profile(sim, study.config)
+    print(f"one sample ({prof['steps']} steps of {step_ms:g} ms): master {prof['master_s'] * 1e3:.0f} ms; the same FMI "
+          f"calls bare {prof['raw_calls_s'] * 1e3:.0f} ms, through FMPy's methods {prof['fmpy_methods_s'] * 1e3:.0f} ms; "
+          f"robot doStep alone {prof['robot_dostep_inputs_held_s'] * 1e3:.0f} ms; a ctypes call "
+          f"{prof['ctypes_call_us']:.2f} us -> FMU work {prof['fmu_work_s'] * 1e3:.0f} ms, "
+          f"master's Python {prof['master_python_s'] * 1e3:.0f} ms")
+    steps = step_sizes(sim, study.config) if with_steps else []
+    if steps:
+        print(f"{'step':>8s}{'ms/sample':>11s}{'d yaw':>11s}{'d attitude':>11s}{'d joints':>11s}{'d peak I':>11s}"
+              f"{'d peak V':>11s}")
+    for r in steps:
+        print(f"{r['step']:8.3f}{r['sample_s'] * 1e3:11.1f}{r['d_base_theta_final']:11.2e}{r['d_base_attitude']:11.2e}"
+              f"{r['d_joints_final']:11.2e}{r['d_peak_current']:+11.2e}{r['d_peak_voltage']:+11.2e}")
+    sim.close()
+    return {"robot": robot, "step": study.config["step"], "bare_s_per_sample": bare, "engine": runs,
+            "scaling_1_to_2": ratio, "profile": prof, "step_sizes": steps}
+
+
 def main(argv=None) -> dict:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--fmus", default=str(default_fmu_dir()))
+    p.add_argument("--robots", default="SpaceRobot,Servicer", help="robot FMUs' model identifiers, comma-separated")
     p.add_argument("--samples", type=int, default=32, help="samples per worker for the engine runs")
     p.add_argument("--no-steps", action="store_true", help="skip the communication-step table")
     p.add_argument("--repeat", type=int, default=3, help="engine runs per worker count (the best is kept)")
     p.add_argument("--out", default=str(default_out_dir() / "studies" / "bench.json"))
     args = p.parse_args(argv)
-    study = uncertainty.make_study(args.fmus, samples=2 * args.samples, chunk_size=8)
-    bare, sim = bare_loop(study, 8, args.repeat)
-    print(f"bare loop, one process: {bare * 1e3:.0f} ms per sample ({1 / bare:.2f} samples/s)")
-    serial = engine_rate(study, 0, args.samples // 2)
-    serial["overhead_per_sample_ms"] = (1 / serial["samples_per_s"] - bare) * 1e3
-    print(f"engine, serial in this process: {serial['samples_per_s']:.2f} samples/s; overhead per sample "
-          f"{serial['overhead_per_sample_ms']:+.0f} ms (Parquet per chunk, metrics)")
-    runs = [engine_rate(study, 1, args.samples, args.repeat), engine_rate(study, 2, 2 * args.samples, args.repeat)]
-    for r in runs:
-        r["overhead_per_sample_ms"] = (r["workers"] / r["samples_per_s"] - bare) * 1e3
-        print(f"LocalCluster {r['workers']} worker(s): {r['samples_per_s']:.2f} samples/s over {r['samples']} samples "
-              f"(cluster start-up and warm-up {r['cluster_startup_s']:.1f} s apart); overhead per sample "
-              f"{r['overhead_per_sample_ms']:+.0f} ms of worker time")
-    runs.insert(0, serial)
-    ratio = runs[2]["samples_per_s"] / runs[1]["samples_per_s"]
-    print(f"scaling 1 -> 2 workers: x{ratio:.2f}")
-    prof = profile(sim, study.config)
-    print(f"one sample ({prof['steps']} steps of 1 ms): master {prof['master_s'] * 1e3:.0f} ms; the same FMI calls bare "
-          f"{prof['raw_calls_s'] * 1e3:.0f} ms, through FMPy's methods {prof['fmpy_methods_s'] * 1e3:.0f} ms; "
-          f"robot doStep alone {prof['robot_dostep_inputs_held_s'] * 1e3:.0f} ms; a ctypes call "
-          f"{prof['ctypes_call_us']:.2f} us -> FMU work {prof['fmu_work_s'] * 1e3:.0f} ms, "
-          f"master's Python {prof['master_python_s'] * 1e3:.0f} ms")
-    steps = [] if args.no_steps else step_sizes(sim, study.config)
-    if steps:
-        print(f"{'step':>8s}{'ms/sample':>11s}{'d theta0':>11s}{'d joints':>11s}{'d peak I':>11s}{'d peak V':>11s}")
-    for r in steps:
-        print(f"{r['step']:8.3f}{r['sample_s'] * 1e3:11.1f}{r['d_base_theta_final']:11.2e}{r['d_joints_final']:11.2e}"
-              f"{r['d_peak_current']:+11.2e}{r['d_peak_voltage']:+11.2e}")
-    sim.close()
+    robots = [bench_robot(args.fmus, r, args.samples, args.repeat, not args.no_steps) for r in args.robots.split(",")]
     load = os.getloadavg()
     print(f"load average during the bench (1, 5 min): {load[0]:.2f}, {load[1]:.2f} on {os.cpu_count()} cores")
-    report = {"load_average": load[:2], "bare_s_per_sample": bare, "engine": runs, "scaling_1_to_2": ratio, "profile": prof,
-              "step_sizes": steps}
+    report = {"load_average": load[:2], "robots": robots}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(report, indent=1) + "\n")

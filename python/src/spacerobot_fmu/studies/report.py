@@ -79,14 +79,21 @@ def write_json(path: Path, data) -> Path:
 DPI = 110
 
 
-def plot_histograms(df: pd.DataFrame, joint_errors: list[str], v_max: float, title: str, path: Path) -> Path:
+def plot_histograms(df: pd.DataFrame, joint_errors: list[str], v_max: float, title: str, path: Path,
+                    attitude: bool = False) -> Path:
+    """Final base attitude error (attitude: the angle of a 3D robot's), joint errors, peak
+    current and voltage."""
     plt = plotting.pyplot()
     ok = df[df["error"].isna()]
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
     a = axes[0, 0]
-    a.hist(ok["base.theta_error"] / DEG, bins="auto", color="tab:blue", alpha=0.8)
-    a.axvline(0, color="k", lw=0.8)
-    a.set_xlabel("final base attitude - plan [deg]")
+    if attitude:
+        a.hist(ok["base.attitude_error"] / DEG, bins="auto", color="tab:blue", alpha=0.8)
+        a.set_xlabel("angle between the final base attitude and the plan's [deg]")
+    else:
+        a.hist(ok["base.theta_error"] / DEG, bins="auto", color="tab:blue", alpha=0.8)
+        a.axvline(0, color="k", lw=0.8)
+        a.set_xlabel("final base attitude - plan [deg]")
     a.set_title("final base attitude error")
     a = axes[0, 1]
     # each joint ends near its own (nominal) error: one box per joint, not overlaid histograms
@@ -119,7 +126,7 @@ def _describe_parameter(name: str) -> str:
     import re
 
     kinds = [(r"\.motor\.J\[", "rotor inertia"), (r"\.I\[", "link inertia"), (r"\.l\[", "link CM offset"),
-             (r"\.m\[", "link mass"), (r"^base\.m$", "base mass"), (r"^base\.I", "base inertia")]
+             (r"\.m\[", "link mass"), (r"\.cm\[", "link CM offset"), (r"^base\.m$", "base mass"), (r"^base\.I", "base inertia")]
     for pattern, kind in kinds:
         if re.search(pattern, name):
             return f"{name}  {kind}"
@@ -183,4 +190,64 @@ def plot_reachability(df: pd.DataFrame, target: float, paper: tuple[float, float
         ax.legend(handles=marks, fontsize=8, loc="upper right", framealpha=0.8)
     axes[0].set_ylabel("base inertia I.xx = I.yy = I.zz [kg m$^2$]")
     fig.suptitle(title)
+    return plotting.save(fig, path, DPI)
+
+
+def plot_attitude_map(df: pd.DataFrame, default_target, duration: float, v_max: float, path: Path) -> Path:
+    """Heat maps over target roll x pitch (deg), one per quantity: what the planner said, its
+    residual, iterations and T_min, the peak voltage and the co-simulated final attitude miss;
+    the planner's default target marked where it lies in the map's yaw plane."""
+    plt = plotting.pyplot()
+    from matplotlib.colors import ListedColormap, LogNorm
+    from matplotlib.patches import Patch
+
+    rolls = np.sort(df["base.roll_final"].unique())
+    pitches = np.sort(df["base.pitch_final"].unique())
+
+    def grid(values):
+        frame = df.assign(value=values)
+        return frame.pivot(index="base.pitch_final", columns="base.roll_final", values="value") \
+            .reindex(index=pitches, columns=rolls).to_numpy(float)
+
+    reasons = ["reached", "T < T_min", "not reachable", "joint limits", "refused"]
+    colors = ["#4daf4a", "#ff7f00", "#d9d9d9", "#984ea3", "#e41a1c"]
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8.5), sharex=True, sharey=True)
+    x, y = rolls / DEG, pitches / DEG
+    ax = axes[0, 0]
+    ax.pcolormesh(x, y, grid([reasons.index(r) for r in df["reason"]]), shading="nearest",
+                  cmap=ListedColormap(colors), vmin=-0.5, vmax=len(reasons) - 0.5)
+    present = set(df["reason"])
+    ax.legend(handles=[Patch(color=c, label=r) for r, c in zip(reasons, colors) if r in present], fontsize=8,
+              loc="upper right", framealpha=0.8)
+    ax.set_title("does the planner reach the target?")
+
+    def heat(ax, values, title, label, log=False, line=None):
+        z = grid(values)
+        positive = z[np.isfinite(z) & (z > 0)]
+        norm = LogNorm(positive.min(), positive.max()) if log and positive.size and positive.min() < positive.max() \
+            else None
+        mesh = ax.pcolormesh(x, y, np.where(z > 0, z, np.nan) if log else z, shading="nearest", cmap="viridis",
+                             norm=norm)
+        fig.colorbar(mesh, ax=ax, label=label)
+        if line is not None and len(x) > 1 and len(y) > 1 and np.isfinite(z).sum() > 3 \
+                and np.nanmin(z) < line < np.nanmax(z):
+            ax.contour(x, y, z, levels=[line], colors="w", linewidths=2)
+        ax.set_title(title)
+
+    heat(axes[0, 1], df["residual"], "planner's residual", "final attitude error of the plan [rad]", log=True)
+    heat(axes[0, 2], df["iterations"], "Gauss-Newton iterations", "iterations")
+    heat(axes[1, 0], df["T_min"], f"T_min (white: T = {duration:g} s)", "T_min [s]", line=duration)
+    heat(axes[1, 1], df["peak_voltage"], f"peak motor voltage (V_max {v_max:g} V)", "peak |voltage| [V]")
+    heat(axes[1, 2], df["final_attitude_miss"], "robot's final attitude vs target (co-simulated)",
+         "miss [rad]", log=True)
+    roll, pitch, yaw = default_target
+    on_plane = abs(yaw - float(df["base.theta_final"].iloc[0])) < 1e-12
+    for ax in axes.flat:
+        if on_plane:
+            ax.plot(roll / DEG, pitch / DEG, "r*", ms=13)
+        ax.set_xlabel("target roll [deg]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("target pitch [deg]")
+    fig.suptitle(f"Reachable base attitudes at yaw {float(df['base.theta_final'].iloc[0]) / DEG:.2f} deg"
+                 + ("  (red star: the planner's default target)" if on_plane else ""))
     return plotting.save(fig, path, DPI)
