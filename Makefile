@@ -89,13 +89,20 @@ demo: setup fmus
 animation-pictures: setup fmus
 	$(VENV)/bin/python examples/animation_pictures.py --pictures examples
 
-# A small default study of each kind on a LocalCluster (one worker per core): dist/studies/.
-# The same command takes --scheduler ADDRESS (or SPACEROBOT_DASK_SCHEDULER) for a cluster.
+# A small default study of each kind on a LocalCluster (one worker per core), for the paper's
+# robot and the 3D Servicer (its attitude map for a 5 s motion, where T_min splits the map):
+# dist/studies/. The same command takes --scheduler ADDRESS (or SPACEROBOT_DASK_SCHEDULER) for
+# a cluster.
 STUDY_SAMPLES ?= 200
+SERVICER_STUDY_SAMPLES ?= 32
 study: setup fmus
 	$(VENV)/bin/python -m spacerobot_fmu.studies uncertainty --samples $(STUDY_SAMPLES) --overwrite \
 	  --out dist/studies/uncertainty
 	$(VENV)/bin/python -m spacerobot_fmu.studies reachability --overwrite --out dist/studies/reachability
+	$(VENV)/bin/python -m spacerobot_fmu.studies uncertainty --robot Servicer --samples $(SERVICER_STUDY_SAMPLES) \
+	  --overwrite --out dist/studies/servicer_uncertainty
+	$(VENV)/bin/python -m spacerobot_fmu.studies reachability --robot Servicer --planner-param T=5 --overwrite \
+	  --out dist/studies/servicer_reachability
 
 lint:
 	cargo fmt --check

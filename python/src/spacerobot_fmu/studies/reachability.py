@@ -1,6 +1,6 @@
-"""Reachability study: over a grid of base mass x base inertia (optionally x a scale of every
-link mass), the range of final base attitudes the planner can reach and whether a target (the
-paper's 5 deg) is in it.
+"""Reachability study of a planar robot (the paper's planner; a 3D robot's map is attitude_map.py):
+over a grid of base mass x base inertia (optionally x a scale of every link mass), the range of
+final base attitudes the planner can reach and whether a target (the paper's 5 deg) is in it.
 
 The range is the planner's: its calculated parameters base.theta_final_min / max, readable once
 it left initialization mode. A target out of reach is refused at fmi2ExitInitializationMode with
