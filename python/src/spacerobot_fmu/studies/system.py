@@ -16,7 +16,6 @@ from ..paper import scenario, servicer_scenario
 from ..paths import default_fmu_dir, require
 
 DEFAULT_ROBOT = "SpaceRobot"  # the paper's robot
-SERVO_DRIVE = 2
 
 
 def planner_model(robot_fmu: Path) -> str:
@@ -62,7 +61,7 @@ def general_parameters(paths: dict[str, Path], planner_overrides: dict) -> tuple
     def value(name):
         return planner[name] if name in planner else start_value(pv[name])
 
-    robot: dict = {"drive": SERVO_DRIVE, "V_max": value("V_max")}
+    robot: dict = {"drive": servicer_scenario.SERVO_DRIVE, "V_max": value("V_max")}
     for arm, joints in servicer_scenario.arm_joints(pv).items():
         for i in joints:
             robot[f"{arm}.q[{i}]"] = value(f"{arm}.q_start[{i}]")
