@@ -199,10 +199,7 @@ def write_outputs(study: Study, table: pa.Table, out: Path, plots: bool = True) 
 
     out = Path(out)
     df = table.to_pandas()
-    df.to_csv(out / "results.csv", index=False)
-    files = [out / "results.csv"]
-    (out / "summary.txt").write_text(summary_text(study, table))
-    files.append(out / "summary.txt")
+    files = report.write_table(df, summary_text(study, table), out)
     if plots and len(df):
         c = study.config
         df = df.assign(reason=[refusal_kind(m) for m in df["message"]])

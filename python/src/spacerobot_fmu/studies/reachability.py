@@ -172,10 +172,7 @@ def write_outputs(study: Study, table: pa.Table, out: Path, plots: bool = True) 
 
     out = Path(out)
     df = table.to_pandas()
-    df.to_csv(out / "results.csv", index=False)
-    files = [out / "results.csv"]
-    (out / "summary.txt").write_text(summary_text(study, table))
-    files.append(out / "summary.txt")
+    files = report.write_table(df, summary_text(study, table), out)
     if plots and df["error"].isna().any():
         t = study.config["target"]
         for s in sorted(df["link_mass_scale"].unique()):

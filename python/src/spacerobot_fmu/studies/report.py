@@ -68,6 +68,13 @@ def sensitivity(df: pd.DataFrame, factors: dict[str, str], nominal: dict, spread
     return out.reindex(out["per_sigma"].abs().sort_values(ascending=False).index).reset_index(drop=True)
 
 
+def write_table(df: pd.DataFrame, summary: str, out: Path) -> list[Path]:
+    """Every study's two plain outputs: the rows as results.csv and the summary as summary.txt."""
+    df.to_csv(out / "results.csv", index=False)
+    (out / "summary.txt").write_text(summary)
+    return [out / "results.csv", out / "summary.txt"]
+
+
 def write_json(path: Path, data) -> Path:
     path.write_text(json.dumps(data, indent=1, default=float) + "\n")
     return path

@@ -379,15 +379,10 @@ def write_outputs(study: Study, table: pa.Table, out: Path, nominal: dict | None
     from . import report
 
     out = Path(out)
-    files = []
     df = table.to_pandas()
-    df.to_csv(out / "results.csv", index=False)
-    files.append(out / "results.csv")
     summary = summarize(study, table, nominal)
+    files = report.write_table(df, summary_text(summary), out)
     files.append(report.write_json(out / "summary.json", summary))
-    text = summary_text(summary)
-    (out / "summary.txt").write_text(text)
-    files.append(out / "summary.txt")
     if plots and summary["samples"] > summary["failed"]:
         title = f"{summary['samples']} robots, {study.config['spread']:.0%} inertial parameter spread"
         files.append(report.plot_histograms(df, joint_error_names(study.config), study.config["V_max"], title,
