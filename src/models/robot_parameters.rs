@@ -14,8 +14,25 @@ pub const MOTOR: &[&str] = &["J", "b", "K", "R", "L", "N"];
 /// The motor constants that shape the zero-momentum map: the rotor and its gear.
 pub const ROTOR: &[&str] = &["J", "N"];
 
-use crate::fmi::Declaration;
+use crate::fmi::{Causality, Declaration};
 use crate::robot::{Inertia, Names, Quantity, Robot};
+
+/// A planner's variables: its declarations with the joints named. A planner has no states, its
+/// outputs sample the plan at the current time, so each one depends on time itself.
+pub fn planner_variables<M: 'static>(
+    robot: &Robot,
+    declarations: Vec<Declaration<M>>,
+) -> Vec<Declaration<M>> {
+    let mut variables: Vec<_> = declarations
+        .into_iter()
+        .map(|d| match d.causality {
+            Causality::Output => d.explicit_time(),
+            _ => d,
+        })
+        .collect();
+    name_joints(robot, &mut variables);
+    variables
+}
 
 /// Appends to the description of every per-joint variable (`<arm>.<key>[i]...`) the URDF joint
 /// it belongs to, so that a tool's variable browser says which joint `grapple.q[2]` is.

@@ -368,15 +368,7 @@ pub fn factory(desc: &RobotDescription) -> Result<DeclaredFactory<PolynomialPlan
         sample: Sample::default(),
         general_sample: GeneralSample::default(),
     };
-    // The planner has no states: its outputs sample the plan at the current time.
-    let mut variables: Vec<_> = declarations(&desc.robot)
-        .into_iter()
-        .map(|d| match d.causality {
-            Causality::Output => d.explicit_time(),
-            _ => d,
-        })
-        .collect();
-    robot_parameters::name_joints(&desc.robot, &mut variables);
+    let variables = robot_parameters::planner_variables(&desc.robot, declarations(&desc.robot));
     Ok(DeclaredFactory::new(meta, variables, make))
 }
 
