@@ -74,7 +74,7 @@ fmus:
 # as the wheel's <prefix>/lib/spacerobot_fmu/). Reuses the cargo build of `make fmus`.
 WHEEL_DIR ?= dist/wheels
 WHEEL_LIBRARY_DIR := python/build/wheel-data/data/lib/spacerobot_fmu
-wheel: $(VENV_STAMP)
+wheel: $(PACKAGE_STAMP)
 	cargo build --release --lib --bin spacerobot-fmu
 	rm -rf python/build/wheel-data
 	mkdir -p $(WHEEL_LIBRARY_DIR)
