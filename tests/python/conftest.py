@@ -93,3 +93,16 @@ def oscillator_exact(m, c, k, force, x0, v0, t):
 #: call an FMU's C functions themselves) or Slave(..., messages=LOG); clear it before reading.
 LOG = []
 CAPTURING_CALLBACKS = callbacks_for(LOG)
+
+
+def assert_bit_identical(a, b) -> None:
+    """Two pyarrow tables (study results) equal bit for bit: schema, rows, every float's bytes."""
+    import pyarrow as pa
+
+    assert a.schema == b.schema and a.num_rows == b.num_rows
+    for name in a.column_names:
+        x, y = a.column(name).combine_chunks(), b.column(name).combine_chunks()
+        if pa.types.is_floating(x.type):
+            assert x.to_numpy(zero_copy_only=False).tobytes() == y.to_numpy(zero_copy_only=False).tobytes(), name
+        else:
+            assert x.to_pylist() == y.to_pylist(), name

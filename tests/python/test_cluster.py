@@ -24,7 +24,7 @@ import pyarrow.parquet as pq
 import pytest
 from dask.distributed import Client
 
-from conftest import DIST
+from conftest import DIST, assert_bit_identical
 from spacerobot_fmu.studies import engine
 from spacerobot_fmu.studies.__main__ import main as studies_main
 
@@ -134,16 +134,6 @@ def serial(tmp_path_factory) -> pa.Table:
     out = tmp_path_factory.mktemp("serial")
     assert studies_main(STUDY + ["--workers", "0", "--scheduler", "", "--out", str(out)]) == 0
     return pq.read_table(out / "results.parquet")
-
-
-def assert_bit_identical(a: pa.Table, b: pa.Table) -> None:
-    assert a.schema == b.schema and a.num_rows == b.num_rows
-    for name in a.column_names:
-        x, y = a.column(name).combine_chunks(), b.column(name).combine_chunks()
-        if pa.types.is_floating(x.type):
-            assert x.to_numpy(zero_copy_only=False).tobytes() == y.to_numpy(zero_copy_only=False).tobytes(), name
-        else:
-            assert x.to_pylist() == y.to_pylist(), name
 
 
 def start_client(cluster: LoopbackCluster, out: Path) -> subprocess.Popen:

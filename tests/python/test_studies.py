@@ -16,6 +16,7 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
+from conftest import assert_bit_identical
 from spacerobot_fmu.paper import scenario
 from spacerobot_fmu.studies import engine, reachability, runner, uncertainty
 from spacerobot_fmu.studies.__main__ import main as studies_main
@@ -35,17 +36,6 @@ def study():
 def serial(study, tmp_path_factory):
     """The seeded 16-sample study run serially in this process (the reference table)."""
     return engine.run_study(study, tmp_path_factory.mktemp("serial"), workers=0, progress=False).table
-
-
-def assert_bit_identical(a, b):
-    assert a.schema == b.schema
-    assert a.column("sample").to_pylist() == b.column("sample").to_pylist()
-    for name in a.column_names:
-        x, y = a.column(name).to_numpy(zero_copy_only=False), b.column(name).to_numpy(zero_copy_only=False)
-        if x.dtype.kind == "f":
-            assert x.tobytes() == y.tobytes(), name
-        else:
-            assert list(x) == list(y), name
 
 
 def test_the_seeded_study_is_a_real_spread(study, serial):

@@ -190,8 +190,8 @@ def linearize(fmu: str | Path, at: OperatingPoint | Mapping[str, object] | None 
     variables = {v.name: v for v in md.modelVariables}
     state_names = [_state_name(u) for u in md.derivatives]
     derivative_names = [u.variable.name for u in md.derivatives]
-    inputs = list(inputs) if inputs is not None else _floats(md, "input")
-    outputs = list(outputs) if outputs is not None else _floats(md, "output")
+    inputs = list(inputs) if inputs is not None else _floats_of(variables, "input")
+    outputs = list(outputs) if outputs is not None else _floats_of(variables, "output")
     _check_names(fmu, variables, inputs, "input", "--input")
     _check_names(fmu, variables, outputs, "output", "--output")
     before, after = _split_point(fmu, variables, set(state_names), point.values)
@@ -241,10 +241,6 @@ def _column(slave, unknowns: list[int], known: int) -> list[float]:
     return list(slave.getDirectionalDerivative(unknowns, [known], [1.0]))
 
 
-def _floats(md, causality: str) -> list[str]:
-    return [v.name for v in md.modelVariables if v.causality == causality and v.type in _FLOAT_TYPES]
-
-
 def _check_names(fmu: Path, variables, names: Sequence[str], causality: str, option: str) -> None:
     for name in names:
         v = variables.get(name)
@@ -257,6 +253,7 @@ def _check_names(fmu: Path, variables, names: Sequence[str], causality: str, opt
 
 
 def _floats_of(variables, causality: str) -> list[str]:
+    """The float variables of this causality, in the description's order."""
     return [n for n, v in variables.items() if v.causality == causality and v.type in _FLOAT_TYPES]
 
 
