@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{1b7a940d-09f5-5c99-ad84-26e66436c438}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{a90846d5-4760-5a13-9528-bba61e17860a}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -737,76 +737,76 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="61" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="62" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="63" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="64" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="65" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="66" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="67" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="68" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="69" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="70" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="95" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="96" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="97" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="98" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="99" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="100" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="101" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="102" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="103" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="104" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="105" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="106" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="107" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="108" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="109" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="110" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="111" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="112" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="113" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="114" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="120" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="121" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="122" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="123" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="124" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="125" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="126" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
+      <Unknown index="60" dependencies="60"/>
+      <Unknown index="61" dependencies="61"/>
+      <Unknown index="62" dependencies="127 128 129 130"/>
+      <Unknown index="63" dependencies="63"/>
+      <Unknown index="64" dependencies="64"/>
+      <Unknown index="65" dependencies="65"/>
+      <Unknown index="66" dependencies="66"/>
+      <Unknown index="67" dependencies="67"/>
+      <Unknown index="68" dependencies="68"/>
+      <Unknown index="69" dependencies="69"/>
+      <Unknown index="70" dependencies="70"/>
+      <Unknown index="95" dependencies="95"/>
+      <Unknown index="96" dependencies="127 128 129 130 131 132 133"/>
+      <Unknown index="97" dependencies="60 63 64 65 66 127 128 129 130"/>
+      <Unknown index="98" dependencies="61 63 64 65 66 127 128 129 130"/>
+      <Unknown index="99" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
+      <Unknown index="100" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
+      <Unknown index="101" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 135 136"/>
+      <Unknown index="102" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135 136"/>
+      <Unknown index="103" dependencies="63 127 128 129 130"/>
+      <Unknown index="104" dependencies="63 64 127 128 129 130"/>
+      <Unknown index="105" dependencies="65 127 128 129 130"/>
+      <Unknown index="106" dependencies="65 66 127 128 129 130"/>
+      <Unknown index="107" dependencies="107"/>
+      <Unknown index="108" dependencies="108"/>
+      <Unknown index="109" dependencies="109"/>
+      <Unknown index="110" dependencies="110"/>
+      <Unknown index="111" dependencies="67 107"/>
+      <Unknown index="112" dependencies="68 108"/>
+      <Unknown index="113" dependencies="69 109"/>
+      <Unknown index="114" dependencies="70 110"/>
+      <Unknown index="115" dependencies="63 64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 107"/>
+      <Unknown index="116" dependencies="63 64 65 66 67 68 69 70 72 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 108"/>
+      <Unknown index="117" dependencies="63 64 65 66 67 68 69 70 73 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 109"/>
+      <Unknown index="118" dependencies="63 64 65 66 67 68 69 70 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 110"/>
+      <Unknown index="119" dependencies="60 63 64 127 128 129 130"/>
+      <Unknown index="120" dependencies="61 63 64 127 128 129 130"/>
+      <Unknown index="121" dependencies="63 64 67 68 127 128 129 130 131 132 133 134 135 136"/>
+      <Unknown index="122" dependencies="63 64 67 68 127 128 129 130 131 132 133 134 135 136"/>
+      <Unknown index="123" dependencies="60 65 66 127 128 129 130"/>
+      <Unknown index="124" dependencies="61 65 66 127 128 129 130"/>
+      <Unknown index="125" dependencies="65 66 69 70 127 128 129 130 131 132 133 134 135 136"/>
+      <Unknown index="126" dependencies="65 66 69 70 127 128 129 130 131 132 133 134 135 136"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
+      <Unknown index="137" dependencies="127 128 129 130 134 135 136"/>
+      <Unknown index="138" dependencies="127 128 129 130 134 135 136"/>
+      <Unknown index="139" dependencies="127 128 129 130 134 135 136"/>
+      <Unknown index="140" dependencies="127 128 129 130 131 132 133"/>
+      <Unknown index="141" dependencies="127 128 129 130 131 132 133"/>
+      <Unknown index="142" dependencies="127 128 129 130 131 132 133"/>
+      <Unknown index="143" dependencies="127 128 129 130 131 132 133"/>
+      <Unknown index="144" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
+      <Unknown index="145" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
+      <Unknown index="146" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+      <Unknown index="147" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+      <Unknown index="148" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+      <Unknown index="149" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
+      <Unknown index="150" dependencies="67"/>
+      <Unknown index="151" dependencies="68"/>
+      <Unknown index="152" dependencies="69"/>
+      <Unknown index="153" dependencies="70"/>
+      <Unknown index="154" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+      <Unknown index="155" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+      <Unknown index="156" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+      <Unknown index="157" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+      <Unknown index="158" dependencies="63 64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 107"/>
+      <Unknown index="159" dependencies="63 64 65 66 67 68 69 70 72 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 108"/>
+      <Unknown index="160" dependencies="63 64 65 66 67 68 69 70 73 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 109"/>
+      <Unknown index="161" dependencies="63 64 65 66 67 68 69 70 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 110"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="95"/>

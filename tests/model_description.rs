@@ -147,8 +147,8 @@ fn rust_fmi_schema_reads_every_description_back() {
             }
         }
 
-        // Structure: outputs in order with their dependencies as 1-based indices (the
-        // declared inputs and every continuous state).
+        // Structure: outputs and derivatives in order with their dependencies as 1-based
+        // indices.
         let states = desc.continuous_states();
         let index: HashMap<&str, u32> = desc
             .variables
@@ -167,7 +167,14 @@ fn rust_fmi_schema_reads_every_description_back() {
             assert_eq!(u.index, index[v.name.as_str()], "{id}: {}", v.name);
             if let Some(deps) = &v.dependencies {
                 let mut expected: Vec<u32> = deps.iter().map(|d| index[d.as_str()]).collect();
-                expected.extend(states.iter().map(|&(s, _)| s as u32 + 1));
+                expected.sort_unstable();
+                assert_eq!(u.dependencies, expected, "{id}: {}", v.name);
+            }
+        }
+        for (u, &(_, d)) in md.model_structure.derivatives.unknowns.iter().zip(&states) {
+            let v = &desc.variables[d];
+            if let Some(deps) = &v.dependencies {
+                let mut expected: Vec<u32> = deps.iter().map(|d| index[d.as_str()]).collect();
                 expected.sort_unstable();
                 assert_eq!(u.dependencies, expected, "{id}: {}", v.name);
             }

@@ -177,7 +177,7 @@ fn allocations(run: impl FnOnce()) -> usize {
 
 /// An FMI 2.0 Model Exchange importer's solver loop: new inputs, then per right-hand side
 /// fmi2SetTime, fmi2SetContinuousStates, fmi2GetDerivatives, per step
-/// fmi2CompletedIntegratorStep and every Real read back.
+/// fmi2CompletedIntegratorStep, every Real read back and a directional derivative.
 fn fmi2_me_loop_allocations(file: &str, servo: bool) -> usize {
     let desc = shipped_robot(file);
     let tag = format!("alloc-me-{}-{servo}", desc.model);
@@ -214,6 +214,17 @@ fn fmi2_me_loop_allocations(file: &str, servo: bool) -> usize {
     let (mut x, mut dx) = (vec![0.0; nx], vec![0.0; nx]);
     let mut values = vec![0.0; inputs.len()];
     let mut read = vec![0.0; reals.len()];
+    // the Jacobian an implicit solver asks for: derivatives and outputs in a state and an input
+    let unknowns: Vec<u32> = fmu
+        .vr
+        .iter()
+        .filter(|(name, _)| {
+            name.starts_with("der(") || name.contains(".voltage[") || name.contains(".tip.")
+        })
+        .map(|(_, &vr)| vr)
+        .collect();
+    let knowns = [fmu.vr["base.attitude.w"], inputs[0]];
+    let mut sensitivity = vec![0.0; unknowns.len()];
     let mut step_once = |step: usize| unsafe {
         let t = step as f64 * 1e-3;
         for (i, v) in values.iter_mut().enumerate() {
@@ -258,6 +269,17 @@ fn fmi2_me_loop_allocations(file: &str, servo: bool) -> usize {
             dll::fmi2GetReal(fmu.c, reals.as_ptr(), reals.len(), read.as_mut_ptr()),
             Status::OK
         );
+        let seed = [1.0, 0.5];
+        let status = dll::fmi2GetDirectionalDerivative(
+            fmu.c,
+            unknowns.as_ptr(),
+            unknowns.len(),
+            knowns.as_ptr(),
+            knowns.len(),
+            seed.as_ptr(),
+            sensitivity.as_mut_ptr(),
+        );
+        assert_eq!(status, Status::OK);
     };
     for step in 0..5 {
         step_once(step); // warm-up

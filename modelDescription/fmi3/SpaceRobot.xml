@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{1b7a940d-09f5-5c99-ad84-26e66436c438}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
-  <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
-  <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{a90846d5-4760-5a13-9528-bba61e17860a}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -280,74 +280,74 @@
     <Float64 name="der(balance.current[2])" valueReference="161" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="110"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="60" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="61" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="62" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="63" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="64" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="65" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="66" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="67" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="68" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="69" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="70" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="95" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="96" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="97" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="98" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="99" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="100" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="101" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="102" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="103" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="104" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="105" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="106" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="107" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="108" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="109" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="110" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="111" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="112" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="113" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="114" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="115"/>
-    <Output valueReference="116"/>
-    <Output valueReference="117"/>
-    <Output valueReference="118"/>
-    <Output valueReference="119" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="120" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="121" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="122" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="123" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="124" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="125" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="126" dependencies="60 61 63 64 65 66 67 68 69 70 95 107 108 109 110 127 128 129 130 131 132 133 134 135 136"/>
-    <ContinuousStateDerivative valueReference="137"/>
-    <ContinuousStateDerivative valueReference="138"/>
-    <ContinuousStateDerivative valueReference="139"/>
-    <ContinuousStateDerivative valueReference="140"/>
-    <ContinuousStateDerivative valueReference="141"/>
-    <ContinuousStateDerivative valueReference="142"/>
-    <ContinuousStateDerivative valueReference="143"/>
-    <ContinuousStateDerivative valueReference="144"/>
-    <ContinuousStateDerivative valueReference="145"/>
-    <ContinuousStateDerivative valueReference="146"/>
-    <ContinuousStateDerivative valueReference="147"/>
-    <ContinuousStateDerivative valueReference="148"/>
-    <ContinuousStateDerivative valueReference="149"/>
-    <ContinuousStateDerivative valueReference="150"/>
-    <ContinuousStateDerivative valueReference="151"/>
-    <ContinuousStateDerivative valueReference="152"/>
-    <ContinuousStateDerivative valueReference="153"/>
-    <ContinuousStateDerivative valueReference="154"/>
-    <ContinuousStateDerivative valueReference="155"/>
-    <ContinuousStateDerivative valueReference="156"/>
-    <ContinuousStateDerivative valueReference="157"/>
-    <ContinuousStateDerivative valueReference="158"/>
-    <ContinuousStateDerivative valueReference="159"/>
-    <ContinuousStateDerivative valueReference="160"/>
-    <ContinuousStateDerivative valueReference="161"/>
+    <Output valueReference="60" dependencies="60"/>
+    <Output valueReference="61" dependencies="61"/>
+    <Output valueReference="62" dependencies="127 128 129 130"/>
+    <Output valueReference="63" dependencies="63"/>
+    <Output valueReference="64" dependencies="64"/>
+    <Output valueReference="65" dependencies="65"/>
+    <Output valueReference="66" dependencies="66"/>
+    <Output valueReference="67" dependencies="67"/>
+    <Output valueReference="68" dependencies="68"/>
+    <Output valueReference="69" dependencies="69"/>
+    <Output valueReference="70" dependencies="70"/>
+    <Output valueReference="95" dependencies="95"/>
+    <Output valueReference="96" dependencies="127 128 129 130 131 132 133"/>
+    <Output valueReference="97" dependencies="60 63 64 65 66 127 128 129 130"/>
+    <Output valueReference="98" dependencies="61 63 64 65 66 127 128 129 130"/>
+    <Output valueReference="99" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="100" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="101" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 135 136"/>
+    <Output valueReference="102" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135 136"/>
+    <Output valueReference="103" dependencies="63 127 128 129 130"/>
+    <Output valueReference="104" dependencies="63 64 127 128 129 130"/>
+    <Output valueReference="105" dependencies="65 127 128 129 130"/>
+    <Output valueReference="106" dependencies="65 66 127 128 129 130"/>
+    <Output valueReference="107" dependencies="107"/>
+    <Output valueReference="108" dependencies="108"/>
+    <Output valueReference="109" dependencies="109"/>
+    <Output valueReference="110" dependencies="110"/>
+    <Output valueReference="111" dependencies="67 107"/>
+    <Output valueReference="112" dependencies="68 108"/>
+    <Output valueReference="113" dependencies="69 109"/>
+    <Output valueReference="114" dependencies="70 110"/>
+    <Output valueReference="115" dependencies="63 64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 107"/>
+    <Output valueReference="116" dependencies="63 64 65 66 67 68 69 70 72 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 108"/>
+    <Output valueReference="117" dependencies="63 64 65 66 67 68 69 70 73 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 109"/>
+    <Output valueReference="118" dependencies="63 64 65 66 67 68 69 70 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 110"/>
+    <Output valueReference="119" dependencies="60 63 64 127 128 129 130"/>
+    <Output valueReference="120" dependencies="61 63 64 127 128 129 130"/>
+    <Output valueReference="121" dependencies="63 64 67 68 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="122" dependencies="63 64 67 68 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="123" dependencies="60 65 66 127 128 129 130"/>
+    <Output valueReference="124" dependencies="61 65 66 127 128 129 130"/>
+    <Output valueReference="125" dependencies="65 66 69 70 127 128 129 130 131 132 133 134 135 136"/>
+    <Output valueReference="126" dependencies="65 66 69 70 127 128 129 130 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="137" dependencies="127 128 129 130 134 135 136"/>
+    <ContinuousStateDerivative valueReference="138" dependencies="127 128 129 130 134 135 136"/>
+    <ContinuousStateDerivative valueReference="139" dependencies="127 128 129 130 134 135 136"/>
+    <ContinuousStateDerivative valueReference="140" dependencies="127 128 129 130 131 132 133"/>
+    <ContinuousStateDerivative valueReference="141" dependencies="127 128 129 130 131 132 133"/>
+    <ContinuousStateDerivative valueReference="142" dependencies="127 128 129 130 131 132 133"/>
+    <ContinuousStateDerivative valueReference="143" dependencies="127 128 129 130 131 132 133"/>
+    <ContinuousStateDerivative valueReference="144" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
+    <ContinuousStateDerivative valueReference="145" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
+    <ContinuousStateDerivative valueReference="146" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="147" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="148" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
+    <ContinuousStateDerivative valueReference="150" dependencies="67"/>
+    <ContinuousStateDerivative valueReference="151" dependencies="68"/>
+    <ContinuousStateDerivative valueReference="152" dependencies="69"/>
+    <ContinuousStateDerivative valueReference="153" dependencies="70"/>
+    <ContinuousStateDerivative valueReference="154" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="155" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="156" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="157" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
+    <ContinuousStateDerivative valueReference="158" dependencies="63 64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 107"/>
+    <ContinuousStateDerivative valueReference="159" dependencies="63 64 65 66 67 68 69 70 72 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 108"/>
+    <ContinuousStateDerivative valueReference="160" dependencies="63 64 65 66 67 68 69 70 73 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 109"/>
+    <ContinuousStateDerivative valueReference="161" dependencies="63 64 65 66 67 68 69 70 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 110"/>
     <InitialUnknown valueReference="95"/>
     <InitialUnknown valueReference="96"/>
     <InitialUnknown valueReference="97"/>

@@ -16,17 +16,18 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::data::MultibodyData;
 use super::model::{CmInertia, MultibodyModel};
+use super::real::Real;
 use super::solve::{InertiaSolver, cholesky_in_place, inertia_lower, inertia_matrix, ldl6, solve6};
 use super::spatial::{Force, Inertia, Motion, axis_rotation};
 
 /// `frame · R_axis(angle)` for a coordinate axis, given `(sin, cos)` of the angle: the two
 /// other columns rotate into each other.
 #[inline]
-fn turn_about_coordinate_axis(
-    frame: &Matrix3<f64>,
+fn turn_about_coordinate_axis<T: Real>(
+    frame: &Matrix3<T>,
     axis: usize,
-    (sn, cs): (f64, f64),
-) -> Matrix3<f64> {
+    (sn, cs): (T, T),
+) -> Matrix3<T> {
     let (x, y, z) = (frame.column(0), frame.column(1), frame.column(2));
     match axis {
         0 => Matrix3::from_columns(&[x.into_owned(), y * cs + z * sn, z * cs - y * sn]),
@@ -37,7 +38,7 @@ fn turn_about_coordinate_axis(
 
 /// Poses of all bodies, joint twists and body inertias (into `comp`, which [`crba`]
 /// accumulates), all in base coordinates.
-pub(crate) fn kinematics(model: &MultibodyModel, data: &mut MultibodyData, q: &[f64]) {
+pub(crate) fn kinematics<T: Real>(model: &MultibodyModel<T>, data: &mut MultibodyData<T>, q: &[T]) {
     let q = &q[..model.n];
     let (bodies, cols) = (&mut data.bodies[..model.n + 1], &mut data.cols[..model.n]);
     for (k, ((joint, &qk), col)) in model.joints.iter().zip(q).zip(cols).enumerate() {
@@ -63,11 +64,12 @@ pub(crate) fn kinematics(model: &MultibodyModel, data: &mut MultibodyData, q: &[
         body.rot = rot;
         body.pos = pos;
         body.cm = cm;
+        let mass = T::from(joint.mass);
         body.comp = match joint.inertia {
-            CmInertia::Isotropic(i) => Inertia::isotropic(joint.mass, cm, i),
+            CmInertia::Isotropic(i) => Inertia::isotropic(mass, cm, i),
             CmInertia::Full(ic) => {
                 body.cm_inertia = rot * ic * rot.transpose();
-                Inertia::from_cm(joint.mass, cm, body.cm_inertia)
+                Inertia::from_cm(mass, cm, body.cm_inertia)
             }
         };
     }
@@ -76,7 +78,7 @@ pub(crate) fn kinematics(model: &MultibodyModel, data: &mut MultibodyData, q: &[
 /// CRBA: the compact `H` (base block in the base body's composite inertia, the base columns
 /// and diagonal in `cols`, the arm blocks in `block_h`); needs [`kinematics`] just before (it
 /// accumulates the body inertias in place). [`dense_mass_matrix`] expands it into the dense `h`.
-pub(crate) fn crba(model: &MultibodyModel, data: &mut MultibodyData) {
+pub(crate) fn crba<T: Real>(model: &MultibodyModel<T>, data: &mut MultibodyData<T>) {
     data.bodies[0].comp = model.base;
     // Children have higher indices than their parents: one backward sweep accumulates.
     for k in (0..model.n).rev() {
@@ -85,7 +87,8 @@ pub(crate) fn crba(model: &MultibodyModel, data: &mut MultibodyData) {
         if joint.rotor_j != 0.0 {
             // rotor k sits on the parent: axial J, transverse J/2, i.e. (J/2) (E + a aᵀ)
             let a = data.cols[k].s.ang;
-            subtree.ibar += (Matrix3::identity() + a * a.transpose()) * (0.5 * joint.rotor_j);
+            subtree.ibar +=
+                (Matrix3::identity() + a * a.transpose()) * T::from(0.5 * joint.rotor_j);
         }
         data.bodies[joint.parent].comp += subtree;
     }
@@ -95,7 +98,7 @@ pub(crate) fn crba(model: &MultibodyModel, data: &mut MultibodyData) {
         let mut f = data.bodies[k + 1].comp.apply(&s);
         let hkk = s.dot(&f) + joint.gear2_j;
         // rotor k (on the parent) couples q_k to every DOF supporting the parent
-        f.ang += s.ang * joint.gear_j;
+        f.ang += s.ang * T::from(joint.gear_j);
         data.cols[k].f = f;
         data.cols[k].hkk = hkk;
         if let Some((r, row)) = joint.free {
@@ -114,7 +117,7 @@ pub(crate) fn crba(model: &MultibodyModel, data: &mut MultibodyData) {
 
 /// The dense `H` from the compact one of [`crba`] (every entry that can be non-zero is
 /// written; entries between different arms stay zero).
-pub(crate) fn dense_mass_matrix(model: &MultibodyModel, data: &mut MultibodyData) {
+pub(crate) fn dense_mass_matrix<T: Real>(model: &MultibodyModel<T>, data: &mut MultibodyData<T>) {
     let dim = model.dim;
     let hbb = inertia_matrix(&data.bodies[0].comp);
     for r in 0..6 {
@@ -141,11 +144,16 @@ pub(crate) fn dense_mass_matrix(model: &MultibodyModel, data: &mut MultibodyData
 }
 
 /// RNEA with `dν/dt = 0`: fills `c` and the body twists `vel` (needs [`kinematics`]).
-pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &Motion, dq: &[f64]) {
+pub(crate) fn rnea_bias<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &mut MultibodyData<T>,
+    v0: &Motion<T>,
+    dq: &[T],
+) {
     let dq = &dq[..model.n];
     let base = &mut data.bodies[0];
     base.vel = *v0;
-    base.acc = Motion::default();
+    base.acc = Motion::zero();
     // the base frame sits at the base CM: I v = (I_c ω, m v), so v ×* I v = (ω × I_c ω, m ω × v)
     let (w, v) = (v0.ang, v0.lin);
     base.force = Force {
@@ -167,7 +175,7 @@ pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &M
         // moment I_c α + ω × (I_c ω) (zero gyroscopic part for an isotropic I_c)
         let (w, c) = (v.ang, body.cm);
         let v_c = v.lin + w.cross(&c);
-        let force = (a.lin + a.ang.cross(&c) + w.cross(&v_c)) * joint.mass;
+        let force = (a.lin + a.ang.cross(&c) + w.cross(&v_c)) * T::from(joint.mass);
         let moment = match joint.inertia {
             CmInertia::Isotropic(i) => a.ang * i,
             CmInertia::Full(_) => {
@@ -185,16 +193,16 @@ pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &M
             // I_r α + w × (I_r w) = (J/2) (α + a (a·α) + (a·w) (ω_p × a)), and its axial
             // part, the generalized force on q_k, is N J a·α_p.
             let axis = s.ang;
-            let spin = joint.gear * rate;
+            let spin = rate * joint.gear;
             let turn = vp.ang.cross(&axis);
             let alpha = ap.ang + turn * spin;
             let moment = (alpha + axis * axis.dot(&alpha) + turn * (axis.dot(&vp.ang) + spin))
-                * (0.5 * joint.rotor_j);
+                * T::from(0.5 * joint.rotor_j);
             // its bearing load on the parent
             data.bodies[joint.parent].force.ang += moment;
-            joint.gear_j * axis.dot(&ap.ang)
+            axis.dot(&ap.ang) * joint.gear_j
         } else {
-            0.0
+            T::zero()
         };
     }
     for k in (0..model.n).rev() {
@@ -212,14 +220,14 @@ pub(crate) fn rnea_bias(model: &MultibodyModel, data: &mut MultibodyData, v0: &M
 /// each arm's free block `A`, coupling `H_ab` and `r_a = tau_a - C_a`, the base solves
 /// `(H_bb - Σ H_ba A⁻¹ H_ab) a_b = -C_b - Σ H_ba A⁻¹ r_a` (a 6×6 Schur complement) and then
 /// `q̈_a = A⁻¹ (r_a - H_ab a_b)`: linear in the number of arms.
-pub(crate) fn forward_dynamics(
-    model: &MultibodyModel,
-    data: &mut MultibodyData,
-    tau: &[f64],
+pub(crate) fn forward_dynamics<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &mut MultibodyData<T>,
+    tau: &[T],
 ) -> Result<(), String> {
     let tau = &tau[..model.n];
     let mut schur = inertia_lower(&data.bodies[0].comp);
-    let mut rb = [0.0; 6];
+    let mut rb = [T::zero(); 6];
     for (r, v) in rb.iter_mut().enumerate() {
         *v = -data.c[r];
     }
@@ -248,7 +256,7 @@ pub(crate) fn forward_dynamics(
             let l_row = &l[r * m..r * m + r];
             for (&factor, prev) in l_row.iter().zip(done.iter()) {
                 for (v, p) in row.iter_mut().zip(prev) {
-                    *v -= factor * p;
+                    *v -= factor * *p;
                 }
             }
             let inv = inv_diag[r];
@@ -265,7 +273,7 @@ pub(crate) fn forward_dynamics(
     }
     let inv_d = ldl6(&mut schur)?;
     solve6(&schur, &inv_d, &mut rb);
-    data.nu_dot.fill(0.0);
+    data.nu_dot.fill(T::zero());
     data.nu_dot[..6].copy_from_slice(&rb);
     // q̈_a = L⁻ᵀ (w - W a_b)
     for &(start, m, offset) in &model.arm_free {
@@ -275,7 +283,7 @@ pub(crate) fn forward_dynamics(
         let inv_diag = &data.block_inv_diag[start..start + m];
         for r in (0..m).rev() {
             let row = &rows[r];
-            let mut t = row[6] - (0..6).map(|c| row[c] * rb[c]).sum::<f64>();
+            let mut t = row[6] - (0..6).map(|c| row[c] * rb[c]).fold(T::zero(), |a, b| a + b);
             for p in r + 1..m {
                 t -= l[p * m + r] * data.nu_dot[6 + joints[p]];
             }
@@ -291,18 +299,18 @@ pub(crate) fn forward_dynamics(
 /// then linear in `qdd` (the servo's feedback part). Needs [`crba`], and [`rnea_bias`] when
 /// `with_bias` (it reads the unfactored blocks, so it may run before or after
 /// [`forward_dynamics`]).
-pub(crate) fn inverse_free_floating(
-    model: &MultibodyModel,
-    data: &MultibodyData,
-    qdd: &[f64],
+pub(crate) fn inverse_free_floating<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &MultibodyData<T>,
+    qdd: &[T],
     with_bias: bool,
-    tau: &mut [f64],
+    tau: &mut [T],
 ) -> Result<(), String> {
     let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
-    let mut a_base = [0.0; 6];
+    let mut a_base = [T::zero(); 6];
     if with_bias {
         for (a, c) in a_base.iter_mut().zip(&data.c) {
-            *a = -c;
+            *a = -*c;
         }
     }
     for &k in &model.free_joints {
@@ -313,7 +321,7 @@ pub(crate) fn inverse_free_floating(
         }
     }
     hbb.solve(&mut a_base);
-    tau[..model.n].fill(0.0);
+    tau[..model.n].fill(T::zero());
     for &(start, m, offset) in &model.arm_free {
         let joints = &model.free_joints[start..start + m];
         let block = &data.block_h[offset..offset + m * m];
@@ -342,13 +350,13 @@ pub(crate) fn inverse_free_floating(
 
 /// Base twist giving zero total momentum for joint rates `dq`: `H_bb v0 = -H_bq dq`, solved
 /// through the base's composite inertia (needs [`crba`]).
-pub(crate) fn zero_momentum_base_twist(
-    model: &MultibodyModel,
-    data: &MultibodyData,
-    dq: &[f64],
-) -> Result<[f64; 6], String> {
+pub(crate) fn zero_momentum_base_twist<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &MultibodyData<T>,
+    dq: &[T],
+) -> Result<[T; 6], String> {
     let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
-    let mut v0 = [0.0; 6];
+    let mut v0 = [T::zero(); 6];
     for (k, col) in data.cols.iter().enumerate().take(model.n) {
         let f = &col.f;
         for (v, h) in v0
@@ -371,12 +379,12 @@ pub(crate) fn zero_momentum_base_twist(
 /// `∂h/∂q_j = S_j ×* h_j − I_j (S_j × v_λ(j))` (`h_j`, `I_j` the subtree's momentum and composite
 /// inertia, `v_λ(j)` the twist of the joint's parent body), and `H_bb ∂ν_b/∂q_j = −∂h/∂q_j`
 /// keeps it zero. Exact (no differencing): the planner's Jacobian.
-pub(crate) fn zero_momentum_twist_derivatives(
-    model: &MultibodyModel,
-    data: &mut MultibodyData,
-    dq: &[f64],
-    twist: &[f64; 6],
-    out: &mut [[f64; 6]],
+pub(crate) fn zero_momentum_twist_derivatives<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &mut MultibodyData<T>,
+    dq: &[T],
+    twist: &[T; 6],
+    out: &mut [[T; 6]],
 ) -> Result<(), String> {
     let n = model.n;
     let hbb = InertiaSolver::new(&data.bodies[0].comp)?;
@@ -405,7 +413,7 @@ pub(crate) fn zero_momentum_twist_derivatives(
         // the subtree's momentum: its bodies at the parent's twist, plus every joint rate in
         // it (f_i includes rotor i's spin, which sits on the parent of k for i = k: not ours)
         let own_spin = Force {
-            ang: s.ang * (joint.gear_j * dq[k]),
+            ang: s.ang * (dq[k] * joint.gear_j),
             lin: Vector3::zeros(),
         };
         let momentum = comp.apply(&v_parent) + data.bodies[k + 1].force - own_spin;
@@ -422,11 +430,11 @@ pub(crate) fn zero_momentum_twist_derivatives(
 /// The joint torques of a reference motion `(q, dq, ddq)` of the free-floating robot at zero
 /// momentum (the base twist from [`zero_momentum_base_twist`], the base acceleration free):
 /// what the servo feeds forward. Runs [`kinematics`], [`crba`] and [`rnea_bias`] on `data`.
-pub(crate) fn zero_momentum_inverse_dynamics(
-    model: &MultibodyModel,
-    data: &mut MultibodyData,
-    (q, dq, ddq): (&[f64], &[f64], &[f64]),
-    tau: &mut [f64],
+pub(crate) fn zero_momentum_inverse_dynamics<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &mut MultibodyData<T>,
+    (q, dq, ddq): (&[T], &[T], &[T]),
+    tau: &mut [T],
 ) -> Result<(), String> {
     kinematics(model, data, q);
     crba(model, data);
@@ -439,27 +447,32 @@ pub(crate) fn zero_momentum_inverse_dynamics(
     inverse_free_floating(model, data, ddq, true, tau)
 }
 
+/// `Σ a_i b_i`.
+fn dot<T: Real>(a: &[T], b: &[T]) -> T {
+    a.iter().zip(b).fold(T::zero(), |sum, (x, y)| sum + *x * *y)
+}
+
 /// `(H ν)_r` for `ν = [nu_base; dq]` (needs the dense `H`).
-fn h_row_times(
-    model: &MultibodyModel,
-    data: &MultibodyData,
+fn h_row_times<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &MultibodyData<T>,
     r: usize,
-    nu_base: &[f64],
-    dq: &[f64],
-) -> f64 {
+    nu_base: &[T],
+    dq: &[T],
+) -> T {
     let row = &data.h[r * model.dim..(r + 1) * model.dim];
-    let base: f64 = row[..6].iter().zip(nu_base).map(|(a, b)| a * b).sum();
-    base + row[6..].iter().zip(dq).map(|(a, b)| a * b).sum::<f64>()
+    let base = dot(&row[..6], nu_base);
+    base + dot(&row[6..], dq)
 }
 
 /// Total spatial momentum `H_b ν` about the base CM in base coordinates, rotors included
 /// (needs the dense `H`).
-pub(crate) fn momentum(
-    model: &MultibodyModel,
-    data: &MultibodyData,
-    nu_base: &[f64],
-    dq: &[f64],
-) -> Force {
+pub(crate) fn momentum<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &MultibodyData<T>,
+    nu_base: &[T],
+    dq: &[T],
+) -> Force<T> {
     let m = |r| h_row_times(model, data, r, nu_base, dq);
     Force {
         ang: Vector3::new(m(0), m(1), m(2)),
@@ -468,25 +481,30 @@ pub(crate) fn momentum(
 }
 
 /// `νᵀ H ν`, twice the kinetic energy (needs the dense `H`).
-pub(crate) fn quadratic_form(
-    model: &MultibodyModel,
-    data: &MultibodyData,
-    nu_base: &[f64],
-    dq: &[f64],
-) -> f64 {
-    let base: f64 = (0..6)
-        .map(|r| nu_base[r] * h_row_times(model, data, r, nu_base, dq))
-        .sum();
-    base + (0..model.n)
-        .map(|k| dq[k] * h_row_times(model, data, 6 + k, nu_base, dq))
-        .sum::<f64>()
+pub(crate) fn quadratic_form<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &MultibodyData<T>,
+    nu_base: &[T],
+    dq: &[T],
+) -> T {
+    let base = (0..6).fold(T::zero(), |sum, r| {
+        sum + nu_base[r] * h_row_times(model, data, r, nu_base, dq)
+    });
+    (0..model.n).fold(base, |sum, k| {
+        sum + dq[k] * h_row_times(model, data, 6 + k, nu_base, dq)
+    })
 }
 
 /// First moment `Σ m c` of all bodies about the base CM (base coordinates; needs
 /// [`kinematics`]).
-pub(crate) fn first_moment(model: &MultibodyModel, data: &MultibodyData) -> Vector3<f64> {
+pub(crate) fn first_moment<T: Real>(
+    model: &MultibodyModel<T>,
+    data: &MultibodyData<T>,
+) -> Vector3<T> {
     let links = model.joints.iter().zip(&data.bodies[1..]);
-    links.map(|(joint, body)| body.cm * joint.mass).sum()
+    links.fold(Vector3::zeros(), |sum, (joint, body)| {
+        sum + body.cm * T::from(joint.mass)
+    })
 }
 
 #[cfg(test)]

@@ -4,86 +4,93 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::model::MultibodyModel;
+use super::real::Real;
 use super::spatial::{Force, Inertia, Motion};
 
 /// Per-body quantities, all in base coordinates about the base CM (body 0 is the base).
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct BodyData {
-    pub rot: Matrix3<f64>,
-    pub pos: Vector3<f64>,
+pub(crate) struct BodyData<T = f64> {
+    pub rot: Matrix3<T>,
+    pub pos: Vector3<T>,
     /// CM, and the inertia about it for a body with a full inertia tensor (isotropic ones
     /// need no rotation: RNEA reads them from the model).
-    pub cm: Vector3<f64>,
-    pub cm_inertia: Matrix3<f64>,
+    pub cm: Vector3<T>,
+    pub cm_inertia: Matrix3<T>,
     /// The body's spatial inertia from `kinematics`, which `crba` turns into the composite
     /// inertia of the subtree, rotors on it included.
-    pub comp: Inertia,
-    pub vel: Motion,
-    pub acc: Motion,
-    pub force: Force,
+    pub comp: Inertia<T>,
+    pub vel: Motion<T>,
+    pub acc: Motion<T>,
+    pub force: Force<T>,
 }
 
-impl Default for BodyData {
+impl<T: Real> Default for BodyData<T> {
     fn default() -> Self {
         BodyData {
             rot: Matrix3::identity(),
             pos: Vector3::zeros(),
             cm: Vector3::zeros(),
             cm_inertia: Matrix3::zeros(),
-            comp: Inertia::default(),
-            vel: Motion::default(),
-            acc: Motion::default(),
-            force: Force::default(),
+            comp: Inertia::zero(),
+            vel: Motion::zero(),
+            acc: Motion::zero(),
+            force: Force::zero(),
         }
     }
 }
 
 /// Per-joint results of the CRBA.
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct JointColumn {
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct JointColumn<T = f64> {
     /// Joint twist in base coordinates.
-    pub s: Motion,
+    pub s: Motion<T>,
     /// Column of `H` coupling the joint to the base (its rotor's reaction included).
-    pub f: Force,
+    pub f: Force<T>,
     /// Diagonal entry of `H`.
-    pub hkk: f64,
+    pub hkk: T,
 }
 
 #[derive(Clone, Debug)]
-pub(crate) struct MultibodyData {
-    pub bodies: Vec<BodyData>,
-    pub cols: Vec<JointColumn>,
+pub(crate) struct MultibodyData<T = f64> {
+    pub bodies: Vec<BodyData<T>>,
+    pub cols: Vec<JointColumn<T>>,
     /// Dense `H`, row-major `dim × dim`, filled only by `dense_mass_matrix` (outputs and
     /// analysis); the right-hand side works on the compact `cols` and `block_h`.
-    pub h: Vec<f64>,
+    pub h: Vec<T>,
     /// Bias `C(q, ν)`.
-    pub c: Vec<f64>,
+    pub c: Vec<T>,
     /// Each arm's free block of `H` (lower triangle, row-major) and its Cholesky factor.
-    pub block_h: Vec<f64>,
-    pub block_l: Vec<f64>,
+    pub block_h: Vec<T>,
+    pub block_l: Vec<T>,
     /// Per free joint (in `free_joints` order): the inverse diagonal of its arm's factor.
-    pub block_inv_diag: Vec<f64>,
+    pub block_inv_diag: Vec<T>,
     /// Per free joint (in `free_joints` order): its row of `L⁻¹ [H_ab | r_a]` (6 base columns
     /// and the right-hand side).
-    pub arm_rows: Vec<[f64; 7]>,
+    pub arm_rows: Vec<[T; 7]>,
     /// `dν/dt` of the last forward solve (zero for locked joints).
-    pub nu_dot: Vec<f64>,
+    pub nu_dot: Vec<T>,
 }
 
-impl MultibodyData {
-    pub fn new(model: &MultibodyModel) -> Self {
+impl<T: Real> MultibodyData<T> {
+    pub fn new(model: &MultibodyModel<T>) -> Self {
         let (n, dim) = (model.n, model.dim);
         let n_free = model.free_joints.len();
+        let zero = T::zero();
+        let column = JointColumn {
+            s: Motion::zero(),
+            f: Force::zero(),
+            hkk: zero,
+        };
         MultibodyData {
             bodies: vec![BodyData::default(); n + 1],
-            cols: vec![JointColumn::default(); n],
-            h: vec![0.0; dim * dim],
-            c: vec![0.0; dim],
-            block_h: vec![0.0; model.block_len],
-            block_l: vec![0.0; model.block_len],
-            block_inv_diag: vec![0.0; n_free],
-            arm_rows: vec![[0.0; 7]; n_free],
-            nu_dot: vec![0.0; dim],
+            cols: vec![column; n],
+            h: vec![zero; dim * dim],
+            c: vec![zero; dim],
+            block_h: vec![zero; model.block_len],
+            block_l: vec![zero; model.block_len],
+            block_inv_diag: vec![zero; n_free],
+            arm_rows: vec![[zero; 7]; n_free],
+            nu_dot: vec![zero; dim],
         }
     }
 }

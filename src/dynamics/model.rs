@@ -8,36 +8,39 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::real::Real;
 use super::spatial::{Inertia, skew};
 use crate::robot::Robot;
 
 /// A body's inertia about its CM in its own frame; isotropic tensors (the paper's links) skip
 /// the rotation into the base frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum CmInertia {
-    Isotropic(f64),
-    Full(Matrix3<f64>),
+pub(crate) enum CmInertia<T = f64> {
+    Isotropic(T),
+    Full(Matrix3<T>),
 }
 
+/// The geometry and inertia in the number type `T` the algorithms run in; the rotor and gear
+/// constants are `f64`.
 #[derive(Clone, Debug)]
-pub(crate) struct JointModel {
+pub(crate) struct JointModel<T = f64> {
     /// Parent body (0 = base).
     pub parent: usize,
     /// Joint position in the parent frame, and the rotation of the joint frame in the parent
     /// frame (`None`: identity, the common case).
-    pub offset: Vector3<f64>,
-    pub origin_rotation: Option<Matrix3<f64>>,
+    pub offset: Vector3<T>,
+    pub origin_rotation: Option<Matrix3<T>>,
     /// Unit axis in the joint frame, with its outer product and skew matrix.
-    pub axis: Vector3<f64>,
-    pub axis_outer: Matrix3<f64>,
-    pub axis_skew: Matrix3<f64>,
+    pub axis: Vector3<T>,
+    pub axis_outer: Matrix3<T>,
+    pub axis_skew: Matrix3<T>,
     /// `Some(i)` if the axis is the coordinate axis `e_i` (the planar robot's `+z`): the
     /// rotation then mixes two columns of the parent's rotation only.
     pub coordinate_axis: Option<usize>,
     /// Link mass, CM in the link frame and inertia about the CM.
     pub mass: f64,
-    pub cm: Vector3<f64>,
-    pub inertia: CmInertia,
+    pub cm: Vector3<T>,
+    pub inertia: CmInertia<T>,
     pub rotor_j: f64,
     pub gear: f64,
     /// `N J` (rotor coupling to the parent's DOF) and `N² J` (reflected rotor inertia).
@@ -50,15 +53,15 @@ pub(crate) struct JointModel {
 }
 
 #[derive(Clone, Debug)]
-pub(crate) struct MultibodyModel {
+pub(crate) struct MultibodyModel<T = f64> {
     pub n: usize,
     /// Number of generalized velocities, `6 + n`.
     pub dim: usize,
     /// The base's spatial inertia about its CM.
-    pub base: Inertia,
-    pub joints: Vec<JointModel>,
+    pub base: Inertia<T>,
+    pub joints: Vec<JointModel<T>>,
     /// Per arm: body carrying the tip and the tip point in that body's frame.
-    pub tips: Vec<(usize, Vector3<f64>)>,
+    pub tips: Vec<(usize, Vector3<T>)>,
     /// Unlocked joints, arm by arm, and each arm's `(start, count, offset)`: its range in
     /// `free_joints` and the offset of its block in the arm blocks. `H` has no entries between
     /// different arms, so the solve eliminates the arms one by one (a Schur complement onto
@@ -137,10 +140,58 @@ impl MultibodyModel {
             block_len,
         }
     }
+}
 
+impl<T: Real> MultibodyModel<T> {
     /// Total mass of the bodies (rotors are massless).
-    pub fn total_mass(&self) -> f64 {
+    pub fn total_mass(&self) -> T {
         self.base.m + self.joints.iter().map(|j| j.mass).sum::<f64>()
+    }
+}
+
+impl MultibodyModel {
+    /// The same model in the number type `U`.
+    pub fn cast<U: Real>(&self) -> MultibodyModel<U> {
+        let v = |v: &Vector3<f64>| v.map(U::from);
+        let m = |m: &Matrix3<f64>| m.map(U::from);
+        MultibodyModel {
+            n: self.n,
+            dim: self.dim,
+            base: Inertia {
+                m: U::from(self.base.m),
+                h: v(&self.base.h),
+                ibar: m(&self.base.ibar),
+            },
+            joints: self
+                .joints
+                .iter()
+                .map(|j| JointModel {
+                    parent: j.parent,
+                    offset: v(&j.offset),
+                    origin_rotation: j.origin_rotation.as_ref().map(m),
+                    axis: v(&j.axis),
+                    axis_outer: m(&j.axis_outer),
+                    axis_skew: m(&j.axis_skew),
+                    coordinate_axis: j.coordinate_axis,
+                    mass: j.mass,
+                    cm: v(&j.cm),
+                    inertia: match &j.inertia {
+                        CmInertia::Isotropic(i) => CmInertia::Isotropic(U::from(*i)),
+                        CmInertia::Full(i) => CmInertia::Full(m(i)),
+                    },
+                    rotor_j: j.rotor_j,
+                    gear: j.gear,
+                    gear_j: j.gear_j,
+                    gear2_j: j.gear2_j,
+                    locked: j.locked,
+                    free: j.free,
+                })
+                .collect(),
+            tips: self.tips.iter().map(|(b, p)| (*b, v(p))).collect(),
+            free_joints: self.free_joints.clone(),
+            arm_free: self.arm_free.clone(),
+            block_len: self.block_len,
+        }
     }
 }
 

@@ -18,6 +18,7 @@ use super::algorithms::{
 };
 use super::data::MultibodyData;
 use super::model::{MotorModel, MultibodyModel};
+use super::real::{Real, clamp};
 use super::servo::Servo;
 use super::signals::{Drive, Inputs, JointOutputs, Outputs};
 use super::spatial::Motion;
@@ -59,24 +60,25 @@ impl StateLayout {
     }
 }
 
-pub(crate) struct Plant {
-    pub model: MultibodyModel,
-    pub data: MultibodyData,
+/// In the number type `T`: `f64` to simulate, a dual number for directional derivatives.
+pub(crate) struct Plant<T = f64> {
+    pub model: MultibodyModel<T>,
+    pub data: MultibodyData<T>,
     pub motors: Vec<MotorModel>,
     pub layout: StateLayout,
     pub drive: Drive,
-    servo: Servo,
+    servo: Servo<T>,
     /// Per joint: the yaw of its origin, so that planar absolute link angles are
     /// `parent + yaw + q`.
     origin_yaw: Vec<f64>,
     /// Per-joint motor voltage and generalized motor force of the last evaluation.
-    pub voltage: Vec<f64>,
-    pub tau: Vec<f64>,
+    pub voltage: Vec<T>,
+    pub tau: Vec<T>,
 }
 
-impl Plant {
+impl<T: Real> Plant<T> {
     pub fn new(robot: &Robot, drive: Drive, servo: super::ServoGains) -> Self {
-        let model = MultibodyModel::new(robot);
+        let model = MultibodyModel::new(robot).cast::<T>();
         let data = MultibodyData::new(&model);
         let motors: Vec<MotorModel> = robot.joints().map(|j| MotorModel::of(&j.motor)).collect();
         let n = model.n;
@@ -86,8 +88,8 @@ impl Plant {
             motors,
             layout: StateLayout::of(n),
             drive,
-            voltage: vec![0.0; n],
-            tau: vec![0.0; n],
+            voltage: vec![T::zero(); n],
+            tau: vec![T::zero(); n],
             model,
             data,
         }
@@ -97,9 +99,9 @@ impl Plant {
     pub fn rhs(
         &mut self,
         tau: f64,
-        x: &[f64],
-        inputs: &Inputs,
-        dx: &mut [f64],
+        x: &[T],
+        inputs: &Inputs<T>,
+        dx: &mut [T],
     ) -> Result<(), String> {
         let n = self.layout.n;
         // the per-joint parts, each exactly `n` long (no bounds checks in the loops below)
@@ -126,7 +128,7 @@ impl Plant {
         }
         for k in 0..n {
             let m = &motors[k];
-            tau_motor[k] = m.gear * (m.k * current[k] - m.b * m.gear * dq[k]);
+            tau_motor[k] = (current[k] * m.k - dq[k] * (m.b * m.gear)) * m.gear;
         }
         forward_dynamics(model, data, tau_motor)?;
         base_pose_rates(x, dx);
@@ -136,16 +138,16 @@ impl Plant {
         let (joints, voltage, q_dd) = (&model.joints[..n], &self.voltage[..n], &q_dd[..n]);
         for k in 0..n {
             let m = &motors[k];
-            dx_q[k] = if joints[k].locked { 0.0 } else { dq[k] };
+            dx_q[k] = if joints[k].locked { T::zero() } else { dq[k] };
             dx_dq[k] = q_dd[k];
-            dx_current[k] = (voltage[k] - m.r * current[k] - m.k * m.gear * dq[k]) / m.l;
+            dx_current[k] = (voltage[k] - current[k] * m.r - dq[k] * (m.k * m.gear)) / m.l;
         }
         Ok(())
     }
 
     /// Everything published about state `x` whose yaw branch is `theta_branch`; `rhs` must
     /// have just been evaluated at `x` (servo voltages, constraint torques).
-    pub fn outputs(&mut self, x: &[f64], theta_branch: f64, out: &mut Outputs) {
+    pub fn outputs(&mut self, x: &[T], theta_branch: f64, out: &mut Outputs<T>) {
         dense_mass_matrix(&self.model, &mut self.data);
         let lay = self.layout;
         let n = lay.n;
@@ -159,8 +161,11 @@ impl Plant {
         out.base_velocity = rot * vel;
         out.base_omega = rot * omega;
         let yaw = rot[(1, 0)].atan2(rot[(0, 0)]);
-        out.base_theta = theta_branch + wrap_pi(yaw - theta_branch);
-        out.base_pitch = (-rot[(2, 0)]).clamp(-1.0, 1.0).asin();
+        let turn = yaw - theta_branch;
+        out.base_theta = turn
+            - std::f64::consts::TAU * (turn.value() / std::f64::consts::TAU).round()
+            + theta_branch;
+        out.base_pitch = clamp(-rot[(2, 0)], -T::one(), T::one()).asin();
         out.base_roll = rot[(2, 1)].atan2(rot[(2, 2)]);
         let dim = model.dim;
         for k in 0..n {
@@ -172,11 +177,8 @@ impl Plant {
             };
             let torque = if joint.locked {
                 let row = &data.h[(6 + k) * dim..(7 + k) * dim];
-                row.iter()
-                    .zip(&data.nu_dot)
-                    .map(|(a, b)| a * b)
-                    .sum::<f64>()
-                    + data.c[6 + k]
+                let inertial = row.iter().zip(&data.nu_dot);
+                inertial.fold(T::zero(), |sum, (a, b)| sum + *a * *b) + data.c[6 + k]
             } else {
                 self.tau[k]
             };
@@ -197,25 +199,30 @@ impl Plant {
         }
         let c = first_moment(model, data) / model.total_mass();
         out.cm = r0 + rot * c;
-        let mut nu_buf = [0.0; 6];
+        let mut nu_buf = [T::zero(); 6];
         nu_buf.copy_from_slice(&x[StateLayout::OMEGA..StateLayout::VEL + 3]);
         let dq = &x[lay.dq()..lay.dq() + n];
         let hb = momentum(model, data, &nu_buf, dq);
         out.momentum = rot * hb.lin;
-        out.angular_momentum = rot * (hb.ang - c.cross(&hb.lin));
-        out.energy = 0.5 * quadratic_form(model, data, &nu_buf, dq);
+        // About the system CM the angular momentum does not depend on the base velocity (a
+        // common translation of every body): computed without it, not even by rounding.
+        nu_buf[3..6].fill(T::zero());
+        let spin = momentum(model, data, &nu_buf, dq);
+        out.angular_momentum = rot * (spin.ang - c.cross(&spin.lin));
+        nu_buf.copy_from_slice(&x[StateLayout::OMEGA..StateLayout::VEL + 3]);
+        out.energy = quadratic_form(model, data, &nu_buf, dq) * 0.5;
     }
 }
 
 /// `q`, `dq` and `current` of a state with `n` joints.
-fn joint_parts(x: &[f64], n: usize) -> (&[f64], &[f64], &[f64]) {
+fn joint_parts<T>(x: &[T], n: usize) -> (&[T], &[T], &[T]) {
     let lay = StateLayout::of(n);
     let (q, rest) = x[lay.q()..lay.state_len()].split_at(n);
     let (dq, current) = rest.split_at(n);
     (q, dq, current)
 }
 
-fn joint_parts_mut(x: &mut [f64], n: usize) -> (&mut [f64], &mut [f64], &mut [f64]) {
+fn joint_parts_mut<T>(x: &mut [T], n: usize) -> (&mut [T], &mut [T], &mut [T]) {
     let lay = StateLayout::of(n);
     let (q, rest) = x[lay.q()..lay.state_len()].split_at_mut(n);
     let (dq, current) = rest.split_at_mut(n);
@@ -223,13 +230,13 @@ fn joint_parts_mut(x: &mut [f64], n: usize) -> (&mut [f64], &mut [f64], &mut [f6
 }
 
 /// The attitude quaternion `[w, x, y, z]` of a state (not necessarily of unit norm).
-fn quaternion(x: &[f64]) -> [f64; 4] {
+fn quaternion<T: Real>(x: &[T]) -> [T; 4] {
     let q = &x[StateLayout::QUAT..StateLayout::QUAT + 4];
     [q[0], q[1], q[2], q[3]]
 }
 
 /// `[ω, v]` of the base, in the base frame.
-fn base_twist(x: &[f64]) -> [Vector3<f64>; 2] {
+fn base_twist<T: Real>(x: &[T]) -> [Vector3<T>; 2] {
     let nu = &x[StateLayout::OMEGA..StateLayout::VEL + 3];
     [
         Vector3::new(nu[0], nu[1], nu[2]),
@@ -239,21 +246,22 @@ fn base_twist(x: &[f64]) -> [Vector3<f64>; 2] {
 
 /// The rates of the base position and quaternion (`dx[0..7]`), the only part of the
 /// right-hand side that depends on the quaternion (and nothing depends on the position).
-pub(crate) fn base_pose_rates(x: &[f64], dx: &mut [f64]) {
+pub(crate) fn base_pose_rates<T: Real>(x: &[T], dx: &mut [T]) {
     let [omega, vel] = base_twist(x);
     let q = quaternion(x);
     let rot = quat_matrix(q);
     let dr = rot * vel;
     dx[StateLayout::POS..StateLayout::POS + 3].copy_from_slice(dr.as_slice());
     let (w, v) = (q[0], Vector3::new(q[1], q[2], q[3]));
-    dx[StateLayout::QUAT] = -0.5 * v.dot(&omega);
-    let dv = (omega * w + v.cross(&omega)) * 0.5;
+    dx[StateLayout::QUAT] = v.dot(&omega) * -0.5;
+    let dv = (omega * w + v.cross(&omega)) * T::from(0.5);
     dx[StateLayout::QUAT + 1..StateLayout::QUAT + 4].copy_from_slice(dv.as_slice());
 }
 
-pub(crate) fn normalize_quaternion(x: &mut [f64]) {
+/// Scales the state's attitude quaternion to unit norm.
+pub fn normalize_quaternion<T: Real>(x: &mut [T]) {
     let q = &mut x[StateLayout::QUAT..StateLayout::QUAT + 4];
-    let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let norm = q.iter().fold(T::zero(), |sum, v| sum + *v * *v).sqrt();
     q.iter_mut().for_each(|v| *v /= norm);
 }
 
@@ -264,18 +272,19 @@ pub(crate) fn yaw_of(x: &[f64]) -> f64 {
 }
 
 /// Rotation matrix of a (not necessarily unit) quaternion `(w, x, y, z)`.
-pub(crate) fn quat_matrix([w, x, y, z]: [f64; 4]) -> Matrix3<f64> {
-    let s = 2.0 / (w * w + x * x + y * y + z * z);
+pub(crate) fn quat_matrix<T: Real>([w, x, y, z]: [T; 4]) -> Matrix3<T> {
+    let s = T::from(2.0) / (w * w + x * x + y * y + z * z);
+    let one = T::one();
     Matrix3::new(
-        1.0 - s * (y * y + z * z),
+        one - s * (y * y + z * z),
         s * (x * y - w * z),
         s * (x * z + w * y),
         s * (x * y + w * z),
-        1.0 - s * (x * x + z * z),
+        one - s * (x * x + z * z),
         s * (y * z - w * x),
         s * (x * z - w * y),
         s * (y * z + w * x),
-        1.0 - s * (x * x + y * y),
+        one - s * (x * x + y * y),
     )
 }
 

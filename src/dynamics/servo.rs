@@ -26,6 +26,7 @@ use super::algorithms::{inverse_free_floating, zero_momentum_inverse_dynamics};
 use super::data::MultibodyData;
 use super::error::{Setting, SimError};
 use super::model::{MotorModel, MultibodyModel};
+use super::real::{Real, clamp, same_slices};
 use super::signals::Inputs;
 
 /// Servo gains.
@@ -83,7 +84,7 @@ const NODES: [f64; 4] = [0.0, 0.25, 0.75, 1.0];
 
 /// The references of one joint extrapolated `tau` after they were sampled:
 /// `(q, dq, ddq, dddq)`.
-pub fn extrapolate(inputs: &Inputs, k: usize, tau: f64) -> (f64, f64, f64, f64) {
+pub fn extrapolate<T: Real>(inputs: &Inputs<T>, k: usize, tau: f64) -> (T, T, T, T) {
     let (q, dq, a, j, s) = (
         inputs.q_ref[k],
         inputs.dq_ref[k],
@@ -92,63 +93,64 @@ pub fn extrapolate(inputs: &Inputs, k: usize, tau: f64) -> (f64, f64, f64, f64) 
         inputs.ddddq_ref[k],
     );
     (
-        q + tau * (dq + tau * (0.5 * a + tau * (j / 6.0 + tau * s / 24.0))),
-        dq + tau * (a + tau * (0.5 * j + tau * s / 6.0)),
-        a + tau * (j + 0.5 * tau * s),
-        j + tau * s,
+        q + (dq + (a * 0.5 + (j / 6.0 + s * tau / 24.0) * tau) * tau) * tau,
+        dq + (a + (j * 0.5 + s * tau / 6.0) * tau) * tau,
+        a + (j + s * (0.5 * tau)) * tau,
+        j + s * tau,
     )
 }
 
 /// The feedforward torque on one segment of reference time: its value at the nodes, per joint.
-struct Segment {
+struct Segment<T> {
     index: i64,
     /// `[joint][node]`, flattened.
-    torque: Vec<f64>,
+    torque: Vec<T>,
 }
 
 /// The servo and its workspace.
-pub(crate) struct Servo {
+pub(crate) struct Servo<T = f64> {
     gains: ServoGains,
     /// The reference motion's own multibody workspace (the feedforward is evaluated on it).
-    reference: MultibodyData,
+    reference: MultibodyData<T>,
     /// The two most recent feedforward segments, and the references they were computed for.
-    segments: [Segment; 2],
-    computed_for: Inputs,
-    q_r: Vec<f64>,
-    dq_r: Vec<f64>,
-    ddq_r: Vec<f64>,
+    segments: [Segment<T>; 2],
+    computed_for: Inputs<T>,
+    q_r: Vec<T>,
+    dq_r: Vec<T>,
+    ddq_r: Vec<T>,
     /// The feedforward torque and its rate at the current reference time.
-    ff_torque: Vec<f64>,
-    ff_rate: Vec<f64>,
-    qdd_fb: Vec<f64>,
-    tau_fb: Vec<f64>,
+    ff_torque: Vec<T>,
+    ff_rate: Vec<T>,
+    qdd_fb: Vec<T>,
+    tau_fb: Vec<T>,
     /// The reference motion's inverse dynamics at one node.
-    node_torque: Vec<f64>,
+    node_torque: Vec<T>,
     /// Per joint, the bound of the feedback current: what the voltage limit can slew at the
     /// position loop's bandwidth, `V_max / (L √kp)`.
     i_fb_max: Vec<f64>,
 }
 
-impl Servo {
-    pub fn new(gains: ServoGains, model: &MultibodyModel, motors: &[MotorModel]) -> Self {
+impl<T: Real> Servo<T> {
+    pub fn new(gains: ServoGains, model: &MultibodyModel<T>, motors: &[MotorModel]) -> Self {
         let n = motors.len();
+        let zeros = || vec![T::zero(); n];
         let segment = || Segment {
             index: i64::MIN,
-            torque: vec![0.0; 4 * n],
+            torque: vec![T::zero(); 4 * n],
         };
         Servo {
             gains,
             reference: MultibodyData::new(model),
             segments: [segment(), segment()],
             computed_for: Inputs::zeros(n),
-            q_r: vec![0.0; n],
-            dq_r: vec![0.0; n],
-            ddq_r: vec![0.0; n],
-            ff_torque: vec![0.0; n],
-            ff_rate: vec![0.0; n],
-            qdd_fb: vec![0.0; n],
-            tau_fb: vec![0.0; n],
-            node_torque: vec![0.0; n],
+            q_r: zeros(),
+            dq_r: zeros(),
+            ddq_r: zeros(),
+            ff_torque: zeros(),
+            ff_rate: zeros(),
+            qdd_fb: zeros(),
+            tau_fb: zeros(),
+            node_torque: zeros(),
             i_fb_max: motors
                 .iter()
                 .map(|m| gains.v_max / (m.l * gains.kp.sqrt().max(1e-9)))
@@ -160,16 +162,16 @@ impl Servo {
     /// into `node_torque`.
     fn reference_torque(
         &mut self,
-        model: &MultibodyModel,
-        inputs: &Inputs,
+        model: &MultibodyModel<T>,
+        inputs: &Inputs<T>,
         tau: f64,
     ) -> Result<(), String> {
         for k in 0..model.n {
             let locked = model.joints[k].locked;
             let (q, dq, ddq, _) = extrapolate(inputs, k, tau);
             self.q_r[k] = if locked { inputs.q_ref[k] } else { q };
-            self.dq_r[k] = if locked { 0.0 } else { dq };
-            self.ddq_r[k] = if locked { 0.0 } else { ddq };
+            self.dq_r[k] = if locked { T::zero() } else { dq };
+            self.ddq_r[k] = if locked { T::zero() } else { ddq };
         }
         zero_momentum_inverse_dynamics(
             model,
@@ -184,8 +186,8 @@ impl Servo {
     /// needed).
     fn feedforward(
         &mut self,
-        model: &MultibodyModel,
-        inputs: &Inputs,
+        model: &MultibodyModel<T>,
+        inputs: &Inputs<T>,
         tau: f64,
     ) -> Result<(), String> {
         if !same_references(&self.computed_for, inputs) {
@@ -224,8 +226,9 @@ impl Servo {
         let (weights, slopes) = lagrange(x);
         let nodes = self.segments[slot].torque.chunks_exact(4);
         for ((values, torque), rate) in nodes.zip(&mut self.ff_torque).zip(&mut self.ff_rate) {
-            *torque = (0..4).map(|i| weights[i] * values[i]).sum();
-            *rate = (0..4).map(|i| slopes[i] * values[i]).sum::<f64>() / SEGMENT;
+            let at = |w: &[f64; 4]| (0..4).fold(T::zero(), |sum, i| sum + values[i] * w[i]);
+            *torque = at(&weights);
+            *rate = at(&slopes) / SEGMENT;
         }
         Ok(())
     }
@@ -235,15 +238,15 @@ impl Servo {
     #[allow(clippy::too_many_arguments)]
     pub fn voltages(
         &mut self,
-        model: &MultibodyModel,
-        data: &MultibodyData,
+        model: &MultibodyModel<T>,
+        data: &MultibodyData<T>,
         motors: &[MotorModel],
-        q: &[f64],
-        dq: &[f64],
-        current: &[f64],
-        inputs: &Inputs,
+        q: &[T],
+        dq: &[T],
+        current: &[T],
+        inputs: &Inputs<T>,
         age: f64,
-        voltage: &mut [f64],
+        voltage: &mut [T],
     ) -> Result<(), String> {
         self.feedforward(model, inputs, age)?;
         let g = self.gains;
@@ -254,11 +257,11 @@ impl Servo {
         let (qdd_fb, ddq_ref) = (&mut self.qdd_fb[..n], &mut self.ddq_r[..n]);
         for k in 0..n {
             qdd_fb[k] = if joints[k].locked {
-                0.0
+                T::zero()
             } else {
                 let (q_r, dq_r, ddq_r, _) = extrapolate(inputs, k, age);
                 ddq_ref[k] = ddq_r;
-                g.kd * (dq_r - dq[k]) + g.kp * (q_r - q[k])
+                (dq_r - dq[k]) * g.kd + (q_r - q[k]) * g.kp
             };
         }
         inverse_free_floating(model, data, qdd_fb, false, &mut self.tau_fb)?;
@@ -267,20 +270,21 @@ impl Servo {
         for k in 0..n {
             let m = &motors[k];
             voltage[k] = if joints[k].locked {
-                0.0
+                T::zero()
             } else {
-                let rotor_rate = m.gear * dq[k];
+                let rotor_rate = dq[k] * m.gear;
                 // Beyond this bound a large error (a reference step) would make the loop
                 // oscillate with growing amplitude; within it the error decays at a bounded
                 // torque.
-                let i_fb = (tau_fb[k] / (m.gear * m.k)).clamp(-i_fb_max[k], i_fb_max[k]);
+                let bound = T::from(i_fb_max[k]);
+                let i_fb = clamp(tau_fb[k] / (m.gear * m.k), -bound, bound);
                 let (i_ff, i_ff_rate) =
                     feedforward_current(m, (ff_torque[k], ff_rate[k]), (dq[k], ddq_ref[k]));
                 let i_d = i_ff + i_fb;
-                let v = m.r * i_d
-                    + m.k * rotor_rate
-                    + m.l * (i_ff_rate + g.current_gain * (i_d - current[k]));
-                v.clamp(-g.v_max, g.v_max)
+                let v = i_d * m.r
+                    + rotor_rate * m.k
+                    + (i_ff_rate + (i_d - current[k]) * g.current_gain) * m.l;
+                clamp(v, T::from(-g.v_max), T::from(g.v_max))
             };
         }
         Ok(())
@@ -289,14 +293,14 @@ impl Servo {
 
 /// The motor current that produces the joint torque `τ` at joint rate `dq`, and its rate for
 /// `τ̇` and `q̈`: `i = (τ / N + b N dq) / K`, `di/dt = (τ̇ / N + b N q̈) / K`.
-fn feedforward_current(
+fn feedforward_current<T: Real>(
     m: &MotorModel,
-    (torque, torque_rate): (f64, f64),
-    (dq, ddq): (f64, f64),
-) -> (f64, f64) {
+    (torque, torque_rate): (T, T),
+    (dq, ddq): (T, T),
+) -> (T, T) {
     (
-        (torque / m.gear + m.b * (m.gear * dq)) / m.k,
-        (torque_rate / m.gear + m.b * m.gear * ddq) / m.k,
+        (torque / m.gear + dq * m.gear * m.b) / m.k,
+        (torque_rate / m.gear + ddq * (m.b * m.gear)) / m.k,
     )
 }
 
@@ -342,8 +346,8 @@ fn lagrange(x: f64) -> ([f64; 4], [f64; 4]) {
     (w, slope)
 }
 
-fn same_references(a: &Inputs, b: &Inputs) -> bool {
-    let same = |x: &[f64], y: &[f64]| x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+fn same_references<T: Real>(a: &Inputs<T>, b: &Inputs<T>) -> bool {
+    let same = same_slices::<T>;
     same(&a.q_ref, &b.q_ref)
         && same(&a.dq_ref, &b.dq_ref)
         && same(&a.ddq_ref, &b.ddq_ref)

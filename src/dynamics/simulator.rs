@@ -3,6 +3,7 @@
 use nalgebra::UnitQuaternion;
 #[cfg(test)]
 use nalgebra::{DMatrix, DVector, Vector3};
+use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
 
 use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
@@ -13,8 +14,9 @@ use super::algorithms::{
 use super::error::{Setting, Signal, SimError};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Plant, StateLayout, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
+use super::real::Real;
 use super::servo::{SEGMENT, ServoGains};
-use super::signals::{Drive, Input, Inputs, JointOutputs, Outputs, TipOutputs};
+use super::signals::{Drive, Input, Inputs, Outputs};
 #[cfg(test)]
 use super::spatial::Motion;
 use crate::robot::{JointNames, Robot};
@@ -69,13 +71,17 @@ impl Ode for Driven<'_> {
 }
 
 /// The robot with its motors and drive, and the integrator workspace. Built once; `advance`,
-/// `rhs` and `outputs` do not allocate.
+/// `rhs`, `outputs` and their tangents do not allocate.
 pub struct Simulator {
     plant: Plant,
     integrator: DormandPrince,
     /// Scratch for the right-hand side the outputs need.
     dx: Vec<f64>,
     out: Outputs,
+    /// The same plant in dual numbers, for directional derivatives, with its scratch.
+    tangent: Plant<Dual64>,
+    tangent_dx: Vec<Dual64>,
+    tangent_out: Outputs<Dual64>,
 }
 
 impl Simulator {
@@ -104,16 +110,15 @@ impl Simulator {
             integrator.h_max = SEGMENT;
         }
         let (n, len) = (plant.layout.n_joints(), plant.layout.state_len());
-        let out = Outputs {
-            joints: vec![JointOutputs::default(); n],
-            tips: vec![TipOutputs::default(); plant.model.tips.len()],
-            ..Outputs::default()
-        };
+        let n_tips = plant.model.tips.len();
         Ok(Simulator {
             plant,
             integrator,
             dx: vec![0.0; len],
-            out,
+            out: Outputs::zeros(n, n_tips),
+            tangent: Plant::new(robot, drive, gains),
+            tangent_dx: vec![Dual64::from(0.0); len],
+            tangent_out: Outputs::zeros(n, n_tips),
         })
     }
 
@@ -198,7 +203,7 @@ impl Simulator {
         })
     }
 
-    fn check_inputs(&self, inputs: &Inputs) -> Result<(), SimError> {
+    fn check_inputs<T: Real>(&self, inputs: &Inputs<T>) -> Result<(), SimError> {
         let n = self.plant.model.n;
         for input in Input::ALL {
             let values = inputs.signal(input);
@@ -209,10 +214,10 @@ impl Simulator {
                     got: values.len(),
                 });
             }
-            if let Some(k) = values.iter().position(|v| !v.is_finite()) {
+            if let Some(k) = values.iter().position(|v| !v.value().is_finite()) {
                 return Err(SimError::NotFinite {
                     signal: Signal::Input(input, k),
-                    value: values[k],
+                    value: values[k].value(),
                 });
             }
         }
@@ -459,6 +464,50 @@ impl Simulator {
         self.plant
             .outputs(&state.x, state.theta_branch, &mut self.out);
         Ok(&self.out)
+    }
+
+    /// The directional derivative of [`Simulator::rhs`] (at `tau = 0`): the state and the
+    /// inputs carry the point in their values and the direction in their derivative parts, and
+    /// so does `dx` (exact: forward-mode automatic differentiation of the same code, with
+    /// the servo's voltage limits and feedback bound as branches, their derivative zero where
+    /// they hold). Does not allocate.
+    pub fn rhs_tangent(
+        &mut self,
+        x: &[Dual64],
+        inputs: &Inputs<Dual64>,
+        dx: &mut [Dual64],
+    ) -> Result<(), SimError> {
+        let len = self.plant.layout.state_len();
+        if x.len() != len || dx.len() != len {
+            return Err(SimError::RhsLength(len));
+        }
+        self.check_inputs(inputs)?;
+        if let Some(index) = x.iter().position(|v| !v.re.is_finite()) {
+            return Err(SimError::StateNotFinite {
+                index,
+                value: x[index].re,
+            });
+        }
+        self.tangent
+            .rhs(0.0, x, inputs, dx)
+            .map_err(SimError::Numerical)
+    }
+
+    /// The directional derivative of [`Simulator::outputs`] at state vector `x` (the direction
+    /// in the derivative parts, as in [`Simulator::rhs_tangent`]) whose yaw branch is
+    /// `theta_branch`. Does not allocate.
+    pub fn outputs_tangent(
+        &mut self,
+        x: &[Dual64],
+        theta_branch: f64,
+        inputs: &Inputs<Dual64>,
+    ) -> Result<&Outputs<Dual64>, SimError> {
+        let mut dx = std::mem::take(&mut self.tangent_dx);
+        let result = self.rhs_tangent(x, inputs, &mut dx);
+        self.tangent_dx = dx;
+        result?;
+        self.tangent.outputs(x, theta_branch, &mut self.tangent_out);
+        Ok(&self.tangent_out)
     }
 
     /// Generalized inertia matrix `H(q)` for `ν = [ω_base, v_base (base frame), dq]`.

@@ -6,27 +6,37 @@
 use nalgebra::{Matrix3, Vector3};
 use std::ops::{Add, AddAssign, Mul, Sub};
 
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Motion {
-    pub ang: Vector3<f64>,
-    pub lin: Vector3<f64>,
+use super::real::Real;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motion<T = f64> {
+    pub ang: Vector3<T>,
+    pub lin: Vector3<T>,
 }
 
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Force {
-    pub ang: Vector3<f64>,
-    pub lin: Vector3<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Force<T = f64> {
+    pub ang: Vector3<T>,
+    pub lin: Vector3<T>,
 }
 
-impl Motion {
+impl<T: Real> Motion<T> {
     #[inline]
-    pub fn new(ang: Vector3<f64>, lin: Vector3<f64>) -> Self {
+    pub fn zero() -> Self {
+        Motion {
+            ang: Vector3::zeros(),
+            lin: Vector3::zeros(),
+        }
+    }
+
+    #[inline]
+    pub fn new(ang: Vector3<T>, lin: Vector3<T>) -> Self {
         Motion { ang, lin }
     }
 
     /// Unit twist of a revolute joint with unit axis `axis` through the point `at`.
     #[inline]
-    pub fn revolute(axis: Vector3<f64>, at: Vector3<f64>) -> Self {
+    pub fn revolute(axis: Vector3<T>, at: Vector3<T>) -> Self {
         Motion {
             ang: axis,
             lin: at.cross(&axis),
@@ -35,7 +45,7 @@ impl Motion {
 
     /// Motion cross product `self × m` (rate of change of `m` carried by a body moving with `self`).
     #[inline]
-    pub fn cross(&self, m: &Motion) -> Motion {
+    pub fn cross(&self, m: &Motion<T>) -> Motion<T> {
         Motion {
             ang: self.ang.cross(&m.ang),
             lin: self.ang.cross(&m.lin) + self.lin.cross(&m.ang),
@@ -45,7 +55,7 @@ impl Motion {
     /// Force cross product `self ×* f` (rate of change of the momentum `f` carried by a body
     /// moving with `self`).
     #[inline]
-    pub fn cross_force(&self, f: &Force) -> Force {
+    pub fn cross_force(&self, f: &Force<T>) -> Force<T> {
         Force {
             ang: self.ang.cross(&f.ang) + self.lin.cross(&f.lin),
             lin: self.ang.cross(&f.lin),
@@ -54,21 +64,21 @@ impl Motion {
 
     /// Power pairing `self · f`.
     #[inline]
-    pub fn dot(&self, f: &Force) -> f64 {
+    pub fn dot(&self, f: &Force<T>) -> T {
         self.ang.dot(&f.ang) + self.lin.dot(&f.lin)
     }
 
     /// Velocity of the point `p` of a body moving with this twist.
     #[inline]
-    pub fn point_velocity(&self, p: &Vector3<f64>) -> Vector3<f64> {
+    pub fn point_velocity(&self, p: &Vector3<T>) -> Vector3<T> {
         self.lin + self.ang.cross(p)
     }
 }
 
-impl Add for Motion {
-    type Output = Motion;
+impl<T: Real> Add for Motion<T> {
+    type Output = Motion<T>;
     #[inline]
-    fn add(self, o: Motion) -> Motion {
+    fn add(self, o: Motion<T>) -> Motion<T> {
         Motion {
             ang: self.ang + o.ang,
             lin: self.lin + o.lin,
@@ -76,10 +86,10 @@ impl Add for Motion {
     }
 }
 
-impl Mul<f64> for Motion {
-    type Output = Motion;
+impl<T: Real> Mul<T> for Motion<T> {
+    type Output = Motion<T>;
     #[inline]
-    fn mul(self, s: f64) -> Motion {
+    fn mul(self, s: T) -> Motion<T> {
         Motion {
             ang: self.ang * s,
             lin: self.lin * s,
@@ -87,10 +97,20 @@ impl Mul<f64> for Motion {
     }
 }
 
-impl Add for Force {
-    type Output = Force;
+impl<T: Real> Force<T> {
     #[inline]
-    fn add(self, o: Force) -> Force {
+    pub fn zero() -> Self {
+        Force {
+            ang: Vector3::zeros(),
+            lin: Vector3::zeros(),
+        }
+    }
+}
+
+impl<T: Real> Add for Force<T> {
+    type Output = Force<T>;
+    #[inline]
+    fn add(self, o: Force<T>) -> Force<T> {
         Force {
             ang: self.ang + o.ang,
             lin: self.lin + o.lin,
@@ -98,10 +118,10 @@ impl Add for Force {
     }
 }
 
-impl Sub for Force {
-    type Output = Force;
+impl<T: Real> Sub for Force<T> {
+    type Output = Force<T>;
     #[inline]
-    fn sub(self, o: Force) -> Force {
+    fn sub(self, o: Force<T>) -> Force<T> {
         Force {
             ang: self.ang - o.ang,
             lin: self.lin - o.lin,
@@ -109,10 +129,10 @@ impl Sub for Force {
     }
 }
 
-impl Mul<f64> for Force {
-    type Output = Force;
+impl<T: Real> Mul<T> for Force<T> {
+    type Output = Force<T>;
     #[inline]
-    fn mul(self, s: f64) -> Force {
+    fn mul(self, s: T) -> Force<T> {
         Force {
             ang: self.ang * s,
             lin: self.lin * s,
@@ -120,9 +140,9 @@ impl Mul<f64> for Force {
     }
 }
 
-impl AddAssign for Force {
+impl<T: Real> AddAssign for Force<T> {
     #[inline]
-    fn add_assign(&mut self, o: Force) {
+    fn add_assign(&mut self, o: Force<T>) {
         self.ang += o.ang;
         self.lin += o.lin;
     }
@@ -130,17 +150,26 @@ impl AddAssign for Force {
 
 /// Spatial inertia about the common origin: mass `m`, first moment `h = m c` (`c` the CM) and
 /// rotational inertia `ibar` about the origin. The 6×6 matrix is `[[ibar, h×], [-h×, m E]]`.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Inertia {
-    pub m: f64,
-    pub h: Vector3<f64>,
-    pub ibar: Matrix3<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertia<T = f64> {
+    pub m: T,
+    pub h: Vector3<T>,
+    pub ibar: Matrix3<T>,
 }
 
-impl Inertia {
+impl<T: Real> Inertia<T> {
+    #[inline]
+    pub fn zero() -> Self {
+        Inertia {
+            m: T::zero(),
+            h: Vector3::zeros(),
+            ibar: Matrix3::zeros(),
+        }
+    }
+
     /// A body of mass `m` with CM at `c` and rotational inertia `ic` about its CM.
     #[inline]
-    pub fn from_cm(m: f64, c: Vector3<f64>, ic: Matrix3<f64>) -> Self {
+    pub fn from_cm(m: T, c: Vector3<T>, ic: Matrix3<T>) -> Self {
         Inertia {
             m,
             h: c * m,
@@ -150,7 +179,7 @@ impl Inertia {
 
     /// A body whose inertia about its CM is isotropic, `i_cm E3` (the links of RobotParams).
     #[inline]
-    pub fn isotropic(m: f64, c: Vector3<f64>, i_cm: f64) -> Self {
+    pub fn isotropic(m: T, c: Vector3<T>, i_cm: T) -> Self {
         let ibar =
             Matrix3::from_diagonal_element(i_cm + m * c.norm_squared()) - c * c.transpose() * m;
         Inertia { m, h: c * m, ibar }
@@ -158,7 +187,7 @@ impl Inertia {
 
     /// Momentum `I v`.
     #[inline]
-    pub fn apply(&self, v: &Motion) -> Force {
+    pub fn apply(&self, v: &Motion<T>) -> Force<T> {
         Force {
             ang: self.ibar * v.ang + self.h.cross(&v.lin),
             lin: v.lin * self.m - self.h.cross(&v.ang),
@@ -166,9 +195,9 @@ impl Inertia {
     }
 }
 
-impl AddAssign for Inertia {
+impl<T: Real> AddAssign for Inertia<T> {
     #[inline]
-    fn add_assign(&mut self, o: Inertia) {
+    fn add_assign(&mut self, o: Inertia<T>) {
         self.m += o.m;
         self.h += o.h;
         self.ibar += o.ibar;
@@ -177,15 +206,16 @@ impl AddAssign for Inertia {
 
 /// Skew-symmetric matrix `[v]×` with `[v]× w = v × w`.
 #[inline]
-pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+pub fn skew<T: Real>(v: &Vector3<T>) -> Matrix3<T> {
+    let o = T::zero();
+    Matrix3::new(o, -v.z, v.y, v.z, o, -v.x, -v.y, v.x, o)
 }
 
 /// Rotation by `angle` about the unit `axis` (Rodrigues), given `axis axisᵀ` and `[axis]×`.
 #[inline]
-pub fn axis_rotation(aat: &Matrix3<f64>, ax: &Matrix3<f64>, angle: f64) -> Matrix3<f64> {
+pub fn axis_rotation<T: Real>(aat: &Matrix3<T>, ax: &Matrix3<T>, angle: T) -> Matrix3<T> {
     let (s, c) = angle.sin_cos();
-    Matrix3::from_diagonal_element(c) + aat * (1.0 - c) + ax * s
+    Matrix3::from_diagonal_element(c) + aat * (T::one() - c) + ax * s
 }
 
 #[cfg(test)]

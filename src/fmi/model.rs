@@ -100,8 +100,8 @@ pub struct Variable {
     /// Real and Integer bounds; the layer rejects values outside them.
     pub min: Option<f64>,
     pub max: Option<f64>,
-    /// For outputs and initial unknowns: the names of the variables this one depends on
-    /// (ModelStructure). `None`: depends on everything (attribute left out);
+    /// For outputs and state derivatives: the knowns (inputs, continuous states) this one
+    /// depends on (ModelStructure). `None`: depends on every known (attribute left out);
     /// `Some(vec![])`: depends on nothing.
     pub dependencies: Option<Vec<String>>,
     /// An output that is a function of time itself, not only through the continuous states

@@ -76,7 +76,8 @@ pub struct Declaration<M> {
     pub unit: Option<&'static str>,
     pub min: Option<f64>,
     pub max: Option<f64>,
-    /// For outputs: `None` depends on every input, `Some(vec![])` on none.
+    /// For outputs: the inputs it depends on (`None`: every known; the description adds
+    /// every continuous state to a list).
     pub dependencies: Option<Vec<String>>,
     /// An output that is a function of time itself (see [`Variable::explicit_time`]).
     pub explicit_time: bool,
@@ -444,8 +445,15 @@ impl<M: DeclaredModel> Declarations<M> {
             .ok_or_else(|| format!("no {ty:?} variable with value reference {vr}"))
     }
 
-    /// The description's variables, start values read from `fresh` (a model as made).
+    /// The description's variables, start values read from `fresh` (a model as made). An
+    /// output's declared dependencies (inputs) gain every continuous state.
     pub fn variables(&self, fresh: &mut M) -> Vec<Variable> {
+        let state_names: Vec<String> = self
+            .list
+            .iter()
+            .filter(|d| d.state.is_some())
+            .map(|d| d.name.clone())
+            .collect();
         self.list
             .iter()
             .enumerate()
@@ -464,7 +472,10 @@ impl<M: DeclaredModel> Declarations<M> {
                     start,
                     min: d.min,
                     max: d.max,
-                    dependencies: d.dependencies.clone(),
+                    dependencies: d.dependencies.clone().map(|mut deps| {
+                        deps.extend(state_names.iter().cloned());
+                        deps
+                    }),
                     explicit_time: d.explicit_time,
                     derivative_of: match &d.typed {
                         Typed::Real(Access::Derivative(k)) => self
@@ -510,6 +521,13 @@ impl<M: DeclaredModel> DeclaredFactory<M> {
             declarations: Arc::new(declarations),
             make: Arc::new(make),
         }
+    }
+}
+
+impl<M> DeclaredFactory<M> {
+    /// The description, to refine what the declarations cannot know (exact dependencies).
+    pub fn description_mut(&mut self) -> &mut ModelDescription {
+        &mut self.description
     }
 }
 

@@ -354,15 +354,17 @@ fn check_variable(v: &Variable, problems: &mut Vec<String>) {
     }
 }
 
-/// Dependencies are written for outputs only; in Co-Simulation the knowns an output can depend
-/// on at a communication point are the inputs and the independent variable (FMI 2.0,
-/// ModelStructure/Outputs; continuous states are not exposed without `<Derivatives>`).
+/// Dependencies are written for outputs and state derivatives; what they may depend on are the
+/// knowns: inputs, the independent variable and the continuous states (FMI 2.0 and 3.0,
+/// ModelStructure).
 fn check_dependencies(desc: &ModelDescription, problems: &mut Vec<String>) {
-    let by_name: HashMap<&str, &Variable> = desc
+    let by_name: HashMap<&str, (usize, &Variable)> = desc
         .variables
         .iter()
-        .map(|v| (v.name.as_str(), v))
+        .enumerate()
+        .map(|(i, v)| (v.name.as_str(), (i, v)))
         .collect();
+    let states = state_indices(desc);
     for v in &desc.variables {
         if v.explicit_time && v.causality != Causality::Output {
             problems.push(format!(
@@ -373,9 +375,9 @@ fn check_dependencies(desc: &ModelDescription, problems: &mut Vec<String>) {
         let Some(deps) = &v.dependencies else {
             continue;
         };
-        if v.causality != Causality::Output {
+        if v.causality != Causality::Output && v.derivative_of.is_none() {
             problems.push(format!(
-                "variable {:?}: dependencies are only written for outputs (ModelStructure/Outputs)",
+                "variable {:?}: dependencies are only written for outputs and state derivatives (ModelStructure)",
                 v.name
             ));
             continue;
@@ -383,12 +385,15 @@ fn check_dependencies(desc: &ModelDescription, problems: &mut Vec<String>) {
         for dep in deps {
             match by_name.get(dep.as_str()) {
                 None => problems.push(format!(
-                    "output {:?} depends on {dep:?}, which is not a variable",
+                    "{:?} depends on {dep:?}, which is not a variable",
                     v.name
                 )),
-                Some(d) if !matches!(d.causality, Causality::Input | Causality::Independent) => {
+                Some((i, d))
+                    if !matches!(d.causality, Causality::Input | Causality::Independent)
+                        && !states.contains(i) =>
+                {
                     problems.push(format!(
-                        "output {:?} depends on {dep:?}, which is not an input or the independent variable",
+                        "{:?} depends on {dep:?}, which is not an input, the independent variable or a continuous state",
                         v.name
                     ));
                 }
@@ -569,9 +574,9 @@ pub fn is_initial_unknown(desc: &ModelDescription, states: &HashSet<usize>, i: u
         || (calculated && (v.causality == Causality::Output || state_or_derivative))
 }
 
-/// The knowns an output with these declared (input) dependencies depends on, as indices into
-/// `desc.variables`: the declared ones and every continuous state. `None`: all knowns.
-pub fn output_dependencies(desc: &ModelDescription, v: &Variable) -> Option<Vec<usize>> {
+/// The knowns a variable depends on (its dependencies), as ascending indices into
+/// `desc.variables`. `None`: all knowns.
+pub fn dependency_indices(desc: &ModelDescription, v: &Variable) -> Option<Vec<usize>> {
     let deps = v.dependencies.as_ref()?;
     let index_of: HashMap<&str, usize> = desc
         .variables
@@ -580,7 +585,6 @@ pub fn output_dependencies(desc: &ModelDescription, v: &Variable) -> Option<Vec<
         .map(|(i, v)| (v.name.as_str(), i))
         .collect();
     let mut indices: Vec<usize> = deps.iter().map(|d| index_of[d.as_str()]).collect();
-    indices.extend(state_indices(desc));
     indices.sort_unstable();
     indices.dedup();
     Some(indices)

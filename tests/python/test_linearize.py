@@ -1,7 +1,7 @@
 """spacerobot_fmu.linearize on the Oscillator test model (its Jacobian is analytic), FMI 2.0
 and 3.0, and the `python -m spacerobot_fmu.linearize` command: shapes and eigenvalues printed,
-.npz and CSV written, refusals that name the thing, the rule and the fix and write nothing (a
-robot FMU, which declares no directional derivatives yet, among them).
+.npz and CSV written, refusals that name the thing, the rule and the fix and write nothing. The
+robots' linear models: test_linearize_robots.py.
 """
 
 from __future__ import annotations
@@ -86,13 +86,6 @@ def test_refuses_an_fmu_that_does_not_provide_directional_derivatives(tmp_path):
             zout.writestr(item, data)
     with pytest.raises(LinearizeError, match="does not provide directional derivatives"):
         linearize(copy)
-
-
-@pytest.mark.parametrize("fmu", ["SpaceRobot.fmu", "fmi3/Servicer.fmu"])
-def test_refuses_a_robot_fmu_until_it_provides_exact_derivatives(fmu):
-    """The robots declare no directional derivatives yet: refused, never approximated."""
-    with pytest.raises(LinearizeError, match="never finite differences"):
-        linearize(DIST / fmu)
 
 
 def test_a_failed_write_leaves_no_file(tmp_path, monkeypatch):

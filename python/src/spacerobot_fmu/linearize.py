@@ -2,7 +2,7 @@
 inputs and outputs, from the FMU's own directional derivatives (exact, no finite differences).
 
     from spacerobot_fmu.linearize import linearize
-    lin = linearize("dist/Oscillator.fmu", at={"k": 5.0}, outputs=["x"])
+    lin = linearize("dist/SpaceRobot.fmu", at={"drive": 2}, outputs=["base.theta"])
     lin.A, lin.B, lin.C, lin.D          # dx/dt = A dx + B du, dy = C dx + D du
     lin.states, lin.inputs, lin.outputs  # the names of their rows and columns
     lin.eigenvalues()
@@ -182,8 +182,8 @@ def linearize(fmu: str | Path, at: OperatingPoint | Mapping[str, object] | None 
     if not provides_directional_derivatives(fmu):
         raise LinearizeError(f"{fmu}: its Model Exchange interface does not provide directional derivatives "
                              "(providesDirectionalDerivative(s) is not true): linearize uses the FMU's exact "
-                             "derivatives only, never finite differences; use an FMU that provides them (of this project's "
-                             "FMUs, the Oscillator does; the robots' exact derivatives are not built yet)")
+                             "derivatives only, never finite differences; export the model with a spacerobot-fmu that "
+                             "provides them (make fmus)")
     point = at if isinstance(at, OperatingPoint) else OperatingPoint(0.0, dict(at or {}))
     if time is not None:
         point = OperatingPoint(float(time), point.values)

@@ -1001,3 +1001,138 @@ fn zero_momentum_twist_derivatives_match_central_differences() {
         }
     }
 }
+
+/// The dual-number tangents of the right-hand side and the outputs: their values are the f64
+/// evaluation's (the same code), their derivative parts the central differences of it, in random directions of the state and the inputs, random robots in both drives.
+#[test]
+fn rhs_and_outputs_tangents_match_central_differences() {
+    use num_dual::Dual64;
+    let mut rng = StdRng::seed_from_u64(2026);
+    for case in 0..8 {
+        let robot = random_robot(&mut rng);
+        let n = robot.n_joints();
+        let drive = if case % 2 == 0 {
+            Drive::Voltage
+        } else {
+            Drive::Servo
+        };
+        let gains = ServoGains {
+            v_max: 1e9,
+            ..ServoGains::default()
+        };
+        let mut sim = Simulator::new(&robot, drive, gains, Tolerance::default()).unwrap();
+        let q = random_vec(&mut rng, n, 2.0);
+        let dq = random_vec(&mut rng, n, 0.5);
+        let mut state = sim.initial_state(&BasePose::default(), &q, &dq).unwrap();
+        let len = state.x.len();
+        for (v, r) in state.x.iter_mut().zip(random_vec(&mut rng, len, 0.3)) {
+            *v += r;
+        }
+        normalize_quaternion(&mut state.x);
+        let mut inputs = Inputs::zeros(n);
+        for input in Input::ALL {
+            inputs
+                .signal_mut(input)
+                .copy_from_slice(&random_vec(&mut rng, n, 0.5));
+        }
+        let x_dir = random_vec(&mut rng, len, 1.0);
+        let mut u_dir = Inputs::zeros(n);
+        for input in Input::ALL {
+            u_dir
+                .signal_mut(input)
+                .copy_from_slice(&random_vec(&mut rng, n, 1.0));
+        }
+        let dual = |v: &[f64], d: &[f64]| -> Vec<Dual64> {
+            v.iter().zip(d).map(|(&v, &d)| Dual64::new(v, d)).collect()
+        };
+        let x_dual = dual(&state.x, &x_dir);
+        let mut u_dual = Inputs::<Dual64>::zeros(n);
+        for input in Input::ALL {
+            let values = dual(inputs.signal(input), u_dir.signal(input));
+            u_dual.signal_mut(input).copy_from_slice(&values);
+        }
+        let mut dx_dual = vec![Dual64::from(0.0); len];
+        sim.rhs_tangent(&x_dual, &u_dual, &mut dx_dual).unwrap();
+        let mut outputs = Outputs::zeros(n, robot.arms.len());
+        let mut tangent = Outputs::zeros(n, robot.arms.len());
+        let out = sim
+            .outputs_tangent(&x_dual, state.theta_branch, &u_dual)
+            .unwrap();
+        out.map_into(|d| d.re, &mut outputs);
+        out.map_into(|d| d.eps, &mut tangent);
+        // the values: the f64 code's (to rounding: a dual quotient multiplies by the inverse)
+        let mut dx = vec![0.0; len];
+        sim.rhs(0.0, &state.x, &inputs, &mut dx).unwrap();
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + b.abs());
+        assert!(
+            dx_dual.iter().zip(&dx).all(|(d, v)| close(d.re, *v)),
+            "case {case}"
+        );
+        let values = sim.outputs(&state, &inputs).unwrap().clone();
+        // the derivative parts: central differences along the direction
+        let at = |sim: &mut Simulator, h: f64| {
+            let mut s = state.clone();
+            for (v, d) in s.x.iter_mut().zip(&x_dir) {
+                *v += h * d;
+            }
+            let mut u = inputs.clone();
+            for input in Input::ALL {
+                for (v, d) in u.signal_mut(input).iter_mut().zip(u_dir.signal(input)) {
+                    *v += h * d;
+                }
+            }
+            let mut dx = vec![0.0; len];
+            sim.rhs(0.0, &s.x, &u, &mut dx).unwrap();
+            let out = sim.outputs(&s, &u).unwrap().clone();
+            (dx, out)
+        };
+        let h = 1e-6;
+        let ((dx_p, out_p), (dx_m, out_m)) = (at(&mut sim, h), at(&mut sim, -h));
+        let scale = dx_dual.iter().fold(1.0f64, |m, d| m.max(d.eps.abs()));
+        for i in 0..len {
+            let fd = (dx_p[i] - dx_m[i]) / (2.0 * h);
+            let err = (fd - dx_dual[i].eps).abs();
+            assert!(
+                err < 1e-6 * scale,
+                "case {case}, dx[{i}]: {} vs {fd}",
+                dx_dual[i].eps
+            );
+        }
+        let fields = |o: &Outputs| {
+            let mut v: Vec<f64> = [
+                o.base_position,
+                o.base_velocity,
+                o.base_omega,
+                o.cm,
+                o.momentum,
+                o.angular_momentum,
+            ]
+            .iter()
+            .flat_map(|v| v.iter().copied())
+            .collect();
+            v.extend(o.base_quaternion);
+            v.extend([o.base_theta, o.base_pitch, o.base_roll, o.energy]);
+            for j in &o.joints {
+                v.extend([j.q, j.dq, j.theta, j.current, j.torque, j.voltage]);
+            }
+            for t in &o.tips {
+                v.extend(t.position.iter().chain(t.velocity.iter()));
+            }
+            v
+        };
+        let (re, f64_values) = (fields(&outputs), fields(&values));
+        assert!(
+            re.iter().zip(&f64_values).all(|(a, b)| close(*a, *b)),
+            "case {case}"
+        );
+        let (p, m, t) = (fields(&out_p), fields(&out_m), fields(&tangent));
+        let scale = t.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+        for (i, ((p, m), t)) in p.iter().zip(&m).zip(&t).enumerate() {
+            let fd = (p - m) / (2.0 * h);
+            assert!(
+                (fd - t).abs() < 1e-6 * scale,
+                "case {case}, output {i}: {t} vs {fd}"
+            );
+        }
+    }
+}

@@ -158,9 +158,8 @@ fn write_variable(out: &mut XmlOut, index: usize, v: &Variable, derivative: Opti
     out.end("ScalarVariable");
 }
 
-/// Outputs with their dependencies (the declared inputs and every continuous state: what an
-/// output can depend on in Model Exchange; FMI 2.0 2.2.8); Derivatives (the state vector's
-/// order, depending on all knowns); InitialUnknowns (outputs, states and derivatives whose
+/// Outputs and Derivatives (the state vector's order) with their dependencies (inputs and
+/// continuous states; FMI 2.0 2.2.8; no attribute: all knowns); InitialUnknowns (outputs, states and derivatives whose
 /// `initial` is approx or calculated, and calculated parameters), in ascending index order,
 /// without a dependencies attribute, i.e. depending on all knowns.
 fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
@@ -171,10 +170,10 @@ fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| (i + 1, v))
         .collect();
-    let derivatives: Vec<usize> = desc
+    let derivatives: Vec<(usize, &Variable)> = desc
         .continuous_states()
         .iter()
-        .map(|&(_, d)| d + 1)
+        .map(|&(_, d)| (d + 1, &desc.variables[d]))
         .collect();
     let states = state_indices(desc);
     let initial_unknowns: Vec<usize> = (0..desc.variables.len())
@@ -190,19 +189,14 @@ fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
     if !outputs.is_empty() {
         out.start("Outputs", &vec![]);
         for (index, v) in outputs {
-            let mut attrs: Attrs = vec![("index", index.to_string())];
-            if let Some(deps) = output_dependencies(desc, v) {
-                let list: Vec<String> = deps.iter().map(|i| (i + 1).to_string()).collect();
-                attrs.push(("dependencies", list.join(" ")));
-            }
-            out.empty("Unknown", &attrs);
+            write_unknown(out, desc, index, v);
         }
         out.end("Outputs");
     }
     if !derivatives.is_empty() {
         out.start("Derivatives", &vec![]);
-        for index in derivatives {
-            out.empty("Unknown", &vec![("index", index.to_string())]);
+        for (index, v) in derivatives {
+            write_unknown(out, desc, index, v);
         }
         out.end("Derivatives");
     }
@@ -214,6 +208,16 @@ fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
         out.end("InitialUnknowns");
     }
     out.end("ModelStructure");
+}
+
+/// An `<Unknown>` with its 1-based index and dependencies.
+fn write_unknown(out: &mut XmlOut, desc: &ModelDescription, index: usize, v: &Variable) {
+    let mut attrs: Attrs = vec![("index", index.to_string())];
+    if let Some(deps) = dependency_indices(desc, v) {
+        let list: Vec<String> = deps.iter().map(|i| (i + 1).to_string()).collect();
+        attrs.push(("dependencies", list.join(" ")));
+    }
+    out.empty("Unknown", &attrs);
 }
 
 #[cfg(test)]

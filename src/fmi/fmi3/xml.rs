@@ -188,32 +188,35 @@ fn write_variable(out: &mut XmlOut, vr: u32, v: &Variable, derivative: Option<u3
     }
 }
 
-/// Outputs (every output, its dependencies: the declared inputs, every continuous state and,
-/// for an output of time itself, `time`; or all knowns), the continuous-state derivatives in the order of the state vector,
-/// and the initial unknowns (the set of both standards), each in ascending value reference.
+/// Outputs and the continuous-state derivatives (in the order of the state vector) with their
+/// dependencies (inputs, continuous states and, for an output of time itself, `time`; no
+/// attribute: all knowns), and the initial unknowns (the set of both standards), each in
+/// ascending value reference.
+/// A ModelStructure element for variable `i` with its dependencies.
+fn write_unknown(out: &mut XmlOut, desc: &ModelDescription, element: &str, i: usize) {
+    let v = &desc.variables[i];
+    let mut attrs: Attrs = vec![("valueReference", value_reference(i).to_string())];
+    if let Some(deps) = dependency_indices(desc, v) {
+        let time = v.explicit_time.then_some(TIME_VR);
+        let list: Vec<String> = time
+            .into_iter()
+            .chain(deps.into_iter().map(value_reference))
+            .map(|vr| vr.to_string())
+            .collect();
+        attrs.push(("dependencies", list.join(" ")));
+    }
+    out.empty(element, &attrs);
+}
+
 fn write_structure(out: &mut XmlOut, desc: &ModelDescription) {
     out.start("ModelStructure", &vec![]);
     for (i, v) in desc.variables.iter().enumerate() {
-        if v.causality != Causality::Output {
-            continue;
+        if v.causality == Causality::Output {
+            write_unknown(out, desc, "Output", i);
         }
-        let mut attrs: Attrs = vec![("valueReference", value_reference(i).to_string())];
-        if let Some(deps) = output_dependencies(desc, v) {
-            let time = v.explicit_time.then_some(TIME_VR);
-            let list: Vec<String> = time
-                .into_iter()
-                .chain(deps.into_iter().map(value_reference))
-                .map(|vr| vr.to_string())
-                .collect();
-            attrs.push(("dependencies", list.join(" ")));
-        }
-        out.empty("Output", &attrs);
     }
     for (_, d) in desc.continuous_states() {
-        out.empty(
-            "ContinuousStateDerivative",
-            &vec![("valueReference", value_reference(d).to_string())],
-        );
+        write_unknown(out, desc, "ContinuousStateDerivative", d);
     }
     let states = state_indices(desc);
     for i in (0..desc.variables.len()).filter(|&i| is_initial_unknown(desc, &states, i)) {

@@ -3,7 +3,9 @@
 //! norm-restoring term, and the state with a unit quaternion for the outputs. Imports only
 //! the dynamics.
 
-use crate::dynamics::{Inputs, SimError, Simulator, State, StateLayout};
+use crate::dynamics::{
+    Inputs, Real, SimError, Simulator, State, StateLayout, normalize_quaternion,
+};
 
 /// Model Exchange: the gain `k` (1/s) of the norm-restoring term of the quaternion's rate.
 pub const QUATERNION_GAIN: f64 = 1.0;
@@ -32,6 +34,23 @@ impl StateMap {
     /// The continuous state that is element `i` of the simulator's state, if any.
     pub fn state_of(&self, i: usize) -> Option<usize> {
         self.elements.iter().position(|&e| e == i)
+    }
+
+    /// The element of the simulator's state that is continuous state `k`.
+    pub fn element(&self, k: usize) -> usize {
+        self.elements[k]
+    }
+}
+
+/// Adds the norm-restoring term `k (1 − |q|²) q` to the quaternion's rate in `dx` (the full
+/// right-hand side at `x`).
+pub(super) fn restore_quaternion_norm<T: Real>(x: &[T], dx: &mut [T]) {
+    let q = &x[StateLayout::QUAT..StateLayout::QUAT + 4];
+    let square = q.iter().fold(T::zero(), |sum, v| sum + *v * *v);
+    let restore = (T::one() - square) * QUATERNION_GAIN;
+    let rate = &mut dx[StateLayout::QUAT..StateLayout::QUAT + 4];
+    for (d, v) in rate.iter_mut().zip(q) {
+        *d += restore * *v;
     }
 }
 
@@ -107,12 +126,7 @@ impl Exchange {
     ) -> Result<(), SimError> {
         if !self.dx_fresh {
             sim.rhs(0.0, &state.x, inputs, &mut self.dx_full)?;
-            let q = &state.x[StateLayout::QUAT..StateLayout::QUAT + 4];
-            let restore = QUATERNION_GAIN * (1.0 - q.iter().map(|v| v * v).sum::<f64>());
-            let rate = &mut self.dx_full[StateLayout::QUAT..StateLayout::QUAT + 4];
-            for (d, v) in rate.iter_mut().zip(q) {
-                *d += restore * v;
-            }
+            restore_quaternion_norm(&state.x, &mut self.dx_full);
             for (d, &j) in self.dx.iter_mut().zip(&self.map.elements) {
                 *d = self.dx_full[j];
             }
@@ -127,9 +141,7 @@ impl Exchange {
         let normalized = &mut self.normalized;
         normalized.x.copy_from_slice(&state.x);
         normalized.theta_branch = state.theta_branch;
-        let q = &mut normalized.x[StateLayout::QUAT..StateLayout::QUAT + 4];
-        let norm = norm4(q);
-        q.iter_mut().for_each(|v| *v /= norm);
+        normalize_quaternion(&mut normalized.x);
         normalized
     }
 }

@@ -43,13 +43,16 @@ use crate::fmi::{
 };
 use crate::robot::Robot;
 
+mod dependencies;
 mod exchange;
+mod partials;
 #[cfg(test)]
 mod tests;
 mod variables;
 
-use exchange::Exchange;
+use exchange::{Exchange, StateMap};
 pub use exchange::{QUATERNION_GAIN, QUATERNION_TOLERANCE};
+use partials::{Partials, Roles};
 use variables::{VariableNames, declarations};
 
 pub const ENTRY: ModelEntry = ModelEntry {
@@ -80,6 +83,7 @@ struct Running {
     /// The simulator's outputs belong to the current state and inputs.
     fresh: bool,
     me: Exchange,
+    partials: Partials,
 }
 
 pub struct SpaceRobot {
@@ -97,6 +101,8 @@ pub struct SpaceRobot {
     interface: Interface,
     /// The locks of the description: the layout of the Model Exchange state vector.
     exported_locks: Vec<bool>,
+    /// What each value reference is to the partial derivatives.
+    roles: Arc<Roles>,
 }
 
 /// What the FMU state needs besides the declared variables.
@@ -109,7 +115,7 @@ struct Dynamics {
 }
 
 impl SpaceRobot {
-    pub(crate) fn new(desc: &RobotDescription) -> Self {
+    fn new(desc: &RobotDescription, roles: Arc<Roles>) -> Self {
         let robot = desc.robot.clone();
         let q: Vec<f64> = robot.joints().map(|j| j.q0).collect();
         let n = q.len();
@@ -142,6 +148,7 @@ impl SpaceRobot {
             interface: Interface::CoSimulation,
             exported_locks: robot.joints().map(|j| j.lock).collect(),
             robot,
+            roles,
         }
     }
 
@@ -171,11 +178,13 @@ impl SpaceRobot {
             self.check_locks()?;
         }
         let me = Exchange::new(&sim, &state, &self.exported_locks);
+        let partials = Partials::new(&sim, self.robot.arms.len());
         Ok(Running {
             sim,
             state,
             fresh: false,
             me,
+            partials,
         })
     }
 
@@ -349,6 +358,26 @@ impl Behaviour for SpaceRobot {
             .map_err(worded(&self.robot))
     }
 
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        self.running()?;
+        let run = self.running.as_mut().expect("built above");
+        run.partials.directional(
+            &self.roles,
+            (&mut run.sim, &run.state, &self.inputs),
+            self.interface,
+            (unknowns, knowns),
+            seed,
+            sensitivity,
+            worded(&self.robot),
+        )
+    }
+
     fn completed_integrator_step(&mut self) -> Result<(), String> {
         let run = self.running()?;
         let branch = run.state.theta_branch;
@@ -379,12 +408,33 @@ pub fn factory(desc: &RobotDescription) -> DeclaredFactory<SpaceRobot> {
         )],
         variables: Vec::new(),
         identity: desc.to_resource(),
-        provides_derivatives: false,
+        provides_derivatives: true,
     };
+    let tables = || {
+        let mut tables = declarations(&desc.robot);
+        robot_parameters::name_joints(&desc.robot, &mut tables.variables);
+        tables
+    };
+    // The value references come from the declarations: a first factory assigns them, the
+    // roles follow from them.
     let owned = desc.clone();
-    let mut variables = declarations(&desc.robot);
-    robot_parameters::name_joints(&desc.robot, &mut variables);
-    DeclaredFactory::new(meta, variables, move || SpaceRobot::new(&owned))
+    let probe = DeclaredFactory::new(meta.clone(), tables().variables, move || {
+        SpaceRobot::new(&owned, Arc::default())
+    });
+    let layout = crate::dynamics::StateLayout::of(desc.robot.joints().count());
+    let locks: Vec<bool> = desc.robot.joints().map(|j| j.lock).collect();
+    let roles = Arc::new(Roles::new(
+        probe.description(),
+        &tables(),
+        &StateMap::new(layout, &locks),
+    ));
+    let owned = desc.clone();
+    let made = roles.clone();
+    let mut factory = DeclaredFactory::new(meta, tables().variables, move || {
+        SpaceRobot::new(&owned, made.clone())
+    });
+    dependencies::declare(&mut factory);
+    factory
 }
 
 /// The robot FMU's model on the description's defaults, initialized and stepped 0.1 s in both
@@ -396,7 +446,7 @@ pub fn check_defaults(desc: &RobotDescription) -> Result<(), String> {
         fn log(&mut self, _: Severity, _: &str, _: &str) {}
     }
     for drive in [DRIVE_VOLTAGE, DRIVE_SERVO] {
-        let mut model = SpaceRobot::new(desc);
+        let mut model = SpaceRobot::new(desc, Arc::default());
         model.drive = drive;
         model.setup_experiment(None, desc.experiment.start);
         model.exit_initialization(&mut Quiet)?;

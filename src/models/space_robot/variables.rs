@@ -376,14 +376,71 @@ fn base_pose_part(b: &mut BasePose, k: usize) -> &mut f64 {
     }
 }
 
-/// The base pose part `k` of the outputs.
-fn base_pose_output(o: &Outputs, k: usize) -> f64 {
-    match k {
-        0..=2 => o.base_position[k],
-        3 => o.base_roll,
-        4 => o.base_pitch,
-        _ => o.base_theta,
+/// How an output is read from the simulator's [`Outputs`]: the one reading its value and its
+/// directional derivatives (read from the outputs' tangent) use.
+#[derive(Clone, Copy)]
+pub(super) enum Reading {
+    System(Out),
+    Joint(usize, JointOut),
+    Tip(usize, TipOut),
+    /// Position (0..3) or ZYX angle (3..6) of the base pose.
+    Pose(usize),
+}
+
+impl Reading {
+    pub fn read(self, o: &Outputs) -> f64 {
+        match self {
+            Reading::System(read) => read(o),
+            Reading::Joint(k, read) => read(&o.joints[k]),
+            Reading::Tip(a, read) => read(&o.tips[a]),
+            Reading::Pose(k) => match k {
+                0..=2 => o.base_position[k],
+                3 => o.base_roll,
+                4 => o.base_pitch,
+                _ => o.base_theta,
+            },
+        }
     }
+}
+
+/// What an input or output is to the simulator.
+#[derive(Clone, Copy)]
+pub(super) enum Role {
+    Input(Input, usize),
+    Output(Reading),
+}
+
+/// The robot FMU's variables, and by name what each input and output is to the simulator.
+pub(super) struct Tables {
+    pub variables: Vec<D>,
+    pub roles: Vec<(String, Role)>,
+}
+
+impl Tables {
+    fn push(&mut self, d: D) {
+        self.variables.push(d);
+    }
+
+    fn extend(&mut self, ds: impl IntoIterator<Item = D>) {
+        self.variables.extend(ds);
+    }
+
+    /// Declares `d`, an input or output that is `role`.
+    fn with_role(&mut self, d: D, role: Role) {
+        self.roles.push((d.name.clone(), role));
+        self.variables.push(d);
+    }
+
+    fn output(&mut self, d: D, reading: Reading) {
+        self.with_role(d, Role::Output(reading));
+    }
+}
+
+/// An output read by `reading`.
+fn output(name: impl Into<String>, reading: Reading) -> D {
+    D::output(name, move |m: &mut SpaceRobot| {
+        Ok(reading.read(m.outputs()?))
+    })
 }
 
 fn robot(m: &mut SpaceRobot) -> &mut Robot {
@@ -391,14 +448,17 @@ fn robot(m: &mut SpaceRobot) -> &mut Robot {
 }
 
 /// Every variable of the robot FMU, in the order of their value references.
-pub(super) fn declarations(robot_desc: &Robot) -> Vec<D> {
+pub(super) fn declarations(robot_desc: &Robot) -> Tables {
     let planar = robot_desc.is_planar();
     let n = robot_desc.joints().count();
     let layout = StateLayout::of(n);
     let locks: Vec<bool> = robot_desc.joints().map(|j| j.lock).collect();
     let states = StateMap::new(layout, &locks);
     let joint = |k: usize, key: &str| joint_variable(robot_desc, k, key);
-    let mut v: Vec<D> = Vec::new();
+    let mut v = Tables {
+        variables: Vec::new(),
+        roles: Vec::new(),
+    };
 
     // Parameters.
     v.extend(robot_parameters::inertial(robot_desc, robot));
@@ -426,21 +486,26 @@ pub(super) fn declarations(robot_desc: &Robot) -> Vec<D> {
         let Some(text) = text(texts, planar) else {
             continue;
         };
+        let reading = Reading::Pose(k);
         let d = D::start_output(
             name,
             move |m: &mut SpaceRobot| base_pose_part(&mut m.start.base, k),
-            move |m: &mut SpaceRobot| Ok(base_pose_output(m.outputs()?, k)),
+            move |m: &mut SpaceRobot| Ok(reading.read(m.outputs()?)),
         )
         .unit(unit)
         .describe(text);
         let element = (k < 3).then_some(StateLayout::POS + k);
-        v.push(state_if(d, element.and_then(|i| states.state_of(i))));
+        v.output(
+            state_if(d, element.and_then(|i| states.state_of(i))),
+            reading,
+        );
     }
     for k in 0..n {
+        let reading = Reading::Joint(k, |j| j.q);
         let d = D::start_output(
             joint(k, ANGLE),
             move |m: &mut SpaceRobot| &mut m.start.q[k],
-            move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].q),
+            move |m: &mut SpaceRobot| Ok(reading.read(m.outputs()?)),
         )
         .unit("rad")
         .describe(if planar {
@@ -448,29 +513,27 @@ pub(super) fn declarations(robot_desc: &Robot) -> Vec<D> {
         } else {
             "joint angle (the URDF joint's coordinate)"
         });
-        v.push(state_if(d, states.state_of(layout.q() + k)));
+        v.output(state_if(d, states.state_of(layout.q() + k)), reading);
     }
     for k in 0..n {
+        let reading = Reading::Joint(k, |j| j.dq);
         let d = D::start_output(
             joint(k, RATE),
             move |m: &mut SpaceRobot| &mut m.start.dq[k],
-            move |m: &mut SpaceRobot| Ok(m.outputs()?.joints[k].dq),
+            move |m: &mut SpaceRobot| Ok(reading.read(m.outputs()?)),
         )
         .unit("rad/s")
         .describe("joint rate");
-        v.push(state_if(d, states.state_of(layout.dq() + k)));
+        v.output(state_if(d, states.state_of(layout.dq() + k)), reading);
     }
 
     // Inputs.
     for (input, key, unit, text) in INPUTS {
         for k in 0..n {
-            v.push(
-                D::input(joint(k, key), move |m: &mut SpaceRobot| {
-                    &mut m.inputs.signal_mut(input)[k]
-                })
-                .unit(unit)
-                .describe(text),
-            );
+            let d = D::input(joint(k, key), move |m: &mut SpaceRobot| {
+                &mut m.inputs.signal_mut(input)[k]
+            });
+            v.with_role(d.unit(unit).describe(text), Role::Input(input, k));
         }
     }
 
@@ -479,22 +542,21 @@ pub(super) fn declarations(robot_desc: &Robot) -> Vec<D> {
         let Some(text) = text(texts, planar) else {
             continue;
         };
-        let d = D::output(name, move |m: &mut SpaceRobot| Ok(read(m.outputs()?)))
-            .unit(unit)
-            .describe(text);
+        let reading = Reading::System(read);
+        let d = output(name, reading).unit(unit).describe(text);
         let element = (name == "base.z").then_some(StateLayout::POS + 2);
-        v.push(state_if(d, element.and_then(|i| states.state_of(i))));
+        v.output(
+            state_if(d, element.and_then(|i| states.state_of(i))),
+            reading,
+        );
     }
     for (key, unit, texts, read) in JOINT_OUTPUTS {
         let Some(text) = text(texts, planar) else {
             continue;
         };
         for k in 0..n {
-            let mut d = D::output(joint(k, key), move |m: &mut SpaceRobot| {
-                Ok(read(&m.outputs()?.joints[k]))
-            })
-            .unit(unit)
-            .describe(text);
+            let reading = Reading::Joint(k, read);
+            let mut d = output(joint(k, key), reading).unit(unit).describe(text);
             // The applied voltage is computed from the inputs at the communication point
             // (servo: from every joint's references): direct feedthrough.
             if key == "voltage" {
@@ -503,7 +565,7 @@ pub(super) fn declarations(robot_desc: &Robot) -> Vec<D> {
             if key == "current" {
                 d = state_if(d, states.state_of(layout.current() + k));
             }
-            v.push(d);
+            v.output(d, reading);
         }
     }
     for (a, arm) in robot_desc.arms.iter().enumerate() {
@@ -511,13 +573,9 @@ pub(super) fn declarations(robot_desc: &Robot) -> Vec<D> {
             let Some(text) = text(texts, planar) else {
                 continue;
             };
-            v.push(
-                D::output(format!("{}.{key}", arm.name), move |m: &mut SpaceRobot| {
-                    Ok(read(&m.outputs()?.tips[a]))
-                })
-                .unit(unit)
-                .describe(text),
-            );
+            let reading = Reading::Tip(a, read);
+            let d = output(format!("{}.{key}", arm.name), reading);
+            v.output(d.unit(unit).describe(text), reading);
         }
     }
 

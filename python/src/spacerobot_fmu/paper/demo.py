@@ -1,12 +1,13 @@
 """`make demo`: the paper's scenario end to end (the planner's refusal of the printed plan, the
 paper case and the heavy base of Fig. 9, each planned with the exact model and with the paper's,
 the validation case of Fig. 2), with plots, CSV, the summary table and the same system as an SSP
-for libcosim; then the 3D example (servicer_scenario.py): ServicerPlanner plans the Servicer's
+for libcosim; the paper robot in servo drive linearized at rest and mid-motion, its poles
+against the servo's design (linearization.py); then the 3D example (servicer_scenario.py): ServicerPlanner plans the Servicer's
 joint paths onto a 3D base attitude target and Servicer follows them in servo drive.
 
     python -m spacerobot_fmu.paper.demo [--out DIR] [--fmus DIR]
 
-writes DIR/plots/*.png, DIR/plots/*.csv (the Servicer's: servicer_*.png, servicer_case.csv),
+writes DIR/plots/*.png (the poles: servo_poles.png), DIR/plots/*.csv (the Servicer's: servicer_*.png, servicer_case.csv),
 DIR/animations/paper_scenario.html and servicer.html (3D, offline), DIR/summary.txt and
 DIR/PaperScenario.ssp (DIR defaults to dist/) and prints the summary table.
 """
@@ -21,7 +22,7 @@ from pathlib import Path
 from .. import ssp
 from ..animate import write_animation
 from ..paths import default_fmu_dir, default_out_dir, require
-from . import servicer_plots, servicer_scenario
+from . import linearization, servicer_plots, servicer_scenario
 from .analysis import circle_deviation, circle_geometry, motor_voltage_eq26, summary_text
 from .plots import CSV_FILES, write_csv, write_plots
 from .scenario import (
@@ -56,6 +57,7 @@ class Scenario:
     timings: dict
     refusal: PlannerProbe
     servicer: servicer_scenario.ServicerCase | None = None
+    poles: linearization.ServoPoles | None = None
 
 
 def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, progress: bool = True,
@@ -91,6 +93,8 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
     files += write_plots(main_case, heavy, main_paper, heavy_paper, validation, circles, plots)
     files.append(ssp.write_ssp(out_dir / "PaperScenario.ssp", fmu_paths(fmu_dir), parameters=main_case.parameters,
                                step_size=STEP, stop_time=T_MOTION, name="PaperScenario"))
+    poles = linearization.servo_poles(fmu_dir, main_case.parameters)
+    files.append(linearization.plot_poles(poles, plots / linearization.PLOT_FILE))
     # the 3D example: ServicerPlanner -> Servicer
     servicer = servicer_scenario.run_servicer_case(fmu_dir, progress=progress)
     files.append(write_csv(servicer.results, plots / servicer_scenario.CSV_FILE))
@@ -106,6 +110,7 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
         "whole demo (build excluded)": time.perf_counter() - t_all,
     }
     text = summary_text(main_case, heavy, main_paper, heavy_paper, validation, circles, timings, refusal)
+    text += "\n" + linearization.summary_text(poles)
     text += "\n" + servicer_scenario.servicer_summary_text(servicer)
     (out_dir / "summary.txt").write_text(text)
     files.append(out_dir / "summary.txt")
@@ -114,7 +119,7 @@ def main(out_dir: str | Path | None = None, fmu_dir: str | Path | None = None, p
         print(text, end="")
         print(f"Wrote {len(files)} files to {out_dir} (plots and CSV in {plots})")
     return Scenario(main_case, heavy, main_paper, heavy_paper, validation, circles, text, files, timings, refusal,
-                    servicer)
+                    servicer, poles)
 
 
 def cli(argv=None) -> Scenario:

@@ -490,11 +490,14 @@ fn rejects_bad_dependencies() {
     let p =
         problems_with(|d| var(d, "arm.q[1]").dependencies = Some(vec!["arm.q_start[1]".into()]));
     assert!(
-        p.contains("not an input or the independent variable"),
+        p.contains("not an input, the independent variable or a continuous state"),
         "{p}"
     );
     let p = problems_with(|d| var(d, "arm.I_total").dependencies = Some(vec![]));
-    assert!(p.contains("only written for outputs"), "{p}");
+    assert!(
+        p.contains("only written for outputs and state derivatives"),
+        "{p}"
+    );
 }
 
 #[test]

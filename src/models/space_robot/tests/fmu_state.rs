@@ -7,7 +7,7 @@ use super::*;
 /// inside a step (the state's step, its inputs and their age all in use), with an experiment
 /// tolerance.
 fn advanced(desc: &RobotDescription) -> SpaceRobot {
-    let mut m = SpaceRobot::new(desc);
+    let mut m = SpaceRobot::new(desc, Default::default());
     m.setup_experiment(Some(1e-8), 0.0);
     m.exit_initialization(&mut Quiet).unwrap();
     for (k, v) in m.inputs.voltage.iter_mut().enumerate() {
@@ -33,7 +33,7 @@ fn every_saved_field_of_the_robot_model_is_restored_in_a_fresh_instance() {
     for (label, desc) in robots() {
         let mut m = advanced(&desc);
         let bytes = m.save_dynamics();
-        let mut fresh = SpaceRobot::new(&desc);
+        let mut fresh = SpaceRobot::new(&desc, Default::default());
         // the stored variables are the layer's (restored before the dynamics)
         fresh.inputs.voltage.clone_from(&m.inputs.voltage);
         fresh.restore_dynamics(&bytes, true).unwrap();

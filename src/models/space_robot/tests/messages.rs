@@ -37,20 +37,20 @@ fn every_name_a_refusal_uses_is_a_variable_of_the_fmu() {
 #[test]
 fn refusals_of_the_simulator_are_worded_with_variable_names() {
     let desc = shipped_robot("paper.toml");
-    let mut m = SpaceRobot::new(&desc);
+    let mut m = SpaceRobot::new(&desc, Default::default());
     m.robot.arms[1].joints[1].lock = true;
     m.start.dq[3] = 0.1;
     assert_eq!(
         m.exit_initialization(&mut Quiet).unwrap_err(),
         "balance.dq[2] = 0.1: a locked joint (balance.lock[2]) must start at rest"
     );
-    let mut m = SpaceRobot::new(&desc);
+    let mut m = SpaceRobot::new(&desc, Default::default());
     m.gains.kp = -1.0;
     assert_eq!(
         m.exit_initialization(&mut Quiet).unwrap_err(),
         "servo.kp = -1: must be finite and >= 0"
     );
-    let mut m = SpaceRobot::new(&desc);
+    let mut m = SpaceRobot::new(&desc, Default::default());
     m.exit_initialization(&mut Quiet).unwrap();
     m.inputs.q_ref[1] = f64::NAN;
     m.changed(Causality::Input);
