@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{e7e2e5ac-f027-5082-8563-2204d84c03e0}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{d382c4e5-7d8f-576e-8579-212872556938}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1750,15 +1750,15 @@
       <Unknown index="293" dependencies="354 355 356 357 358 359 360"/>
       <Unknown index="294" dependencies="354 355 356 357 358 359 360"/>
       <Unknown index="295" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="296" dependencies="203 209 210 211 213 214 215 216 217 218 354 355 356 357"/>
-      <Unknown index="297" dependencies="204 209 210 211 213 214 215 216 217 218 354 355 356 357"/>
-      <Unknown index="298" dependencies="205 209 210 211 213 214 215 216 217 218 354 355 356 357"/>
-      <Unknown index="299" dependencies="209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="300" dependencies="209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="301" dependencies="209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="302" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="303" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="304" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="296" dependencies="203 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
+      <Unknown index="297" dependencies="204 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
+      <Unknown index="298" dependencies="205 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
+      <Unknown index="299" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="300" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="301" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="302" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
+      <Unknown index="303" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
+      <Unknown index="304" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
       <Unknown index="305" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 358 359 360 361 362 363"/>
       <Unknown index="306" dependencies="306"/>
       <Unknown index="307" dependencies="307"/>

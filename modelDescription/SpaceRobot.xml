@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{a90846d5-4760-5a13-9528-bba61e17860a}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{b5fb33b7-989b-5b76-8e72-6d47c5559402}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -754,7 +754,7 @@
       <Unknown index="98" dependencies="61 63 64 65 66 127 128 129 130"/>
       <Unknown index="99" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
       <Unknown index="100" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="101" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 135 136"/>
+      <Unknown index="101" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133"/>
       <Unknown index="102" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135 136"/>
       <Unknown index="103" dependencies="63 127 128 129 130"/>
       <Unknown index="104" dependencies="63 64 127 128 129 130"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{e7e2e5ac-f027-5082-8563-2204d84c03e0}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{d382c4e5-7d8f-576e-8579-212872556938}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -558,15 +558,15 @@
     <Output valueReference="293" dependencies="354 355 356 357 358 359 360"/>
     <Output valueReference="294" dependencies="354 355 356 357 358 359 360"/>
     <Output valueReference="295" dependencies="354 355 356 357 358 359 360"/>
-    <Output valueReference="296" dependencies="203 209 210 211 213 214 215 216 217 218 354 355 356 357"/>
-    <Output valueReference="297" dependencies="204 209 210 211 213 214 215 216 217 218 354 355 356 357"/>
-    <Output valueReference="298" dependencies="205 209 210 211 213 214 215 216 217 218 354 355 356 357"/>
-    <Output valueReference="299" dependencies="209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="300" dependencies="209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="301" dependencies="209 210 211 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="302" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="303" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="304" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="296" dependencies="203 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
+    <Output valueReference="297" dependencies="204 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
+    <Output valueReference="298" dependencies="205 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
+    <Output valueReference="299" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="300" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="301" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+    <Output valueReference="302" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
+    <Output valueReference="303" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
+    <Output valueReference="304" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
     <Output valueReference="305" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 358 359 360 361 362 363"/>
     <Output valueReference="306" dependencies="306"/>
     <Output valueReference="307" dependencies="307"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{a90846d5-4760-5a13-9528-bba61e17860a}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SpaceRobot" instantiationToken="{b5fb33b7-989b-5b76-8e72-6d47c5559402}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -297,7 +297,7 @@
     <Output valueReference="98" dependencies="61 63 64 65 66 127 128 129 130"/>
     <Output valueReference="99" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
     <Output valueReference="100" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
-    <Output valueReference="101" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 135 136"/>
+    <Output valueReference="101" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133"/>
     <Output valueReference="102" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135 136"/>
     <Output valueReference="103" dependencies="63 127 128 129 130"/>
     <Output valueReference="104" dependencies="63 64 127 128 129 130"/>
