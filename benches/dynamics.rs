@@ -711,6 +711,70 @@ fn fmu_model_exchange(c: &mut Criterion) {
     }
 }
 
+/// A full Jacobian of the paper robot through the C ABI, as a linearization or an implicit
+/// solver asks for it: at a new state, one `fmi2GetDirectionalDerivative` per state and input,
+/// every derivative and output as unknowns (or the derivatives alone).
+fn fmu_jacobian(c: &mut Criterion) {
+    use spacerobot_fmu::fmi::Causality;
+    let description = space_robot::factory(&paper()).description().clone();
+    let vrs = |keep: &dyn Fn(usize) -> bool| -> Vec<u32> {
+        (0..description.variables.len())
+            .filter(|&i| keep(i))
+            .map(|i| description.variables[i].vr)
+            .collect()
+    };
+    let states: Vec<usize> = description
+        .continuous_states()
+        .iter()
+        .map(|s| s.0)
+        .collect();
+    let all = vrs(&|i| {
+        let v = &description.variables[i];
+        v.causality == Causality::Output || v.derivative_of.is_some()
+    });
+    let derivatives = vrs(&|i| description.variables[i].derivative_of.is_some());
+    let knowns =
+        vrs(&|i| description.variables[i].causality == Causality::Input || states.contains(&i));
+    for (servo, unknowns, rows) in [
+        (false, &all, "all"),
+        (true, &all, "all"),
+        (false, &derivatives, "derivatives"),
+    ] {
+        let (_cs, me, x0) = me_instance(servo);
+        let nx = x0.len();
+        let mut x = x0.clone();
+        let mut column = vec![0.0; unknowns.len()];
+        let name = if servo { "servo" } else { "voltage" };
+        c.bench_function(
+            &format!("fmi2GetDirectionalDerivative/paper/{name}/jacobian_{rows}"),
+            |b| {
+                let mut k = 0u64;
+                b.iter(|| {
+                    k += 1;
+                    x[13 + 4] = x0[13 + 4] + (k % 7) as f64 * 1e-15;
+                    unsafe {
+                        assert_eq!(dll::fmi2SetContinuousStates(me, x.as_ptr(), nx), Status::OK);
+                        for known in &knowns {
+                            let status = dll::fmi2GetDirectionalDerivative(
+                                me,
+                                unknowns.as_ptr(),
+                                unknowns.len(),
+                                known,
+                                1,
+                                &1.0,
+                                column.as_mut_ptr(),
+                            );
+                            assert_eq!(status, Status::OK);
+                        }
+                    }
+                    black_box(column[0])
+                })
+            },
+        );
+        unsafe { dll::fmi2FreeInstance(me) };
+    }
+}
+
 /// One 1 ms `fmi3DoStep` of the paper robot through the C ABI (voltage drive held, servo with
 /// new references every step), from the same warm start as `fmi2DoStep_1ms/paper/...`.
 fn fmu_fmi3_do_step(c: &mut Criterion) {
@@ -911,6 +975,6 @@ criterion_group! {
     config = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
-    targets = shipped_robots, fmu_do_step, run_10s, scaling, planner, general_planner, fmu_model_exchange, fmu_fmi3_do_step
+    targets = shipped_robots, fmu_do_step, run_10s, scaling, planner, general_planner, fmu_model_exchange, fmu_jacobian, fmu_fmi3_do_step
 }
 criterion_main!(benches);

@@ -1,11 +1,17 @@
-//! The number type the dynamics compute in: `f64` to simulate, a dual number
-//! ([`num_dual::Dual64`]) to carry one directional derivative through the very same code
-//! (forward-mode automatic differentiation: exact derivatives, no differencing).
+//! The number type the dynamics compute in: `f64` to simulate, a dual number with [`LANES`]
+//! derivative parts ([`Lanes`]) to carry that many directional derivatives at once through the
+//! very same code (forward-mode automatic differentiation: exact derivatives, no differencing).
 
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Sub, SubAssign};
 
-use nalgebra::RealField;
-use num_dual::Dual64;
+use nalgebra::{RealField, SVector};
+use num_dual::{Derivative, DualSVec64};
+
+/// Directions one evaluation carries.
+pub const LANES: usize = 8;
+
+/// A dual number with [`LANES`] derivative parts.
+pub type Lanes = DualSVec64<LANES>;
 
 /// A real number of the dynamics: nalgebra's `RealField`, plus arithmetic with plain `f64`
 /// constants (the gains, the motor constants and literals stay `f64`).
@@ -38,15 +44,40 @@ impl Real for f64 {
     }
 }
 
-impl Real for Dual64 {
+impl Real for Lanes {
     #[inline]
     fn value(self) -> f64 {
         self.re
     }
     #[inline]
-    fn same(self, other: Dual64) -> bool {
-        self.re.to_bits() == other.re.to_bits() && self.eps.to_bits() == other.eps.to_bits()
+    fn same(self, other: Lanes) -> bool {
+        let parts = |d: &Lanes| d.eps.0.unwrap_or_else(SVector::zeros);
+        let (a, b) = (parts(&self), parts(&other));
+        self.re.to_bits() == other.re.to_bits()
+            && a.iter()
+                .zip(b.iter())
+                .all(|(x, y)| x.to_bits() == y.to_bits())
     }
+}
+
+/// The value `re` with no derivative part.
+#[inline]
+pub fn constant(re: f64) -> Lanes {
+    Lanes::new(re, Derivative::none())
+}
+
+/// Derivative part `l` of `d`.
+#[inline]
+pub fn lane(d: &Lanes, l: usize) -> f64 {
+    d.eps.0.map_or(0.0, |v| v[l])
+}
+
+/// Adds `s` to derivative part `l` of `d`.
+#[inline]
+pub fn add_to_lane(d: &mut Lanes, l: usize, s: f64) {
+    let mut v = d.eps.0.unwrap_or_else(SVector::zeros);
+    v[l] += s;
+    d.eps = Derivative::some(v);
 }
 
 /// `x` clamped to `[lo, hi]` (`f64::clamp` for any [`Real`]; NaN stays NaN).

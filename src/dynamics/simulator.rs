@@ -3,7 +3,6 @@
 use nalgebra::UnitQuaternion;
 #[cfg(test)]
 use nalgebra::{DMatrix, DVector, Vector3};
-use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
 
 use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
@@ -14,7 +13,7 @@ use super::algorithms::{
 use super::error::{Setting, Signal, SimError};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Plant, StateLayout, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
-use super::real::Real;
+use super::real::{Lanes, Real, constant};
 use super::servo::{SEGMENT, ServoGains};
 use super::signals::{Drive, Input, Inputs, Outputs};
 #[cfg(test)]
@@ -79,9 +78,9 @@ pub struct Simulator {
     dx: Vec<f64>,
     out: Outputs,
     /// The same plant in dual numbers, for directional derivatives, with its scratch.
-    tangent: Plant<Dual64>,
-    tangent_dx: Vec<Dual64>,
-    tangent_out: Outputs<Dual64>,
+    tangent: Plant<Lanes>,
+    tangent_dx: Vec<Lanes>,
+    tangent_out: Outputs<Lanes>,
 }
 
 impl Simulator {
@@ -117,7 +116,7 @@ impl Simulator {
             dx: vec![0.0; len],
             out: Outputs::zeros(n, n_tips),
             tangent: Plant::new(robot, drive, gains),
-            tangent_dx: vec![Dual64::from(0.0); len],
+            tangent_dx: vec![constant(0.0); len],
             tangent_out: Outputs::zeros(n, n_tips),
         })
     }
@@ -466,16 +465,16 @@ impl Simulator {
         Ok(&self.out)
     }
 
-    /// The directional derivative of [`Simulator::rhs`] (at `tau = 0`): the state and the
-    /// inputs carry the point in their values and the direction in their derivative parts, and
-    /// so does `dx` (exact: forward-mode automatic differentiation of the same code, with
+    /// The directional derivatives of [`Simulator::rhs`] (at `tau = 0`): the state and the
+    /// inputs carry the point in their values and up to [`LANES`](super::LANES) directions in
+    /// their derivative parts, and so does `dx` (exact: forward-mode automatic differentiation of the same code, with
     /// the servo's voltage limits and feedback bound as branches, their derivative zero where
     /// they hold). Does not allocate.
     pub fn rhs_tangent(
         &mut self,
-        x: &[Dual64],
-        inputs: &Inputs<Dual64>,
-        dx: &mut [Dual64],
+        x: &[Lanes],
+        inputs: &Inputs<Lanes>,
+        dx: &mut [Lanes],
     ) -> Result<(), SimError> {
         let len = self.plant.layout.state_len();
         if x.len() != len || dx.len() != len {
@@ -493,15 +492,15 @@ impl Simulator {
             .map_err(SimError::Numerical)
     }
 
-    /// The directional derivative of [`Simulator::outputs`] at state vector `x` (the direction
+    /// The directional derivatives of [`Simulator::outputs`] at state vector `x` (the directions
     /// in the derivative parts, as in [`Simulator::rhs_tangent`]) whose yaw branch is
     /// `theta_branch`. Does not allocate.
     pub fn outputs_tangent(
         &mut self,
-        x: &[Dual64],
+        x: &[Lanes],
         theta_branch: f64,
-        inputs: &Inputs<Dual64>,
-    ) -> Result<&Outputs<Dual64>, SimError> {
+        inputs: &Inputs<Lanes>,
+    ) -> Result<&Outputs<Lanes>, SimError> {
         let mut dx = std::mem::take(&mut self.tangent_dx);
         let result = self.rhs_tangent(x, inputs, &mut dx);
         self.tangent_dx = dx;

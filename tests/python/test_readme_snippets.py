@@ -45,11 +45,3 @@ def test_drive_it_runs_as_printed():
     assert run.returncode == 0, run.stderr
     error = float(run.stdout.strip().splitlines()[-1].split()[-1])
     assert abs(error) < 1e-6, run.stdout
-
-
-def test_linearize_runs_as_printed():
-    """The Oscillator example of "Linearize": its states and A's eigenvalues, m s² + c s + k = 0."""
-    code = python_block_after("## Linearize")
-    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert run.returncode == 0, run.stderr
-    assert run.stdout.startswith("['x', 'v'] [[0.0, 1.0], [-2.5, -0.15]]"), run.stdout

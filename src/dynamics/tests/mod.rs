@@ -1006,7 +1006,7 @@ fn zero_momentum_twist_derivatives_match_central_differences() {
 /// evaluation's (the same code), their derivative parts the central differences of it, in random directions of the state and the inputs, random robots in both drives.
 #[test]
 fn rhs_and_outputs_tangents_match_central_differences() {
-    use num_dual::Dual64;
+    use super::real::{Lanes, add_to_lane, constant, lane};
     let mut rng = StdRng::seed_from_u64(2026);
     for case in 0..8 {
         let robot = random_robot(&mut rng);
@@ -1042,16 +1042,22 @@ fn rhs_and_outputs_tangents_match_central_differences() {
                 .signal_mut(input)
                 .copy_from_slice(&random_vec(&mut rng, n, 1.0));
         }
-        let dual = |v: &[f64], d: &[f64]| -> Vec<Dual64> {
-            v.iter().zip(d).map(|(&v, &d)| Dual64::new(v, d)).collect()
+        // the direction in lane 3 (the others zero)
+        let dual = |v: &[f64], d: &[f64]| -> Vec<Lanes> {
+            let with = |(&v, &d): (&f64, &f64)| {
+                let mut x = constant(v);
+                add_to_lane(&mut x, 3, d);
+                x
+            };
+            v.iter().zip(d).map(with).collect()
         };
         let x_dual = dual(&state.x, &x_dir);
-        let mut u_dual = Inputs::<Dual64>::zeros(n);
+        let mut u_dual = Inputs::<Lanes>::zeros(n);
         for input in Input::ALL {
             let values = dual(inputs.signal(input), u_dir.signal(input));
             u_dual.signal_mut(input).copy_from_slice(&values);
         }
-        let mut dx_dual = vec![Dual64::from(0.0); len];
+        let mut dx_dual = vec![constant(0.0); len];
         sim.rhs_tangent(&x_dual, &u_dual, &mut dx_dual).unwrap();
         let mut outputs = Outputs::zeros(n, robot.arms.len());
         let mut tangent = Outputs::zeros(n, robot.arms.len());
@@ -1059,7 +1065,7 @@ fn rhs_and_outputs_tangents_match_central_differences() {
             .outputs_tangent(&x_dual, state.theta_branch, &u_dual)
             .unwrap();
         out.map_into(|d| d.re, &mut outputs);
-        out.map_into(|d| d.eps, &mut tangent);
+        out.map_into(|d| lane(&d, 3), &mut tangent);
         // the values: the f64 code's (to rounding: a dual quotient multiplies by the inverse)
         let mut dx = vec![0.0; len];
         sim.rhs(0.0, &state.x, &inputs, &mut dx).unwrap();
@@ -1088,14 +1094,14 @@ fn rhs_and_outputs_tangents_match_central_differences() {
         };
         let h = 1e-6;
         let ((dx_p, out_p), (dx_m, out_m)) = (at(&mut sim, h), at(&mut sim, -h));
-        let scale = dx_dual.iter().fold(1.0f64, |m, d| m.max(d.eps.abs()));
+        let scale = dx_dual.iter().fold(1.0f64, |m, d| m.max(lane(d, 3).abs()));
         for i in 0..len {
             let fd = (dx_p[i] - dx_m[i]) / (2.0 * h);
-            let err = (fd - dx_dual[i].eps).abs();
+            let err = (fd - lane(&dx_dual[i], 3)).abs();
             assert!(
                 err < 1e-6 * scale,
                 "case {case}, dx[{i}]: {} vs {fd}",
-                dx_dual[i].eps
+                lane(&dx_dual[i], 3)
             );
         }
         let fields = |o: &Outputs| {

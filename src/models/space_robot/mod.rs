@@ -178,7 +178,7 @@ impl SpaceRobot {
             self.check_locks()?;
         }
         let me = Exchange::new(&sim, &state, &self.exported_locks);
-        let partials = Partials::new(&sim, self.robot.arms.len());
+        let partials = Partials::new(&sim, self.robot.arms.len(), &self.roles);
         Ok(Running {
             sim,
             state,

@@ -4,6 +4,7 @@
 mod fmu_state;
 mod messages;
 mod model_exchange;
+mod partials;
 
 use super::*;
 use crate::fmi::{Model, Variable};

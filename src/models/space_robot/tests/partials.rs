@@ -1,0 +1,91 @@
+//! The directional derivatives' Jacobian at a point: products with it are the single
+//! evaluations' results, and a new point (state or input) is a new Jacobian.
+
+use super::*;
+use crate::fmi::Causality;
+
+/// The value references of the unknowns (derivatives and outputs) and the knowns (states and
+/// inputs).
+fn roles(md: &ModelDescription) -> (Vec<u32>, Vec<u32>) {
+    let states: Vec<usize> = md.continuous_states().iter().map(|s| s.0).collect();
+    let real = |i: &usize| md.variables[*i].ty == crate::fmi::VarType::Real;
+    let unknowns = (0..md.variables.len())
+        .filter(|&i| {
+            let v = &md.variables[i];
+            v.causality == Causality::Output || v.derivative_of.is_some()
+        })
+        .filter(real);
+    let knowns = (0..md.variables.len())
+        .filter(|&i| md.variables[i].causality == Causality::Input || states.contains(&i))
+        .filter(real);
+    let vr = |i: usize| md.variables[i].vr;
+    (unknowns.map(vr).collect(), knowns.map(vr).collect())
+}
+
+#[test]
+fn jacobian_products_are_the_single_evaluations() {
+    for (label, desc) in robots() {
+        let md = factory(&desc).description().clone();
+        let (unknowns, knowns) = roles(&md);
+        let n = desc.robot.joints().count();
+        let mut model = initialized(&desc, Interface::ModelExchange, &vec![0.3; n]);
+        let nx = md.continuous_states().len();
+        let mut x = vec![0.0; nx];
+        model.get_continuous_states(&mut x).unwrap();
+        let mut moved = x.clone();
+        moved[nx - 1] += 0.25;
+        let column = |model: &mut Box<dyn Model>, known: &[u32], seed: &[f64]| {
+            let mut out = vec![0.0; unknowns.len()];
+            model
+                .directional_derivative(&unknowns, known, seed, &mut out)
+                .unwrap();
+            out
+        };
+        // every column from the Jacobian at x (the first call evaluates, the others use it)
+        let cached: Vec<Vec<f64>> = knowns
+            .iter()
+            .map(|k| column(&mut model, &[*k], &[1.0]))
+            .collect();
+        for (j, k) in knowns.iter().enumerate().step_by(3) {
+            // elsewhere and back: the first call at x again, a single evaluation
+            model.set_continuous_states(&moved).unwrap();
+            column(&mut model, &[*k], &[1.0]);
+            model.set_continuous_states(&x).unwrap();
+            let single = column(&mut model, &[*k], &[1.0]);
+            assert_eq!(single, cached[j], "{label}: column {j}");
+        }
+        // several directions at once: the combination of the columns
+        let (a, b) = (knowns[1], knowns[knowns.len() - 2]);
+        let combined = column(&mut model, &[a, b], &[0.5, -2.0]);
+        let expected: Vec<f64> = (0..unknowns.len())
+            .map(|i| 0.5 * cached[1][i] - 2.0 * cached[knowns.len() - 2][i])
+            .collect();
+        for (c, e) in combined.iter().zip(&expected) {
+            assert!(
+                (c - e).abs() <= 1e-12 * (1.0 + e.abs()),
+                "{label}: {c} vs {e}"
+            );
+        }
+        // a new input value: a new point
+        let voltage = variable(&md.variables, &joint_names(&desc.robot, "V")[0]).vr;
+        let state = md.continuous_states()[nx - 1].0;
+        let current = md.variables[state].vr;
+        let before = column(&mut model, &[current], &[1.0]);
+        model.set_real(voltage, 1.7).unwrap();
+        let after = column(&mut model, &[current], &[1.0]);
+        assert_eq!(
+            before, after,
+            "{label}: voltage drive: linear in the current"
+        );
+        let angle = variable(&md.variables, &joint_names(&desc.robot, "q")[0]).vr;
+        let j = knowns.iter().position(|k| *k == angle).unwrap();
+        model.set_continuous_states(&moved).unwrap();
+        let elsewhere = column(&mut model, &[angle], &[1.0]);
+        column(&mut model, &[angle], &[1.0]);
+        assert_eq!(elsewhere, column(&mut model, &[angle], &[1.0]), "{label}");
+        assert_ne!(
+            elsewhere, cached[j],
+            "{label}: the Jacobian of the old point"
+        );
+    }
+}
