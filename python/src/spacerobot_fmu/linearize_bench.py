@@ -1,6 +1,6 @@
 """Benchmark (reported, never asserted): a full Jacobian of the paper robot and of the Servicer
-(every derivative and output w.r.t. every state and input) through the FMU's C ABI, one
-fmi2GetDirectionalDerivative call per column from ctypes, against Pinocchio's
+(every derivative and output w.r.t. every state and input) through the FMU's C ABI at a new
+state each time, one fmi2GetDirectionalDerivative call per column from ctypes, against Pinocchio's
 `computeABADerivatives` on the same URDF (rotor inertia 0 in the FMU, as Pinocchio has no
 rotors) in the same run, both timed from Python (so both include a call's Python overhead).
 
@@ -20,7 +20,7 @@ import numpy as np
 
 from .fmu import MODEL_EXCHANGE, Slave
 from .fmu_file import variables
-from .linearize import continuous_states
+from .linearize import continuous_states, set_continuous_states
 from .paths import default_fmu_dir, repository_root
 
 #: (FMU file, its URDF in robots/)
@@ -49,7 +49,13 @@ def fmu_jacobian_time(fmu: Path, repeat: int) -> tuple[float, int, int]:
         out = (ctypes.c_double * len(unknowns))()
         component = slave.component
 
+        x0 = continuous_states(slave)
+        points = [x0 + 1e-9 * k * np.eye(len(x0))[-1] for k in range(2)]
+        count = iter(range(1 << 62))
+
         def jacobian():
+            # a new point every time (the FMU keeps the Jacobian of the last one)
+            set_continuous_states(slave, points[next(count) % 2])
             for known in known_arrays:
                 function(component, unknown_array, len(unknowns), known, 1, seed, out)
 
@@ -77,7 +83,7 @@ def pinocchio_time(urdf: Path, repeat: int) -> tuple[float, int]:
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fmus", default=str(default_fmu_dir()), help="directory of the FMI 2.0 FMUs")
-    parser.add_argument("--repeat", type=int, default=2000)
+    parser.add_argument("--repeat", type=int, default=200)
     args = parser.parse_args(argv)
     robots = (repository_root() or Path(".")) / "robots"
     for fmu_name, urdf in ROBOTS:
