@@ -89,3 +89,83 @@ fn jacobian_products_are_the_single_evaluations() {
         );
     }
 }
+
+/// Co-Simulation: the outputs' derivatives in the inputs at the communication point (their
+/// direct feedthrough). Voltage drive: an applied voltage is its input, nothing else feeds
+/// through; servo drive: the voltages against central differences in the references.
+#[test]
+fn co_simulation_outputs_feed_through_exactly_what_they_should() {
+    for (label, desc) in robots() {
+        let md = factory(&desc).description().clone();
+        let n = desc.robot.joints().count();
+        let inputs: Vec<(String, u32)> = md
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| (v.name.clone(), v.vr))
+            .collect();
+        let outputs: Vec<(String, u32)> = md
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output && v.ty == crate::fmi::VarType::Real)
+            .map(|v| (v.name.clone(), v.vr))
+            .collect();
+        let output_vrs: Vec<u32> = outputs.iter().map(|o| o.1).collect();
+        for servo in [false, true] {
+            let factory = factory(&desc);
+            let mut model = factory.create();
+            model.set_interface(Interface::CoSimulation);
+            model
+                .set_integer(
+                    variable(&md.variables, "drive").vr,
+                    if servo { 2 } else { 1 },
+                )
+                .unwrap();
+            for (name, &v) in joint_names(&desc.robot, "V").iter().zip(&vec![0.3; n]) {
+                model.set_real(variable(&md.variables, name).vr, v).unwrap();
+            }
+            model.setup_experiment(None, 0.0);
+            model.exit_initialization(&mut Quiet).unwrap();
+            model.do_step(0.0, 0.05, &mut Quiet).unwrap();
+            // the inputs set anew at the communication point (the servo's references sampled now)
+            for (_, vr) in &inputs {
+                let v = model.get_real(*vr).unwrap();
+                model.set_real(*vr, v).unwrap();
+            }
+            for (input, vr) in &inputs {
+                let mut d = vec![0.0; output_vrs.len()];
+                model
+                    .directional_derivative(&output_vrs, &[*vr], &[1.0], &mut d)
+                    .unwrap();
+                let u0 = model.get_real(*vr).unwrap();
+                let h = 1e-6;
+                let mut read = |u: f64| -> Vec<f64> {
+                    model.set_real(*vr, u).unwrap();
+                    output_vrs
+                        .iter()
+                        .map(|o| model.get_real(*o).unwrap())
+                        .collect()
+                };
+                let (plus, minus) = (read(u0 + h), read(u0 - h));
+                read(u0);
+                for (i, (name, _)) in outputs.iter().enumerate() {
+                    let fd = (plus[i] - minus[i]) / (2.0 * h);
+                    if !servo {
+                        let applied = name.replace(".voltage[", ".V[") == *input;
+                        let expected = if applied { 1.0 } else { 0.0 };
+                        assert_eq!(
+                            d[i], expected,
+                            "{label}, voltage drive: d {name} / d {input}"
+                        );
+                    }
+                    let scale = 1.0 + d[i].abs();
+                    assert!(
+                        (d[i] - fd).abs() < 1e-5 * scale,
+                        "{label}, servo {servo}: d {name} / d {input} = {} vs {fd}",
+                        d[i]
+                    );
+                }
+            }
+        }
+    }
+}
