@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from conftest import DIST
-from spacerobot_fmu.fmu import MODEL_EXCHANGE, Slave
+from test_linearize_robots import Evaluator
+from spacerobot_fmu.fmu import MODEL_EXCHANGE, FMUError, Slave
 from spacerobot_fmu.linearize import (
     continuous_states,
     provides_directional_derivatives,
@@ -61,23 +62,18 @@ def moved_parameters(fmu, rng, zeros_too):
     return moved
 
 
-class Probe:
+class Probe(Evaluator):
+    """The robot in Continuous-Time Mode with its parameters moved (or, if the robot refuses
+    the zeros made positive, its non-zero ones only)."""
+
     def __init__(self, fmu, drive, rng):
         for zeros_too in (True, False):
-            self.slave = Slave(fmu, "deps", interface=MODEL_EXCHANGE)
             try:
-                self.slave.initialize({**moved_parameters(fmu, rng, zeros_too), "drive": drive, "V_max": 1e6})
+                super().__init__(fmu, {**moved_parameters(fmu, rng, zeros_too), "drive": drive, "V_max": 1e6})
                 break
-            except Exception:
-                self.slave.close()
+            except FMUError:
                 if not zeros_too:
                     raise
-        self.slave._update_discrete_states()
-        self.slave.enterContinuousTimeMode()
-        md = self.slave.model_description
-        self.states = [u.variable.derivative.name for u in md.derivatives]
-        self.derivatives = [u.variable.name for u in md.derivatives]
-        self.inputs = [v.name for v in md.modelVariables if v.causality == "input" and v.type in ("Real", "Float64")]
         self.get, self.set = self.slave.access[self.slave.FLOAT]
 
     def values(self, names):
@@ -122,9 +118,6 @@ class Probe:
         set_continuous_states(self.slave, x)
         vrs = self.slave.value_references(self.inputs)
         getattr(self.slave, self.set)(vrs, list(rng.uniform(-1, 1, size=len(vrs))))
-
-    def close(self):
-        self.slave.close()
 
 
 @pytest.mark.parametrize("fmu", FMUS, ids=[f"{p.parent.name}/{p.stem}" for p in FMUS])

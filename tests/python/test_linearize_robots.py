@@ -75,7 +75,11 @@ class Evaluator:
 
     def __init__(self, fmu, parameters):
         self.slave = Slave(fmu, "check", interface=MODEL_EXCHANGE)
-        self.slave.initialize(parameters)
+        try:
+            self.slave.initialize(parameters)
+        except BaseException:
+            self.slave.close()
+            raise
         self.slave._update_discrete_states()
         self.slave.enterContinuousTimeMode()
         md = self.slave.model_description
