@@ -21,15 +21,17 @@
 //!   (the solve by arms: `H` has no entries between arms, so each arm's free block is
 //!   factored on its own and eliminated onto a 6×6 Schur complement for the base, cost linear
 //!   in the number of arms), `inverse_free_floating`, the momentum quantities; `solve`: the
-//!   small dense solves; `spatial`: 6D algebra.
+//!   small dense solves; `spatial`: 6D algebra. All of it, the plant and the servo are generic
+//!   over `real::Real`: `f64` to simulate, dual numbers ([`Lanes`]) for exact derivatives.
 //! - `plant`: robot + motors + drive as an ODE and the outputs of a state; `servo`: the
 //!   servo drive; `integrator`: Dormand–Prince 5(4) with its dense output; `signals`: the
 //!   drive, inputs and outputs; `simulator`: all of it over communication steps; `error`:
 //!   the simulator's refusals as data ([`SimError`]).
 //!
 //! Runtime sizes: the number of arms and joints comes from the robot description, so every
-//! buffer is allocated once in [`Simulator::new`]; `rhs`, `advance` and `outputs` never
-//! allocate (tested in `tests/no_alloc.rs`). Fixed-size types are used where sizes
+//! buffer is allocated once in [`Simulator::new`]; `rhs`, `advance`, `outputs` and their
+//! tangents (`rhs_tangent`, `outputs_tangent`: up to [`LANES`] directional derivatives in one
+//! evaluation) never allocate (tested in `tests/no_alloc.rs`). Fixed-size types are used where sizes
 //! are fixed (3D/6D spatial algebra, the 6×6 base solve).
 //!
 //! # Drives

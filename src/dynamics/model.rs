@@ -140,16 +140,7 @@ impl MultibodyModel {
             block_len,
         }
     }
-}
 
-impl<T: Real> MultibodyModel<T> {
-    /// Total mass of the bodies (rotors are massless).
-    pub fn total_mass(&self) -> T {
-        self.base.m + self.joints.iter().map(|j| j.mass).sum::<f64>()
-    }
-}
-
-impl MultibodyModel {
     /// The same model in the number type `U`.
     pub fn cast<U: Real>(&self) -> MultibodyModel<U> {
         let v = |v: &Vector3<f64>| v.map(U::from);
@@ -192,6 +183,13 @@ impl MultibodyModel {
             arm_free: self.arm_free.clone(),
             block_len: self.block_len,
         }
+    }
+}
+
+impl<T: Real> MultibodyModel<T> {
+    /// Total mass of the bodies (rotors are massless).
+    pub fn total_mass(&self) -> T {
+        self.base.m + self.joints.iter().map(|j| j.mass).sum::<f64>()
     }
 }
 
