@@ -13,7 +13,7 @@ use super::algorithms::{
 use super::error::{Setting, Signal, SimError};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Plant, StateLayout, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
-use super::real::{Lanes, Real, constant};
+use super::real::{Lanes, Real};
 use super::servo::{SEGMENT, ServoGains};
 use super::signals::{Drive, Input, Inputs, Outputs};
 #[cfg(test)]
@@ -79,7 +79,6 @@ pub struct Simulator {
     out: Outputs,
     /// The same plant in dual numbers, for directional derivatives, with its scratch.
     tangent: Plant<Lanes>,
-    tangent_dx: Vec<Lanes>,
     tangent_out: Outputs<Lanes>,
 }
 
@@ -116,7 +115,6 @@ impl Simulator {
             dx: vec![0.0; len],
             out: Outputs::zeros(n, n_tips),
             tangent: Plant::new(robot, drive, gains),
-            tangent_dx: vec![constant(0.0); len],
             tangent_out: Outputs::zeros(n, n_tips),
         })
     }
@@ -494,17 +492,16 @@ impl Simulator {
 
     /// The directional derivatives of [`Simulator::outputs`] at state vector `x` (the directions
     /// in the derivative parts, as in [`Simulator::rhs_tangent`]) whose yaw branch is
-    /// `theta_branch`. Does not allocate.
+    /// `theta_branch`, and into `dx` those of the right-hand side there (the outputs need it).
+    /// Does not allocate.
     pub fn outputs_tangent(
         &mut self,
         x: &[Lanes],
         theta_branch: f64,
         inputs: &Inputs<Lanes>,
+        dx: &mut [Lanes],
     ) -> Result<&Outputs<Lanes>, SimError> {
-        let mut dx = std::mem::take(&mut self.tangent_dx);
-        let result = self.rhs_tangent(x, inputs, &mut dx);
-        self.tangent_dx = dx;
-        result?;
+        self.rhs_tangent(x, inputs, dx)?;
         self.tangent.outputs(x, theta_branch, &mut self.tangent_out);
         Ok(&self.tangent_out)
     }

@@ -1061,11 +1061,17 @@ fn rhs_and_outputs_tangents_match_central_differences() {
         sim.rhs_tangent(&x_dual, &u_dual, &mut dx_dual).unwrap();
         let mut outputs = Outputs::zeros(n, robot.arms.len());
         let mut tangent = Outputs::zeros(n, robot.arms.len());
+        let mut dx_again = vec![constant(0.0); len];
         let out = sim
-            .outputs_tangent(&x_dual, state.theta_branch, &u_dual)
+            .outputs_tangent(&x_dual, state.theta_branch, &u_dual, &mut dx_again)
             .unwrap();
         out.map_into(|d| d.re, &mut outputs);
         out.map_into(|d| lane(&d, 3), &mut tangent);
+        let same = |a: &Lanes, b: &Lanes| a.same(*b);
+        assert!(
+            dx_again.iter().zip(&dx_dual).all(|(a, b)| same(a, b)),
+            "case {case}"
+        );
         // the values: the f64 code's (to rounding: a dual quotient multiplies by the inverse)
         let mut dx = vec![0.0; len];
         sim.rhs(0.0, &state.x, &inputs, &mut dx).unwrap();

@@ -116,6 +116,8 @@ struct Point {
 pub(super) struct Partials {
     x: Vec<Lanes>,
     dx: Vec<Lanes>,
+    /// The right-hand side the outputs need where it is not the derivatives'.
+    scratch: Vec<Lanes>,
     inputs: Inputs<Lanes>,
     /// Per lane, the derivative parts of the outputs.
     outputs: Vec<Outputs>,
@@ -130,6 +132,7 @@ impl Partials {
         Partials {
             x: vec![constant(0.0); len],
             dx: vec![constant(0.0); len],
+            scratch: vec![constant(0.0); len],
             inputs: Inputs::zeros(n),
             outputs: vec![Outputs::zeros(n, n_tips); LANES],
             point: Point {
@@ -246,6 +249,8 @@ impl Partials {
     }
 
     /// The right-hand side (`needs.0`) and the outputs (`needs.1`) in the loaded directions.
+    /// In Co-Simulation both are at the same state, and the outputs' evaluation gives the
+    /// right-hand side too; Model Exchange reads the outputs at the normalized quaternion.
     fn evaluate(
         &mut self,
         sim: &mut Simulator,
@@ -255,7 +260,7 @@ impl Partials {
         word: &impl Fn(SimError) -> String,
     ) -> Result<(), String> {
         let model_exchange = interface == Interface::ModelExchange;
-        if derivatives {
+        if derivatives && (model_exchange || !outputs) {
             sim.rhs_tangent(&self.x, &self.inputs, &mut self.dx)
                 .map_err(word)?;
             if model_exchange {
@@ -266,8 +271,15 @@ impl Partials {
             if model_exchange {
                 normalize_quaternion(&mut self.x);
             }
+            // Model Exchange: the outputs' right-hand side (at the normalized quaternion) is
+            // not the derivatives'; it goes to the scratch the next load overwrites anyway
+            let dx = if model_exchange {
+                &mut self.scratch
+            } else {
+                &mut self.dx
+            };
             let tangent = sim
-                .outputs_tangent(&self.x, theta_branch, &self.inputs)
+                .outputs_tangent(&self.x, theta_branch, &self.inputs, dx)
                 .map_err(word)?;
             for (l, out) in self.outputs.iter_mut().enumerate() {
                 tangent.map_into(|d| lane(&d, l), out);
