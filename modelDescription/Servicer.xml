@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{d382c4e5-7d8f-576e-8579-212872556938}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Servicer" guid="{b582062d-4d8c-5c13-bbb8-8edd8a537761}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -891,839 +891,842 @@
       <Real unit="V" min="0.0" start="48.0"/>
     </ScalarVariable>
     <!-- index 201 -->
-    <ScalarVariable name="solver.rtol" valueReference="189" description="relative tolerance of the integrator; 0 = the fmi2SetupExperiment tolerance if defined, else 1e-10" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" start="0.0"/>
+    <ScalarVariable name="servo.ref_tol" valueReference="189" description="servo: new references that part from the extrapolation of those in use by at most ref_tol (1 rad + |q_ref|) over 4 ms continue the integrator&apos;s step; 0 = only references held bit for bit do" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="1e-14"/>
     </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="solver.atol" valueReference="190" description="absolute tolerance of the integrator (state units)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" start="1e-12"/>
+    <ScalarVariable name="solver.rtol" valueReference="190" description="relative tolerance of the integrator; 0 = the fmi2SetupExperiment tolerance if defined, else 1e-10" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="base.x" valueReference="191" description="base CM x (inertial)" causality="output" variability="continuous" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="solver.atol" valueReference="191" description="absolute tolerance of the integrator (state units)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="1e-12"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="base.y" valueReference="192" description="base CM y (inertial)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="base.x" valueReference="192" description="base CM x (inertial)" causality="output" variability="continuous" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="base.z" valueReference="193" description="base CM z (inertial)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="base.y" valueReference="193" description="base CM y (inertial)" causality="output" variability="continuous" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="base.roll" valueReference="194" description="base attitude: roll of the ZYX angles" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="base.z" valueReference="194" description="base CM z (inertial)" causality="output" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="base.pitch" valueReference="195" description="base attitude: pitch of the ZYX angles" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="base.roll" valueReference="195" description="base attitude: roll of the ZYX angles" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="base.theta" valueReference="196" description="base attitude: yaw of the ZYX angles (about z)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="base.pitch" valueReference="196" description="base attitude: pitch of the ZYX angles" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="grapple.q[1]" valueReference="197" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="base.theta" valueReference="197" description="base attitude: yaw of the ZYX angles (about z)" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="grapple.q[2]" valueReference="198" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.4"/>
-    </ScalarVariable>
-    <!-- index 211 -->
-    <ScalarVariable name="grapple.q[3]" valueReference="199" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.1"/>
-    </ScalarVariable>
-    <!-- index 212 -->
-    <ScalarVariable name="grapple.q[4]" valueReference="200" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.q[1]" valueReference="198" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="grapple.q[2]" valueReference="199" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.4"/>
+    </ScalarVariable>
+    <!-- index 212 -->
+    <ScalarVariable name="grapple.q[3]" valueReference="200" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.1"/>
+    </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="tool.q[1]" valueReference="201" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_roll" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.q[4]" valueReference="201" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="tool.q[2]" valueReference="202" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_pitch" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.6"/>
+    <ScalarVariable name="tool.q[1]" valueReference="202" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_roll" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="tool.q[3]" valueReference="203" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_yaw" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.3"/>
+    <ScalarVariable name="tool.q[2]" valueReference="203" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_pitch" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.6"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="boom.q[1]" valueReference="204" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_base" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="tool.q[3]" valueReference="204" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_yaw" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.3"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="boom.q[2]" valueReference="205" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_hinge" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.2"/>
-    </ScalarVariable>
-    <!-- index 218 -->
-    <ScalarVariable name="boom.q[3]" valueReference="206" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_pan" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.q[1]" valueReference="205" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_base" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
+    <!-- index 218 -->
+    <ScalarVariable name="boom.q[2]" valueReference="206" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_hinge" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.2"/>
+    </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="grapple.dq[1]" valueReference="207" description="joint rate; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="boom.q[3]" valueReference="207" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_pan" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="grapple.dq[2]" valueReference="208" description="joint rate; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[1]" valueReference="208" description="joint rate; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="grapple.dq[3]" valueReference="209" description="joint rate; URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[2]" valueReference="209" description="joint rate; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="grapple.dq[4]" valueReference="210" description="joint rate; URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[3]" valueReference="210" description="joint rate; URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="tool.dq[1]" valueReference="211" description="joint rate; URDF joint tool_roll" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="grapple.dq[4]" valueReference="211" description="joint rate; URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="tool.dq[2]" valueReference="212" description="joint rate; URDF joint tool_pitch" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.dq[1]" valueReference="212" description="joint rate; URDF joint tool_roll" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="tool.dq[3]" valueReference="213" description="joint rate; URDF joint tool_yaw" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.dq[2]" valueReference="213" description="joint rate; URDF joint tool_pitch" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="boom.dq[1]" valueReference="214" description="joint rate; URDF joint boom_base" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="tool.dq[3]" valueReference="214" description="joint rate; URDF joint tool_yaw" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="boom.dq[2]" valueReference="215" description="joint rate; URDF joint boom_hinge" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.dq[1]" valueReference="215" description="joint rate; URDF joint boom_base" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="boom.dq[3]" valueReference="216" description="joint rate; URDF joint boom_pan" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="boom.dq[2]" valueReference="216" description="joint rate; URDF joint boom_hinge" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="grapple.V[1]" valueReference="217" description="motor voltage (voltage drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
-      <Real unit="V" start="0.0"/>
+    <ScalarVariable name="boom.dq[3]" valueReference="217" description="joint rate; URDF joint boom_pan" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="grapple.V[2]" valueReference="218" description="motor voltage (voltage drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[1]" valueReference="218" description="motor voltage (voltage drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 231 -->
-    <ScalarVariable name="grapple.V[3]" valueReference="219" description="motor voltage (voltage drive); URDF joint grapple_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[2]" valueReference="219" description="motor voltage (voltage drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 232 -->
-    <ScalarVariable name="grapple.V[4]" valueReference="220" description="motor voltage (voltage drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[3]" valueReference="220" description="motor voltage (voltage drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="tool.V[1]" valueReference="221" description="motor voltage (voltage drive); URDF joint tool_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.V[4]" valueReference="221" description="motor voltage (voltage drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="tool.V[2]" valueReference="222" description="motor voltage (voltage drive); URDF joint tool_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="tool.V[1]" valueReference="222" description="motor voltage (voltage drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 235 -->
-    <ScalarVariable name="tool.V[3]" valueReference="223" description="motor voltage (voltage drive); URDF joint tool_yaw" causality="input" variability="continuous">
+    <ScalarVariable name="tool.V[2]" valueReference="223" description="motor voltage (voltage drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 236 -->
-    <ScalarVariable name="boom.V[1]" valueReference="224" description="motor voltage (voltage drive); URDF joint boom_base" causality="input" variability="continuous">
+    <ScalarVariable name="tool.V[3]" valueReference="224" description="motor voltage (voltage drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 237 -->
-    <ScalarVariable name="boom.V[2]" valueReference="225" description="motor voltage (voltage drive); URDF joint boom_hinge" causality="input" variability="continuous">
+    <ScalarVariable name="boom.V[1]" valueReference="225" description="motor voltage (voltage drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="boom.V[3]" valueReference="226" description="motor voltage (voltage drive); URDF joint boom_pan" causality="input" variability="continuous">
+    <ScalarVariable name="boom.V[2]" valueReference="226" description="motor voltage (voltage drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="grapple.q_ref[1]" valueReference="227" description="reference joint angle (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="boom.V[3]" valueReference="227" description="motor voltage (voltage drive); URDF joint boom_pan" causality="input" variability="continuous">
+      <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 240 -->
-    <ScalarVariable name="grapple.q_ref[2]" valueReference="228" description="reference joint angle (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="-0.4"/>
-    </ScalarVariable>
-    <!-- index 241 -->
-    <ScalarVariable name="grapple.q_ref[3]" valueReference="229" description="reference joint angle (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="1.1"/>
-    </ScalarVariable>
-    <!-- index 242 -->
-    <ScalarVariable name="grapple.q_ref[4]" valueReference="230" description="reference joint angle (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.q_ref[1]" valueReference="228" description="reference joint angle (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
+    <!-- index 241 -->
+    <ScalarVariable name="grapple.q_ref[2]" valueReference="229" description="reference joint angle (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-0.4"/>
+    </ScalarVariable>
+    <!-- index 242 -->
+    <ScalarVariable name="grapple.q_ref[3]" valueReference="230" description="reference joint angle (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="1.1"/>
+    </ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="tool.q_ref[1]" valueReference="231" description="reference joint angle (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.q_ref[4]" valueReference="231" description="reference joint angle (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 244 -->
-    <ScalarVariable name="tool.q_ref[2]" valueReference="232" description="reference joint angle (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.6"/>
+    <ScalarVariable name="tool.q_ref[1]" valueReference="232" description="reference joint angle (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 245 -->
-    <ScalarVariable name="tool.q_ref[3]" valueReference="233" description="reference joint angle (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="-0.3"/>
+    <ScalarVariable name="tool.q_ref[2]" valueReference="233" description="reference joint angle (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.6"/>
     </ScalarVariable>
     <!-- index 246 -->
-    <ScalarVariable name="boom.q_ref[1]" valueReference="234" description="reference joint angle (servo drive); URDF joint boom_base" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="tool.q_ref[3]" valueReference="234" description="reference joint angle (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-0.3"/>
     </ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="boom.q_ref[2]" valueReference="235" description="reference joint angle (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.2"/>
-    </ScalarVariable>
-    <!-- index 248 -->
-    <ScalarVariable name="boom.q_ref[3]" valueReference="236" description="reference joint angle (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+    <ScalarVariable name="boom.q_ref[1]" valueReference="235" description="reference joint angle (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
+    <!-- index 248 -->
+    <ScalarVariable name="boom.q_ref[2]" valueReference="236" description="reference joint angle (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.2"/>
+    </ScalarVariable>
     <!-- index 249 -->
-    <ScalarVariable name="grapple.dq_ref[1]" valueReference="237" description="reference joint rate (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="boom.q_ref[3]" valueReference="237" description="reference joint angle (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 250 -->
-    <ScalarVariable name="grapple.dq_ref[2]" valueReference="238" description="reference joint rate (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[1]" valueReference="238" description="reference joint rate (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 251 -->
-    <ScalarVariable name="grapple.dq_ref[3]" valueReference="239" description="reference joint rate (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[2]" valueReference="239" description="reference joint rate (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="grapple.dq_ref[4]" valueReference="240" description="reference joint rate (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[3]" valueReference="240" description="reference joint rate (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 253 -->
-    <ScalarVariable name="tool.dq_ref[1]" valueReference="241" description="reference joint rate (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dq_ref[4]" valueReference="241" description="reference joint rate (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 254 -->
-    <ScalarVariable name="tool.dq_ref[2]" valueReference="242" description="reference joint rate (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dq_ref[1]" valueReference="242" description="reference joint rate (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 255 -->
-    <ScalarVariable name="tool.dq_ref[3]" valueReference="243" description="reference joint rate (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dq_ref[2]" valueReference="243" description="reference joint rate (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="boom.dq_ref[1]" valueReference="244" description="reference joint rate (servo drive); URDF joint boom_base" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dq_ref[3]" valueReference="244" description="reference joint rate (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 257 -->
-    <ScalarVariable name="boom.dq_ref[2]" valueReference="245" description="reference joint rate (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dq_ref[1]" valueReference="245" description="reference joint rate (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 258 -->
-    <ScalarVariable name="boom.dq_ref[3]" valueReference="246" description="reference joint rate (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dq_ref[2]" valueReference="246" description="reference joint rate (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 259 -->
-    <ScalarVariable name="grapple.ddq_ref[1]" valueReference="247" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    <ScalarVariable name="boom.dq_ref[3]" valueReference="247" description="reference joint rate (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 260 -->
-    <ScalarVariable name="grapple.ddq_ref[2]" valueReference="248" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[1]" valueReference="248" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 261 -->
-    <ScalarVariable name="grapple.ddq_ref[3]" valueReference="249" description="reference joint acceleration (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[2]" valueReference="249" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 262 -->
-    <ScalarVariable name="grapple.ddq_ref[4]" valueReference="250" description="reference joint acceleration (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[3]" valueReference="250" description="reference joint acceleration (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 263 -->
-    <ScalarVariable name="tool.ddq_ref[1]" valueReference="251" description="reference joint acceleration (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddq_ref[4]" valueReference="251" description="reference joint acceleration (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 264 -->
-    <ScalarVariable name="tool.ddq_ref[2]" valueReference="252" description="reference joint acceleration (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddq_ref[1]" valueReference="252" description="reference joint acceleration (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 265 -->
-    <ScalarVariable name="tool.ddq_ref[3]" valueReference="253" description="reference joint acceleration (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddq_ref[2]" valueReference="253" description="reference joint acceleration (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 266 -->
-    <ScalarVariable name="boom.ddq_ref[1]" valueReference="254" description="reference joint acceleration (servo drive); URDF joint boom_base" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddq_ref[3]" valueReference="254" description="reference joint acceleration (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 267 -->
-    <ScalarVariable name="boom.ddq_ref[2]" valueReference="255" description="reference joint acceleration (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddq_ref[1]" valueReference="255" description="reference joint acceleration (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 268 -->
-    <ScalarVariable name="boom.ddq_ref[3]" valueReference="256" description="reference joint acceleration (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddq_ref[2]" valueReference="256" description="reference joint acceleration (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 269 -->
-    <ScalarVariable name="grapple.dddq_ref[1]" valueReference="257" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
-      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
+    <ScalarVariable name="boom.ddq_ref[3]" valueReference="257" description="reference joint acceleration (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 270 -->
-    <ScalarVariable name="grapple.dddq_ref[2]" valueReference="258" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[1]" valueReference="258" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 271 -->
-    <ScalarVariable name="grapple.dddq_ref[3]" valueReference="259" description="reference joint jerk (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[2]" valueReference="259" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 272 -->
-    <ScalarVariable name="grapple.dddq_ref[4]" valueReference="260" description="reference joint jerk (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[3]" valueReference="260" description="reference joint jerk (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 273 -->
-    <ScalarVariable name="tool.dddq_ref[1]" valueReference="261" description="reference joint jerk (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.dddq_ref[4]" valueReference="261" description="reference joint jerk (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 274 -->
-    <ScalarVariable name="tool.dddq_ref[2]" valueReference="262" description="reference joint jerk (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dddq_ref[1]" valueReference="262" description="reference joint jerk (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 275 -->
-    <ScalarVariable name="tool.dddq_ref[3]" valueReference="263" description="reference joint jerk (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dddq_ref[2]" valueReference="263" description="reference joint jerk (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 276 -->
-    <ScalarVariable name="boom.dddq_ref[1]" valueReference="264" description="reference joint jerk (servo drive); URDF joint boom_base" causality="input" variability="continuous">
+    <ScalarVariable name="tool.dddq_ref[3]" valueReference="264" description="reference joint jerk (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 277 -->
-    <ScalarVariable name="boom.dddq_ref[2]" valueReference="265" description="reference joint jerk (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dddq_ref[1]" valueReference="265" description="reference joint jerk (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 278 -->
-    <ScalarVariable name="boom.dddq_ref[3]" valueReference="266" description="reference joint jerk (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+    <ScalarVariable name="boom.dddq_ref[2]" valueReference="266" description="reference joint jerk (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 279 -->
-    <ScalarVariable name="grapple.ddddq_ref[1]" valueReference="267" description="reference joint snap (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
-      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
+    <ScalarVariable name="boom.dddq_ref[3]" valueReference="267" description="reference joint jerk (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 280 -->
-    <ScalarVariable name="grapple.ddddq_ref[2]" valueReference="268" description="reference joint snap (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[1]" valueReference="268" description="reference joint snap (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 281 -->
-    <ScalarVariable name="grapple.ddddq_ref[3]" valueReference="269" description="reference joint snap (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[2]" valueReference="269" description="reference joint snap (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 282 -->
-    <ScalarVariable name="grapple.ddddq_ref[4]" valueReference="270" description="reference joint snap (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[3]" valueReference="270" description="reference joint snap (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 283 -->
-    <ScalarVariable name="tool.ddddq_ref[1]" valueReference="271" description="reference joint snap (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
+    <ScalarVariable name="grapple.ddddq_ref[4]" valueReference="271" description="reference joint snap (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 284 -->
-    <ScalarVariable name="tool.ddddq_ref[2]" valueReference="272" description="reference joint snap (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddddq_ref[1]" valueReference="272" description="reference joint snap (servo drive); URDF joint tool_roll" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 285 -->
-    <ScalarVariable name="tool.ddddq_ref[3]" valueReference="273" description="reference joint snap (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddddq_ref[2]" valueReference="273" description="reference joint snap (servo drive); URDF joint tool_pitch" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 286 -->
-    <ScalarVariable name="boom.ddddq_ref[1]" valueReference="274" description="reference joint snap (servo drive); URDF joint boom_base" causality="input" variability="continuous">
+    <ScalarVariable name="tool.ddddq_ref[3]" valueReference="274" description="reference joint snap (servo drive); URDF joint tool_yaw" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 287 -->
-    <ScalarVariable name="boom.ddddq_ref[2]" valueReference="275" description="reference joint snap (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddddq_ref[1]" valueReference="275" description="reference joint snap (servo drive); URDF joint boom_base" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 288 -->
-    <ScalarVariable name="boom.ddddq_ref[3]" valueReference="276" description="reference joint snap (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+    <ScalarVariable name="boom.ddddq_ref[2]" valueReference="276" description="reference joint snap (servo drive); URDF joint boom_hinge" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 289 -->
-    <ScalarVariable name="base.quaternion.w" valueReference="277" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="boom.ddddq_ref[3]" valueReference="277" description="reference joint snap (servo drive); URDF joint boom_pan" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 290 -->
-    <ScalarVariable name="base.quaternion.x" valueReference="278" description="base attitude quaternion, x" causality="output" variability="continuous">
+    <ScalarVariable name="base.quaternion.w" valueReference="278" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 291 -->
-    <ScalarVariable name="base.quaternion.y" valueReference="279" description="base attitude quaternion, y" causality="output" variability="continuous">
+    <ScalarVariable name="base.quaternion.x" valueReference="279" description="base attitude quaternion, x" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 292 -->
-    <ScalarVariable name="base.quaternion.z" valueReference="280" description="base attitude quaternion, z" causality="output" variability="continuous">
+    <ScalarVariable name="base.quaternion.y" valueReference="280" description="base attitude quaternion, y" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 293 -->
-    <ScalarVariable name="base.omega.x" valueReference="281" description="base angular velocity (inertial) x" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="base.quaternion.z" valueReference="281" description="base attitude quaternion, z" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 294 -->
-    <ScalarVariable name="base.omega.y" valueReference="282" description="base angular velocity (inertial) y" causality="output" variability="continuous">
+    <ScalarVariable name="base.omega.x" valueReference="282" description="base angular velocity (inertial) x" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 295 -->
-    <ScalarVariable name="base.omega.z" valueReference="283" description="base angular velocity (inertial) z" causality="output" variability="continuous">
+    <ScalarVariable name="base.omega.y" valueReference="283" description="base angular velocity (inertial) y" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 296 -->
-    <ScalarVariable name="system.cm.x" valueReference="284" description="system CM x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="base.omega.z" valueReference="284" description="base angular velocity (inertial) z" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 297 -->
-    <ScalarVariable name="system.cm.y" valueReference="285" description="system CM y" causality="output" variability="continuous">
+    <ScalarVariable name="system.cm.x" valueReference="285" description="system CM x" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 298 -->
-    <ScalarVariable name="system.cm.z" valueReference="286" description="system CM z" causality="output" variability="continuous">
+    <ScalarVariable name="system.cm.y" valueReference="286" description="system CM y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 299 -->
-    <ScalarVariable name="system.p.x" valueReference="287" description="linear momentum x" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="system.cm.z" valueReference="287" description="system CM z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="system.p.y" valueReference="288" description="linear momentum y" causality="output" variability="continuous">
+    <ScalarVariable name="system.p.x" valueReference="288" description="linear momentum x" causality="output" variability="continuous">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="system.p.z" valueReference="289" description="linear momentum z" causality="output" variability="continuous">
+    <ScalarVariable name="system.p.y" valueReference="289" description="linear momentum y" causality="output" variability="continuous">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="system.L.x" valueReference="290" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="system.p.z" valueReference="290" description="linear momentum z" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="system.L.y" valueReference="291" description="angular momentum about the system CM, y" causality="output" variability="continuous">
+    <ScalarVariable name="system.L.x" valueReference="291" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="system.L.z" valueReference="292" description="angular momentum about the system CM, z" causality="output" variability="continuous">
+    <ScalarVariable name="system.L.y" valueReference="292" description="angular momentum about the system CM, y" causality="output" variability="continuous">
       <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="system.energy" valueReference="293" description="kinetic energy, rotors included" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="system.L.z" valueReference="293" description="angular momentum about the system CM, z" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="grapple.current[1]" valueReference="294" description="armature current; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="system.energy" valueReference="294" description="kinetic energy, rotors included" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 307 -->
-    <ScalarVariable name="grapple.current[2]" valueReference="295" description="armature current; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[1]" valueReference="295" description="armature current; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 308 -->
-    <ScalarVariable name="grapple.current[3]" valueReference="296" description="armature current; URDF joint grapple_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[2]" valueReference="296" description="armature current; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 309 -->
-    <ScalarVariable name="grapple.current[4]" valueReference="297" description="armature current; URDF joint grapple_wrist_roll" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[3]" valueReference="297" description="armature current; URDF joint grapple_elbow" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 310 -->
-    <ScalarVariable name="tool.current[1]" valueReference="298" description="armature current; URDF joint tool_roll" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.current[4]" valueReference="298" description="armature current; URDF joint grapple_wrist_roll" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 311 -->
-    <ScalarVariable name="tool.current[2]" valueReference="299" description="armature current; URDF joint tool_pitch" causality="output" variability="continuous">
+    <ScalarVariable name="tool.current[1]" valueReference="299" description="armature current; URDF joint tool_roll" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 312 -->
-    <ScalarVariable name="tool.current[3]" valueReference="300" description="armature current; URDF joint tool_yaw" causality="output" variability="continuous">
+    <ScalarVariable name="tool.current[2]" valueReference="300" description="armature current; URDF joint tool_pitch" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 313 -->
-    <ScalarVariable name="boom.current[1]" valueReference="301" description="armature current; URDF joint boom_base" causality="output" variability="continuous">
+    <ScalarVariable name="tool.current[3]" valueReference="301" description="armature current; URDF joint tool_yaw" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 314 -->
-    <ScalarVariable name="boom.current[2]" valueReference="302" description="armature current; URDF joint boom_hinge" causality="output" variability="continuous">
+    <ScalarVariable name="boom.current[1]" valueReference="302" description="armature current; URDF joint boom_base" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 315 -->
-    <ScalarVariable name="boom.current[3]" valueReference="303" description="armature current; URDF joint boom_pan" causality="output" variability="continuous">
+    <ScalarVariable name="boom.current[2]" valueReference="303" description="armature current; URDF joint boom_hinge" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 316 -->
-    <ScalarVariable name="grapple.torque[1]" valueReference="304" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="boom.current[3]" valueReference="304" description="armature current; URDF joint boom_pan" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 317 -->
-    <ScalarVariable name="grapple.torque[2]" valueReference="305" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[1]" valueReference="305" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 318 -->
-    <ScalarVariable name="grapple.torque[3]" valueReference="306" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[2]" valueReference="306" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 319 -->
-    <ScalarVariable name="grapple.torque[4]" valueReference="307" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_wrist_roll" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[3]" valueReference="307" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_elbow" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 320 -->
-    <ScalarVariable name="tool.torque[1]" valueReference="308" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_roll" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.torque[4]" valueReference="308" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_wrist_roll" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 321 -->
-    <ScalarVariable name="tool.torque[2]" valueReference="309" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_pitch" causality="output" variability="continuous">
+    <ScalarVariable name="tool.torque[1]" valueReference="309" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_roll" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 322 -->
-    <ScalarVariable name="tool.torque[3]" valueReference="310" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_yaw" causality="output" variability="continuous">
+    <ScalarVariable name="tool.torque[2]" valueReference="310" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_pitch" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 323 -->
-    <ScalarVariable name="boom.torque[1]" valueReference="311" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_base" causality="output" variability="continuous">
+    <ScalarVariable name="tool.torque[3]" valueReference="311" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_yaw" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 324 -->
-    <ScalarVariable name="boom.torque[2]" valueReference="312" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_hinge" causality="output" variability="continuous">
+    <ScalarVariable name="boom.torque[1]" valueReference="312" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_base" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 325 -->
-    <ScalarVariable name="boom.torque[3]" valueReference="313" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_pan" causality="output" variability="continuous">
+    <ScalarVariable name="boom.torque[2]" valueReference="313" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_hinge" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 326 -->
-    <ScalarVariable name="grapple.voltage[1]" valueReference="314" description="voltage applied to the motor; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="boom.torque[3]" valueReference="314" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_pan" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 327 -->
-    <ScalarVariable name="grapple.voltage[2]" valueReference="315" description="voltage applied to the motor; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[1]" valueReference="315" description="voltage applied to the motor; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 328 -->
-    <ScalarVariable name="grapple.voltage[3]" valueReference="316" description="voltage applied to the motor; URDF joint grapple_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[2]" valueReference="316" description="voltage applied to the motor; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 329 -->
-    <ScalarVariable name="grapple.voltage[4]" valueReference="317" description="voltage applied to the motor; URDF joint grapple_wrist_roll" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[3]" valueReference="317" description="voltage applied to the motor; URDF joint grapple_elbow" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 330 -->
-    <ScalarVariable name="tool.voltage[1]" valueReference="318" description="voltage applied to the motor; URDF joint tool_roll" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.voltage[4]" valueReference="318" description="voltage applied to the motor; URDF joint grapple_wrist_roll" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 331 -->
-    <ScalarVariable name="tool.voltage[2]" valueReference="319" description="voltage applied to the motor; URDF joint tool_pitch" causality="output" variability="continuous">
+    <ScalarVariable name="tool.voltage[1]" valueReference="319" description="voltage applied to the motor; URDF joint tool_roll" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 332 -->
-    <ScalarVariable name="tool.voltage[3]" valueReference="320" description="voltage applied to the motor; URDF joint tool_yaw" causality="output" variability="continuous">
+    <ScalarVariable name="tool.voltage[2]" valueReference="320" description="voltage applied to the motor; URDF joint tool_pitch" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 333 -->
-    <ScalarVariable name="boom.voltage[1]" valueReference="321" description="voltage applied to the motor; URDF joint boom_base" causality="output" variability="continuous">
+    <ScalarVariable name="tool.voltage[3]" valueReference="321" description="voltage applied to the motor; URDF joint tool_yaw" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 334 -->
-    <ScalarVariable name="boom.voltage[2]" valueReference="322" description="voltage applied to the motor; URDF joint boom_hinge" causality="output" variability="continuous">
+    <ScalarVariable name="boom.voltage[1]" valueReference="322" description="voltage applied to the motor; URDF joint boom_base" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 335 -->
-    <ScalarVariable name="boom.voltage[3]" valueReference="323" description="voltage applied to the motor; URDF joint boom_pan" causality="output" variability="continuous">
+    <ScalarVariable name="boom.voltage[2]" valueReference="323" description="voltage applied to the motor; URDF joint boom_hinge" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 336 -->
-    <ScalarVariable name="grapple.tip.x" valueReference="324" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="boom.voltage[3]" valueReference="324" description="voltage applied to the motor; URDF joint boom_pan" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 337 -->
-    <ScalarVariable name="grapple.tip.y" valueReference="325" description="tip y" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.x" valueReference="325" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 338 -->
-    <ScalarVariable name="grapple.tip.z" valueReference="326" description="tip z" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.y" valueReference="326" description="tip y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 339 -->
-    <ScalarVariable name="grapple.tip.vx" valueReference="327" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="grapple.tip.z" valueReference="327" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 340 -->
-    <ScalarVariable name="grapple.tip.vy" valueReference="328" description="tip velocity y" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.vx" valueReference="328" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 341 -->
-    <ScalarVariable name="grapple.tip.vz" valueReference="329" description="tip velocity z" causality="output" variability="continuous">
+    <ScalarVariable name="grapple.tip.vy" valueReference="329" description="tip velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 342 -->
-    <ScalarVariable name="tool.tip.x" valueReference="330" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="grapple.tip.vz" valueReference="330" description="tip velocity z" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 343 -->
-    <ScalarVariable name="tool.tip.y" valueReference="331" description="tip y" causality="output" variability="continuous">
+    <ScalarVariable name="tool.tip.x" valueReference="331" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 344 -->
-    <ScalarVariable name="tool.tip.z" valueReference="332" description="tip z" causality="output" variability="continuous">
+    <ScalarVariable name="tool.tip.y" valueReference="332" description="tip y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 345 -->
-    <ScalarVariable name="tool.tip.vx" valueReference="333" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tool.tip.z" valueReference="333" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 346 -->
-    <ScalarVariable name="tool.tip.vy" valueReference="334" description="tip velocity y" causality="output" variability="continuous">
+    <ScalarVariable name="tool.tip.vx" valueReference="334" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 347 -->
-    <ScalarVariable name="tool.tip.vz" valueReference="335" description="tip velocity z" causality="output" variability="continuous">
+    <ScalarVariable name="tool.tip.vy" valueReference="335" description="tip velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 348 -->
-    <ScalarVariable name="boom.tip.x" valueReference="336" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="tool.tip.vz" valueReference="336" description="tip velocity z" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 349 -->
-    <ScalarVariable name="boom.tip.y" valueReference="337" description="tip y" causality="output" variability="continuous">
+    <ScalarVariable name="boom.tip.x" valueReference="337" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 350 -->
-    <ScalarVariable name="boom.tip.z" valueReference="338" description="tip z" causality="output" variability="continuous">
+    <ScalarVariable name="boom.tip.y" valueReference="338" description="tip y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 351 -->
-    <ScalarVariable name="boom.tip.vx" valueReference="339" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="boom.tip.z" valueReference="339" description="tip z" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 352 -->
-    <ScalarVariable name="boom.tip.vy" valueReference="340" description="tip velocity y" causality="output" variability="continuous">
+    <ScalarVariable name="boom.tip.vx" valueReference="340" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 353 -->
-    <ScalarVariable name="boom.tip.vz" valueReference="341" description="tip velocity z" causality="output" variability="continuous">
+    <ScalarVariable name="boom.tip.vy" valueReference="341" description="tip velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 354 -->
-    <ScalarVariable name="base.attitude.w" valueReference="342" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="boom.tip.vz" valueReference="342" description="tip velocity z" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 355 -->
-    <ScalarVariable name="base.attitude.x" valueReference="343" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.attitude.w" valueReference="343" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 356 -->
-    <ScalarVariable name="base.attitude.y" valueReference="344" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.attitude.x" valueReference="344" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 357 -->
-    <ScalarVariable name="base.attitude.z" valueReference="345" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.attitude.y" valueReference="345" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 358 -->
-    <ScalarVariable name="base.body.omega.x" valueReference="346" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="base.attitude.z" valueReference="346" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 359 -->
-    <ScalarVariable name="base.body.omega.y" valueReference="347" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.omega.x" valueReference="347" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 360 -->
-    <ScalarVariable name="base.body.omega.z" valueReference="348" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.omega.y" valueReference="348" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 361 -->
-    <ScalarVariable name="base.body.v.x" valueReference="349" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="base.body.omega.z" valueReference="349" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 362 -->
-    <ScalarVariable name="base.body.v.y" valueReference="350" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.v.x" valueReference="350" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 363 -->
-    <ScalarVariable name="base.body.v.z" valueReference="351" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.v.y" valueReference="351" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 364 -->
-    <ScalarVariable name="der(base.x)" valueReference="352" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="203" unit="m/s"/>
+    <ScalarVariable name="base.body.v.z" valueReference="352" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 365 -->
-    <ScalarVariable name="der(base.y)" valueReference="353" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.x)" valueReference="353" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="204" unit="m/s"/>
     </ScalarVariable>
     <!-- index 366 -->
-    <ScalarVariable name="der(base.z)" valueReference="354" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.y)" valueReference="354" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="205" unit="m/s"/>
     </ScalarVariable>
     <!-- index 367 -->
-    <ScalarVariable name="der(base.attitude.w)" valueReference="355" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="354" unit="1/s"/>
+    <ScalarVariable name="der(base.z)" valueReference="355" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="206" unit="m/s"/>
     </ScalarVariable>
     <!-- index 368 -->
-    <ScalarVariable name="der(base.attitude.x)" valueReference="356" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.attitude.w)" valueReference="356" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
       <Real derivative="355" unit="1/s"/>
     </ScalarVariable>
     <!-- index 369 -->
-    <ScalarVariable name="der(base.attitude.y)" valueReference="357" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.attitude.x)" valueReference="357" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="356" unit="1/s"/>
     </ScalarVariable>
     <!-- index 370 -->
-    <ScalarVariable name="der(base.attitude.z)" valueReference="358" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.attitude.y)" valueReference="358" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="357" unit="1/s"/>
     </ScalarVariable>
     <!-- index 371 -->
-    <ScalarVariable name="der(base.body.omega.x)" valueReference="359" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="358" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(base.attitude.z)" valueReference="359" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="358" unit="1/s"/>
     </ScalarVariable>
     <!-- index 372 -->
-    <ScalarVariable name="der(base.body.omega.y)" valueReference="360" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.omega.x)" valueReference="360" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="359" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 373 -->
-    <ScalarVariable name="der(base.body.omega.z)" valueReference="361" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.omega.y)" valueReference="361" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="360" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 374 -->
-    <ScalarVariable name="der(base.body.v.x)" valueReference="362" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="361" unit="m/s2"/>
+    <ScalarVariable name="der(base.body.omega.z)" valueReference="362" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="361" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 375 -->
-    <ScalarVariable name="der(base.body.v.y)" valueReference="363" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.v.x)" valueReference="363" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="362" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 376 -->
-    <ScalarVariable name="der(base.body.v.z)" valueReference="364" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.v.y)" valueReference="364" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="363" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 377 -->
-    <ScalarVariable name="der(grapple.q[1])" valueReference="365" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="209" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.z)" valueReference="365" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="364" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 378 -->
-    <ScalarVariable name="der(grapple.q[2])" valueReference="366" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.q[1])" valueReference="366" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="210" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 379 -->
-    <ScalarVariable name="der(grapple.q[3])" valueReference="367" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.q[2])" valueReference="367" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="211" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 380 -->
-    <ScalarVariable name="der(grapple.q[4])" valueReference="368" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.q[3])" valueReference="368" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="212" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 381 -->
-    <ScalarVariable name="der(tool.q[1])" valueReference="369" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.q[4])" valueReference="369" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="213" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 382 -->
-    <ScalarVariable name="der(tool.q[2])" valueReference="370" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.q[1])" valueReference="370" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="214" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 383 -->
-    <ScalarVariable name="der(tool.q[3])" valueReference="371" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.q[2])" valueReference="371" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="215" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 384 -->
-    <ScalarVariable name="der(boom.q[1])" valueReference="372" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.q[3])" valueReference="372" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="216" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 385 -->
-    <ScalarVariable name="der(boom.q[2])" valueReference="373" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(boom.q[1])" valueReference="373" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="217" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 386 -->
-    <ScalarVariable name="der(boom.q[3])" valueReference="374" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(boom.q[2])" valueReference="374" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="218" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="der(grapple.dq[1])" valueReference="375" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="219" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(boom.q[3])" valueReference="375" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="219" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="der(grapple.dq[2])" valueReference="376" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.dq[1])" valueReference="376" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="220" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 389 -->
-    <ScalarVariable name="der(grapple.dq[3])" valueReference="377" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.dq[2])" valueReference="377" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="221" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 390 -->
-    <ScalarVariable name="der(grapple.dq[4])" valueReference="378" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.dq[3])" valueReference="378" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="222" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 391 -->
-    <ScalarVariable name="der(tool.dq[1])" valueReference="379" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.dq[4])" valueReference="379" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="223" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 392 -->
-    <ScalarVariable name="der(tool.dq[2])" valueReference="380" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.dq[1])" valueReference="380" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="224" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 393 -->
-    <ScalarVariable name="der(tool.dq[3])" valueReference="381" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.dq[2])" valueReference="381" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="225" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 394 -->
-    <ScalarVariable name="der(boom.dq[1])" valueReference="382" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.dq[3])" valueReference="382" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="226" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 395 -->
-    <ScalarVariable name="der(boom.dq[2])" valueReference="383" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(boom.dq[1])" valueReference="383" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="227" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 396 -->
-    <ScalarVariable name="der(boom.dq[3])" valueReference="384" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(boom.dq[2])" valueReference="384" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="228" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 397 -->
-    <ScalarVariable name="der(grapple.current[1])" valueReference="385" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="306" unit="A/s"/>
+    <ScalarVariable name="der(boom.dq[3])" valueReference="385" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="229" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 398 -->
-    <ScalarVariable name="der(grapple.current[2])" valueReference="386" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.current[1])" valueReference="386" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="307" unit="A/s"/>
     </ScalarVariable>
     <!-- index 399 -->
-    <ScalarVariable name="der(grapple.current[3])" valueReference="387" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.current[2])" valueReference="387" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="308" unit="A/s"/>
     </ScalarVariable>
     <!-- index 400 -->
-    <ScalarVariable name="der(grapple.current[4])" valueReference="388" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.current[3])" valueReference="388" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="309" unit="A/s"/>
     </ScalarVariable>
     <!-- index 401 -->
-    <ScalarVariable name="der(tool.current[1])" valueReference="389" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(grapple.current[4])" valueReference="389" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="310" unit="A/s"/>
     </ScalarVariable>
     <!-- index 402 -->
-    <ScalarVariable name="der(tool.current[2])" valueReference="390" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.current[1])" valueReference="390" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="311" unit="A/s"/>
     </ScalarVariable>
     <!-- index 403 -->
-    <ScalarVariable name="der(tool.current[3])" valueReference="391" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.current[2])" valueReference="391" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="312" unit="A/s"/>
     </ScalarVariable>
     <!-- index 404 -->
-    <ScalarVariable name="der(boom.current[1])" valueReference="392" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(tool.current[3])" valueReference="392" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="313" unit="A/s"/>
     </ScalarVariable>
     <!-- index 405 -->
-    <ScalarVariable name="der(boom.current[2])" valueReference="393" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(boom.current[1])" valueReference="393" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="314" unit="A/s"/>
     </ScalarVariable>
     <!-- index 406 -->
-    <ScalarVariable name="der(boom.current[3])" valueReference="394" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(boom.current[2])" valueReference="394" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="315" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 407 -->
+    <ScalarVariable name="der(boom.current[3])" valueReference="395" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="316" unit="A/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="203" dependencies="203"/>
       <Unknown index="204" dependencies="204"/>
       <Unknown index="205" dependencies="205"/>
-      <Unknown index="206" dependencies="354 355 356 357"/>
-      <Unknown index="207" dependencies="354 355 356 357"/>
-      <Unknown index="208" dependencies="354 355 356 357"/>
-      <Unknown index="209" dependencies="209"/>
+      <Unknown index="206" dependencies="206"/>
+      <Unknown index="207" dependencies="355 356 357 358"/>
+      <Unknown index="208" dependencies="355 356 357 358"/>
+      <Unknown index="209" dependencies="355 356 357 358"/>
       <Unknown index="210" dependencies="210"/>
       <Unknown index="211" dependencies="211"/>
       <Unknown index="212" dependencies="212"/>
@@ -1743,24 +1746,24 @@
       <Unknown index="226" dependencies="226"/>
       <Unknown index="227" dependencies="227"/>
       <Unknown index="228" dependencies="228"/>
-      <Unknown index="289" dependencies="354 355 356 357"/>
-      <Unknown index="290" dependencies="354 355 356 357"/>
-      <Unknown index="291" dependencies="354 355 356 357"/>
-      <Unknown index="292" dependencies="354 355 356 357"/>
-      <Unknown index="293" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="294" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="295" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="296" dependencies="203 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
-      <Unknown index="297" dependencies="204 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
-      <Unknown index="298" dependencies="205 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
-      <Unknown index="299" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="300" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="301" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="302" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
-      <Unknown index="303" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
-      <Unknown index="304" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
-      <Unknown index="305" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 358 359 360 361 362 363"/>
-      <Unknown index="306" dependencies="306"/>
+      <Unknown index="229" dependencies="229"/>
+      <Unknown index="290" dependencies="355 356 357 358"/>
+      <Unknown index="291" dependencies="355 356 357 358"/>
+      <Unknown index="292" dependencies="355 356 357 358"/>
+      <Unknown index="293" dependencies="355 356 357 358"/>
+      <Unknown index="294" dependencies="355 356 357 358 359 360 361"/>
+      <Unknown index="295" dependencies="355 356 357 358 359 360 361"/>
+      <Unknown index="296" dependencies="355 356 357 358 359 360 361"/>
+      <Unknown index="297" dependencies="204 210 211 212 213 214 215 216 217 218 219 355 356 357 358"/>
+      <Unknown index="298" dependencies="205 210 211 212 213 214 215 216 217 218 219 355 356 357 358"/>
+      <Unknown index="299" dependencies="206 210 211 212 213 214 215 216 217 218 219 355 356 357 358"/>
+      <Unknown index="300" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="301" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="302" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="303" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361"/>
+      <Unknown index="304" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361"/>
+      <Unknown index="305" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361"/>
+      <Unknown index="306" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 359 360 361 362 363 364"/>
       <Unknown index="307" dependencies="307"/>
       <Unknown index="308" dependencies="308"/>
       <Unknown index="309" dependencies="309"/>
@@ -1770,7 +1773,7 @@
       <Unknown index="313" dependencies="313"/>
       <Unknown index="314" dependencies="314"/>
       <Unknown index="315" dependencies="315"/>
-      <Unknown index="316" dependencies="219 306"/>
+      <Unknown index="316" dependencies="316"/>
       <Unknown index="317" dependencies="220 307"/>
       <Unknown index="318" dependencies="221 308"/>
       <Unknown index="319" dependencies="222 309"/>
@@ -1780,50 +1783,50 @@
       <Unknown index="323" dependencies="226 313"/>
       <Unknown index="324" dependencies="227 314"/>
       <Unknown index="325" dependencies="228 315"/>
-      <Unknown index="326" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 306"/>
-      <Unknown index="327" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 230 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 307"/>
-      <Unknown index="328" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 231 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 308"/>
-      <Unknown index="329" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 232 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 309"/>
-      <Unknown index="330" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 233 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 310"/>
-      <Unknown index="331" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 234 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 311"/>
-      <Unknown index="332" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 235 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 312"/>
-      <Unknown index="333" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 236 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 313"/>
-      <Unknown index="334" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 237 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 314"/>
-      <Unknown index="335" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 315"/>
-      <Unknown index="336" dependencies="203 209 210 211 354 355 356 357"/>
-      <Unknown index="337" dependencies="204 209 210 211 354 355 356 357"/>
-      <Unknown index="338" dependencies="205 209 210 211 354 355 356 357"/>
-      <Unknown index="339" dependencies="209 210 211 219 220 221 222 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="340" dependencies="209 210 211 219 220 221 222 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="341" dependencies="209 210 211 219 220 221 222 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="342" dependencies="203 213 214 215 354 355 356 357"/>
-      <Unknown index="343" dependencies="204 213 214 215 354 355 356 357"/>
-      <Unknown index="344" dependencies="205 213 214 215 354 355 356 357"/>
-      <Unknown index="345" dependencies="213 214 215 223 224 225 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="346" dependencies="213 214 215 223 224 225 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="347" dependencies="213 214 215 223 224 225 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="348" dependencies="203 216 217 218 354 355 356 357"/>
-      <Unknown index="349" dependencies="204 216 217 218 354 355 356 357"/>
-      <Unknown index="350" dependencies="205 216 217 218 354 355 356 357"/>
-      <Unknown index="351" dependencies="216 217 218 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="352" dependencies="216 217 218 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-      <Unknown index="353" dependencies="216 217 218 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
+      <Unknown index="326" dependencies="229 316"/>
+      <Unknown index="327" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 307"/>
+      <Unknown index="328" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 231 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 308"/>
+      <Unknown index="329" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 232 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 309"/>
+      <Unknown index="330" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 233 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 310"/>
+      <Unknown index="331" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 234 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 311"/>
+      <Unknown index="332" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 235 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 312"/>
+      <Unknown index="333" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 236 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 313"/>
+      <Unknown index="334" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 237 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 314"/>
+      <Unknown index="335" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 238 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 315"/>
+      <Unknown index="336" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 316"/>
+      <Unknown index="337" dependencies="204 210 211 212 355 356 357 358"/>
+      <Unknown index="338" dependencies="205 210 211 212 355 356 357 358"/>
+      <Unknown index="339" dependencies="206 210 211 212 355 356 357 358"/>
+      <Unknown index="340" dependencies="210 211 212 220 221 222 223 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="341" dependencies="210 211 212 220 221 222 223 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="342" dependencies="210 211 212 220 221 222 223 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="343" dependencies="204 214 215 216 355 356 357 358"/>
+      <Unknown index="344" dependencies="205 214 215 216 355 356 357 358"/>
+      <Unknown index="345" dependencies="206 214 215 216 355 356 357 358"/>
+      <Unknown index="346" dependencies="214 215 216 224 225 226 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="347" dependencies="214 215 216 224 225 226 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="348" dependencies="214 215 216 224 225 226 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="349" dependencies="204 217 218 219 355 356 357 358"/>
+      <Unknown index="350" dependencies="205 217 218 219 355 356 357 358"/>
+      <Unknown index="351" dependencies="206 217 218 219 355 356 357 358"/>
+      <Unknown index="352" dependencies="217 218 219 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="353" dependencies="217 218 219 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+      <Unknown index="354" dependencies="217 218 219 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="364" dependencies="354 355 356 357 361 362 363"/>
-      <Unknown index="365" dependencies="354 355 356 357 361 362 363"/>
-      <Unknown index="366" dependencies="354 355 356 357 361 362 363"/>
-      <Unknown index="367" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="368" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="369" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="370" dependencies="354 355 356 357 358 359 360"/>
-      <Unknown index="371" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="372" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="373" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="374" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="375" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="376" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="377" dependencies="219"/>
+      <Unknown index="365" dependencies="355 356 357 358 362 363 364"/>
+      <Unknown index="366" dependencies="355 356 357 358 362 363 364"/>
+      <Unknown index="367" dependencies="355 356 357 358 362 363 364"/>
+      <Unknown index="368" dependencies="355 356 357 358 359 360 361"/>
+      <Unknown index="369" dependencies="355 356 357 358 359 360 361"/>
+      <Unknown index="370" dependencies="355 356 357 358 359 360 361"/>
+      <Unknown index="371" dependencies="355 356 357 358 359 360 361"/>
+      <Unknown index="372" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="373" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="374" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="375" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="376" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="377" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
       <Unknown index="378" dependencies="220"/>
       <Unknown index="379" dependencies="221"/>
       <Unknown index="380" dependencies="222"/>
@@ -1833,29 +1836,29 @@
       <Unknown index="384" dependencies="226"/>
       <Unknown index="385" dependencies="227"/>
       <Unknown index="386" dependencies="228"/>
-      <Unknown index="387" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="388" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="389" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="390" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="391" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="392" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="393" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="394" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="395" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="396" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-      <Unknown index="397" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 306"/>
-      <Unknown index="398" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 230 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 307"/>
-      <Unknown index="399" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 231 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 308"/>
-      <Unknown index="400" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 232 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 309"/>
-      <Unknown index="401" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 233 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 310"/>
-      <Unknown index="402" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 234 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 311"/>
-      <Unknown index="403" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 235 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 312"/>
-      <Unknown index="404" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 236 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 313"/>
-      <Unknown index="405" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 237 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 314"/>
-      <Unknown index="406" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 315"/>
+      <Unknown index="387" dependencies="229"/>
+      <Unknown index="388" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="389" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="390" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="391" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="392" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="393" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="394" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="395" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="396" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="397" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+      <Unknown index="398" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 307"/>
+      <Unknown index="399" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 231 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 308"/>
+      <Unknown index="400" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 232 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 309"/>
+      <Unknown index="401" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 233 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 310"/>
+      <Unknown index="402" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 234 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 311"/>
+      <Unknown index="403" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 235 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 312"/>
+      <Unknown index="404" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 236 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 313"/>
+      <Unknown index="405" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 237 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 314"/>
+      <Unknown index="406" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 238 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 315"/>
+      <Unknown index="407" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 316"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="289"/>
       <Unknown index="290"/>
       <Unknown index="291"/>
       <Unknown index="292"/>
@@ -1973,6 +1976,7 @@
       <Unknown index="404"/>
       <Unknown index="405"/>
       <Unknown index="406"/>
+      <Unknown index="407"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{b5fb33b7-989b-5b76-8e72-6d47c5559402}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpaceRobot" guid="{0a9afef9-07e6-5d5e-b091-0b9402359851}" description="Free-floating dual-arm space robot (Rathee &amp; Pathak 2015, Table 2) driven by armature-controlled DC motors (eq. 26, Table 1)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SpaceRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SpaceRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -319,428 +319,431 @@
       <Real unit="V" min="0.0" start="24.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="solver.rtol" valueReference="52" description="relative tolerance of the integrator; 0 = the fmi2SetupExperiment tolerance if defined, else 1e-10" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" start="0.0"/>
+    <ScalarVariable name="servo.ref_tol" valueReference="52" description="servo: new references that part from the extrapolation of those in use by at most ref_tol (1 rad + |q_ref|) over 4 ms continue the integrator&apos;s step; 0 = only references held bit for bit do" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="1e-14"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="solver.atol" valueReference="53" description="absolute tolerance of the integrator (state units)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" start="1e-12"/>
+    <ScalarVariable name="solver.rtol" valueReference="53" description="relative tolerance of the integrator; 0 = the fmi2SetupExperiment tolerance if defined, else 1e-10" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="base.x" valueReference="54" description="base CM x (inertial)" causality="output" variability="continuous" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="solver.atol" valueReference="54" description="absolute tolerance of the integrator (state units)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="1e-12"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="base.y" valueReference="55" description="base CM y (inertial)" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="base.x" valueReference="55" description="base CM x (inertial)" causality="output" variability="continuous" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="base.theta" valueReference="56" description="base attitude about z" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="base.y" valueReference="56" description="base CM y (inertial)" causality="output" variability="continuous" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="mission.q[1]" valueReference="57" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="base.theta" valueReference="57" description="base attitude about z" causality="output" variability="continuous" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="mission.q[2]" valueReference="58" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_elbow" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
+    <ScalarVariable name="mission.q[1]" valueReference="58" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="balance.q[1]" valueReference="59" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    <ScalarVariable name="mission.q[2]" valueReference="59" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint mission_elbow" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="balance.q[2]" valueReference="60" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_elbow" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    <ScalarVariable name="balance.q[1]" valueReference="60" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="mission.dq[1]" valueReference="61" description="joint rate; URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="balance.q[2]" valueReference="61" description="joint angle: link 1 to the base x axis, link 2 to link 1 (the URDF joint&apos;s coordinate); URDF joint balance_elbow" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="mission.dq[2]" valueReference="62" description="joint rate; URDF joint mission_elbow" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.dq[1]" valueReference="62" description="joint rate; URDF joint mission_shoulder" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="balance.dq[1]" valueReference="63" description="joint rate; URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="mission.dq[2]" valueReference="63" description="joint rate; URDF joint mission_elbow" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="balance.dq[2]" valueReference="64" description="joint rate; URDF joint balance_elbow" causality="output" variability="continuous" initial="exact">
+    <ScalarVariable name="balance.dq[1]" valueReference="64" description="joint rate; URDF joint balance_shoulder" causality="output" variability="continuous" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="mission.V[1]" valueReference="65" description="motor voltage (voltage drive); URDF joint mission_shoulder" causality="input" variability="continuous">
-      <Real unit="V" start="0.0"/>
+    <ScalarVariable name="balance.dq[2]" valueReference="65" description="joint rate; URDF joint balance_elbow" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="mission.V[2]" valueReference="66" description="motor voltage (voltage drive); URDF joint mission_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="mission.V[1]" valueReference="66" description="motor voltage (voltage drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="balance.V[1]" valueReference="67" description="motor voltage (voltage drive); URDF joint balance_shoulder" causality="input" variability="continuous">
+    <ScalarVariable name="mission.V[2]" valueReference="67" description="motor voltage (voltage drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="balance.V[2]" valueReference="68" description="motor voltage (voltage drive); URDF joint balance_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="balance.V[1]" valueReference="68" description="motor voltage (voltage drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="mission.q_ref[1]" valueReference="69" description="reference joint angle (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="balance.V[2]" valueReference="69" description="motor voltage (voltage drive); URDF joint balance_elbow" causality="input" variability="continuous">
+      <Real unit="V" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="mission.q_ref[2]" valueReference="70" description="reference joint angle (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
+    <ScalarVariable name="mission.q_ref[1]" valueReference="70" description="reference joint angle (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="balance.q_ref[1]" valueReference="71" description="reference joint angle (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    <ScalarVariable name="mission.q_ref[2]" valueReference="71" description="reference joint angle (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="balance.q_ref[2]" valueReference="72" description="reference joint angle (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    <ScalarVariable name="balance.q_ref[1]" valueReference="72" description="reference joint angle (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="mission.dq_ref[1]" valueReference="73" description="reference joint rate (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="balance.q_ref[2]" valueReference="73" description="reference joint angle (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="mission.dq_ref[2]" valueReference="74" description="reference joint rate (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dq_ref[1]" valueReference="74" description="reference joint rate (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="balance.dq_ref[1]" valueReference="75" description="reference joint rate (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dq_ref[2]" valueReference="75" description="reference joint rate (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="balance.dq_ref[2]" valueReference="76" description="reference joint rate (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="balance.dq_ref[1]" valueReference="76" description="reference joint rate (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="mission.ddq_ref[1]" valueReference="77" description="reference joint acceleration (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    <ScalarVariable name="balance.dq_ref[2]" valueReference="77" description="reference joint rate (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="mission.ddq_ref[2]" valueReference="78" description="reference joint acceleration (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddq_ref[1]" valueReference="78" description="reference joint acceleration (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="balance.ddq_ref[1]" valueReference="79" description="reference joint acceleration (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddq_ref[2]" valueReference="79" description="reference joint acceleration (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="balance.ddq_ref[2]" valueReference="80" description="reference joint acceleration (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="balance.ddq_ref[1]" valueReference="80" description="reference joint acceleration (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="mission.dddq_ref[1]" valueReference="81" description="reference joint jerk (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
-      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
+    <ScalarVariable name="balance.ddq_ref[2]" valueReference="81" description="reference joint acceleration (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="mission.dddq_ref[2]" valueReference="82" description="reference joint jerk (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dddq_ref[1]" valueReference="82" description="reference joint jerk (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="balance.dddq_ref[1]" valueReference="83" description="reference joint jerk (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
+    <ScalarVariable name="mission.dddq_ref[2]" valueReference="83" description="reference joint jerk (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="balance.dddq_ref[2]" valueReference="84" description="reference joint jerk (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="balance.dddq_ref[1]" valueReference="84" description="reference joint jerk (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="85" description="reference joint snap (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
-      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
+    <ScalarVariable name="balance.dddq_ref[2]" valueReference="85" description="reference joint jerk (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+      <Real unit="rad/s3" displayUnit="deg/s3" start="0.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="86" description="reference joint snap (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddddq_ref[1]" valueReference="86" description="reference joint snap (servo drive); URDF joint mission_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="87" description="reference joint snap (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
+    <ScalarVariable name="mission.ddddq_ref[2]" valueReference="87" description="reference joint snap (servo drive); URDF joint mission_elbow" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="88" description="reference joint snap (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+    <ScalarVariable name="balance.ddddq_ref[1]" valueReference="88" description="reference joint snap (servo drive); URDF joint balance_shoulder" causality="input" variability="continuous">
       <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="base.z" valueReference="89" description="base CM z (inertial)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="balance.ddddq_ref[2]" valueReference="89" description="reference joint snap (servo drive); URDF joint balance_elbow" causality="input" variability="continuous">
+      <Real unit="rad/s4" displayUnit="deg/s4" start="0.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="base.omega" valueReference="90" description="base angular rate about z" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="system.cm.x" valueReference="91" description="system CM x" causality="output" variability="continuous">
+    <ScalarVariable name="base.z" valueReference="90" description="base CM z (inertial)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="base.omega" valueReference="91" description="base angular rate about z" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="system.cm.y" valueReference="92" description="system CM y" causality="output" variability="continuous">
+    <ScalarVariable name="system.cm.x" valueReference="92" description="system CM x" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="system.p.x" valueReference="93" description="linear momentum x" causality="output" variability="continuous">
-      <Real unit="kg.m/s"/>
+    <ScalarVariable name="system.cm.y" valueReference="93" description="system CM y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="system.p.y" valueReference="94" description="linear momentum y" causality="output" variability="continuous">
+    <ScalarVariable name="system.p.x" valueReference="94" description="linear momentum x" causality="output" variability="continuous">
       <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="system.L.z" valueReference="95" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="system.p.y" valueReference="95" description="linear momentum y" causality="output" variability="continuous">
+      <Real unit="kg.m/s"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="system.energy" valueReference="96" description="kinetic energy, rotors included" causality="output" variability="continuous">
-      <Real unit="J"/>
+    <ScalarVariable name="system.L.z" valueReference="96" description="angular momentum about the system CM, rotors included, z" causality="output" variability="continuous">
+      <Real unit="kg.m2/s"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="mission.theta[1]" valueReference="97" description="absolute link angle from the inertial x axis; URDF joint mission_shoulder" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="system.energy" valueReference="97" description="kinetic energy, rotors included" causality="output" variability="continuous">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="mission.theta[2]" valueReference="98" description="absolute link angle from the inertial x axis; URDF joint mission_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="mission.theta[1]" valueReference="98" description="absolute link angle from the inertial x axis; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="balance.theta[1]" valueReference="99" description="absolute link angle from the inertial x axis; URDF joint balance_shoulder" causality="output" variability="continuous">
+    <ScalarVariable name="mission.theta[2]" valueReference="99" description="absolute link angle from the inertial x axis; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="balance.theta[2]" valueReference="100" description="absolute link angle from the inertial x axis; URDF joint balance_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="balance.theta[1]" valueReference="100" description="absolute link angle from the inertial x axis; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="mission.current[1]" valueReference="101" description="armature current; URDF joint mission_shoulder" causality="output" variability="continuous">
-      <Real unit="A"/>
+    <ScalarVariable name="balance.theta[2]" valueReference="101" description="absolute link angle from the inertial x axis; URDF joint balance_elbow" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="mission.current[2]" valueReference="102" description="armature current; URDF joint mission_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="mission.current[1]" valueReference="102" description="armature current; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="balance.current[1]" valueReference="103" description="armature current; URDF joint balance_shoulder" causality="output" variability="continuous">
+    <ScalarVariable name="mission.current[2]" valueReference="103" description="armature current; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="balance.current[2]" valueReference="104" description="armature current; URDF joint balance_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="balance.current[1]" valueReference="104" description="armature current; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="mission.torque[1]" valueReference="105" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_shoulder" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="balance.current[2]" valueReference="105" description="armature current; URDF joint balance_elbow" causality="output" variability="continuous">
+      <Real unit="A"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="mission.torque[2]" valueReference="106" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="mission.torque[1]" valueReference="106" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="balance.torque[1]" valueReference="107" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_shoulder" causality="output" variability="continuous">
+    <ScalarVariable name="mission.torque[2]" valueReference="107" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="balance.torque[2]" valueReference="108" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="balance.torque[1]" valueReference="108" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="mission.voltage[1]" valueReference="109" description="voltage applied to the motor; URDF joint mission_shoulder" causality="output" variability="continuous">
-      <Real unit="V"/>
+    <ScalarVariable name="balance.torque[2]" valueReference="109" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint balance_elbow" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="mission.voltage[2]" valueReference="110" description="voltage applied to the motor; URDF joint mission_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="mission.voltage[1]" valueReference="110" description="voltage applied to the motor; URDF joint mission_shoulder" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="balance.voltage[1]" valueReference="111" description="voltage applied to the motor; URDF joint balance_shoulder" causality="output" variability="continuous">
+    <ScalarVariable name="mission.voltage[2]" valueReference="111" description="voltage applied to the motor; URDF joint mission_elbow" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="balance.voltage[2]" valueReference="112" description="voltage applied to the motor; URDF joint balance_elbow" causality="output" variability="continuous">
+    <ScalarVariable name="balance.voltage[1]" valueReference="112" description="voltage applied to the motor; URDF joint balance_shoulder" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="mission.tip.x" valueReference="113" description="tip (distal end of the last link) x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="balance.voltage[2]" valueReference="113" description="voltage applied to the motor; URDF joint balance_elbow" causality="output" variability="continuous">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="mission.tip.y" valueReference="114" description="tip y" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.x" valueReference="114" description="tip (distal end of the last link) x" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="mission.tip.vx" valueReference="115" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="mission.tip.y" valueReference="115" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="mission.tip.vy" valueReference="116" description="tip velocity y" causality="output" variability="continuous">
+    <ScalarVariable name="mission.tip.vx" valueReference="116" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="balance.tip.x" valueReference="117" description="tip (distal end of the last link) x" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="mission.tip.vy" valueReference="117" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="balance.tip.y" valueReference="118" description="tip y" causality="output" variability="continuous">
+    <ScalarVariable name="balance.tip.x" valueReference="118" description="tip (distal end of the last link) x" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="balance.tip.vx" valueReference="119" description="tip velocity x" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="balance.tip.y" valueReference="119" description="tip y" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="balance.tip.vy" valueReference="120" description="tip velocity y" causality="output" variability="continuous">
+    <ScalarVariable name="balance.tip.vx" valueReference="120" description="tip velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="base.attitude.w" valueReference="121" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="balance.tip.vy" valueReference="121" description="tip velocity y" causality="output" variability="continuous">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="base.attitude.x" valueReference="122" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.attitude.w" valueReference="122" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="base.attitude.y" valueReference="123" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.attitude.x" valueReference="123" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="base.attitude.z" valueReference="124" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.attitude.y" valueReference="124" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="base.body.omega.x" valueReference="125" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="base.attitude.z" valueReference="125" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="base.body.omega.y" valueReference="126" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.omega.x" valueReference="126" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="base.body.omega.z" valueReference="127" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.omega.y" valueReference="127" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="base.body.v.x" valueReference="128" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="base.body.omega.z" valueReference="128" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="base.body.v.y" valueReference="129" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.v.x" valueReference="129" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="base.body.v.z" valueReference="130" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="base.body.v.y" valueReference="130" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="der(base.x)" valueReference="131" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="60" unit="m/s"/>
+    <ScalarVariable name="base.body.v.z" valueReference="131" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="der(base.y)" valueReference="132" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.x)" valueReference="132" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="61" unit="m/s"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="der(base.z)" valueReference="133" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="95" unit="m/s"/>
+    <ScalarVariable name="der(base.y)" valueReference="133" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="62" unit="m/s"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="der(base.attitude.w)" valueReference="134" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="127" unit="1/s"/>
+    <ScalarVariable name="der(base.z)" valueReference="134" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="96" unit="m/s"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="der(base.attitude.x)" valueReference="135" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.attitude.w)" valueReference="135" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated">
       <Real derivative="128" unit="1/s"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="der(base.attitude.y)" valueReference="136" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.attitude.x)" valueReference="136" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="129" unit="1/s"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="der(base.attitude.z)" valueReference="137" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.attitude.y)" valueReference="137" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="130" unit="1/s"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="der(base.body.omega.x)" valueReference="138" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="131" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(base.attitude.z)" valueReference="138" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="131" unit="1/s"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="der(base.body.omega.y)" valueReference="139" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.omega.x)" valueReference="139" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="132" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="der(base.body.omega.z)" valueReference="140" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.omega.y)" valueReference="140" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="133" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="der(base.body.v.x)" valueReference="141" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="134" unit="m/s2"/>
+    <ScalarVariable name="der(base.body.omega.z)" valueReference="141" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="134" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="der(base.body.v.y)" valueReference="142" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.v.x)" valueReference="142" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated">
       <Real derivative="135" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="der(base.body.v.z)" valueReference="143" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(base.body.v.y)" valueReference="143" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated">
       <Real derivative="136" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="der(mission.q[1])" valueReference="144" description="time derivative of mission.q[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="63" unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="der(base.body.v.z)" valueReference="144" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="137" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="der(mission.q[2])" valueReference="145" description="time derivative of mission.q[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(mission.q[1])" valueReference="145" description="time derivative of mission.q[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="64" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="der(balance.q[1])" valueReference="146" description="time derivative of balance.q[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(mission.q[2])" valueReference="146" description="time derivative of mission.q[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="65" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="der(balance.q[2])" valueReference="147" description="time derivative of balance.q[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(balance.q[1])" valueReference="147" description="time derivative of balance.q[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="66" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="der(mission.dq[1])" valueReference="148" description="time derivative of mission.dq[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="67" unit="rad/s2" displayUnit="deg/s2"/>
+    <ScalarVariable name="der(balance.q[2])" valueReference="148" description="time derivative of balance.q[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="67" unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="der(mission.dq[2])" valueReference="149" description="time derivative of mission.dq[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(mission.dq[1])" valueReference="149" description="time derivative of mission.dq[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="68" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="der(balance.dq[1])" valueReference="150" description="time derivative of balance.dq[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(mission.dq[2])" valueReference="150" description="time derivative of mission.dq[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="69" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="der(balance.dq[2])" valueReference="151" description="time derivative of balance.dq[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(balance.dq[1])" valueReference="151" description="time derivative of balance.dq[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="70" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="der(mission.current[1])" valueReference="152" description="time derivative of mission.current[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="107" unit="A/s"/>
+    <ScalarVariable name="der(balance.dq[2])" valueReference="152" description="time derivative of balance.dq[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="71" unit="rad/s2" displayUnit="deg/s2"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="der(mission.current[2])" valueReference="153" description="time derivative of mission.current[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(mission.current[1])" valueReference="153" description="time derivative of mission.current[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="108" unit="A/s"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="der(balance.current[1])" valueReference="154" description="time derivative of balance.current[1]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(mission.current[2])" valueReference="154" description="time derivative of mission.current[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="109" unit="A/s"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="der(balance.current[2])" valueReference="155" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(balance.current[1])" valueReference="155" description="time derivative of balance.current[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="110" unit="A/s"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="der(balance.current[2])" valueReference="156" description="time derivative of balance.current[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="111" unit="A/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies="60"/>
       <Unknown index="61" dependencies="61"/>
-      <Unknown index="62" dependencies="127 128 129 130"/>
-      <Unknown index="63" dependencies="63"/>
+      <Unknown index="62" dependencies="62"/>
+      <Unknown index="63" dependencies="128 129 130 131"/>
       <Unknown index="64" dependencies="64"/>
       <Unknown index="65" dependencies="65"/>
       <Unknown index="66" dependencies="66"/>
@@ -748,68 +751,68 @@
       <Unknown index="68" dependencies="68"/>
       <Unknown index="69" dependencies="69"/>
       <Unknown index="70" dependencies="70"/>
-      <Unknown index="95" dependencies="95"/>
-      <Unknown index="96" dependencies="127 128 129 130 131 132 133"/>
-      <Unknown index="97" dependencies="60 63 64 65 66 127 128 129 130"/>
-      <Unknown index="98" dependencies="61 63 64 65 66 127 128 129 130"/>
-      <Unknown index="99" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="100" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="101" dependencies="63 64 65 66 67 68 69 70 127 128 129 130 131 132 133"/>
-      <Unknown index="102" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135 136"/>
-      <Unknown index="103" dependencies="63 127 128 129 130"/>
-      <Unknown index="104" dependencies="63 64 127 128 129 130"/>
-      <Unknown index="105" dependencies="65 127 128 129 130"/>
-      <Unknown index="106" dependencies="65 66 127 128 129 130"/>
-      <Unknown index="107" dependencies="107"/>
+      <Unknown index="71" dependencies="71"/>
+      <Unknown index="96" dependencies="96"/>
+      <Unknown index="97" dependencies="128 129 130 131 132 133 134"/>
+      <Unknown index="98" dependencies="61 64 65 66 67 128 129 130 131"/>
+      <Unknown index="99" dependencies="62 64 65 66 67 128 129 130 131"/>
+      <Unknown index="100" dependencies="64 65 66 67 68 69 70 71 128 129 130 131 132 133 134 135 136 137"/>
+      <Unknown index="101" dependencies="64 65 66 67 68 69 70 71 128 129 130 131 132 133 134 135 136 137"/>
+      <Unknown index="102" dependencies="64 65 66 67 68 69 70 71 128 129 130 131 132 133 134"/>
+      <Unknown index="103" dependencies="64 65 66 67 68 69 70 71 132 133 134 135 136 137"/>
+      <Unknown index="104" dependencies="64 128 129 130 131"/>
+      <Unknown index="105" dependencies="64 65 128 129 130 131"/>
+      <Unknown index="106" dependencies="66 128 129 130 131"/>
+      <Unknown index="107" dependencies="66 67 128 129 130 131"/>
       <Unknown index="108" dependencies="108"/>
       <Unknown index="109" dependencies="109"/>
       <Unknown index="110" dependencies="110"/>
-      <Unknown index="111" dependencies="67 107"/>
+      <Unknown index="111" dependencies="111"/>
       <Unknown index="112" dependencies="68 108"/>
       <Unknown index="113" dependencies="69 109"/>
       <Unknown index="114" dependencies="70 110"/>
-      <Unknown index="115" dependencies="63 64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 107"/>
-      <Unknown index="116" dependencies="63 64 65 66 67 68 69 70 72 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 108"/>
-      <Unknown index="117" dependencies="63 64 65 66 67 68 69 70 73 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 109"/>
-      <Unknown index="118" dependencies="63 64 65 66 67 68 69 70 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 110"/>
-      <Unknown index="119" dependencies="60 63 64 127 128 129 130"/>
-      <Unknown index="120" dependencies="61 63 64 127 128 129 130"/>
-      <Unknown index="121" dependencies="63 64 67 68 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="122" dependencies="63 64 67 68 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="123" dependencies="60 65 66 127 128 129 130"/>
-      <Unknown index="124" dependencies="61 65 66 127 128 129 130"/>
-      <Unknown index="125" dependencies="65 66 69 70 127 128 129 130 131 132 133 134 135 136"/>
-      <Unknown index="126" dependencies="65 66 69 70 127 128 129 130 131 132 133 134 135 136"/>
+      <Unknown index="115" dependencies="71 111"/>
+      <Unknown index="116" dependencies="64 65 66 67 68 69 70 71 72 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 108"/>
+      <Unknown index="117" dependencies="64 65 66 67 68 69 70 71 73 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 109"/>
+      <Unknown index="118" dependencies="64 65 66 67 68 69 70 71 74 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 110"/>
+      <Unknown index="119" dependencies="64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 111"/>
+      <Unknown index="120" dependencies="61 64 65 128 129 130 131"/>
+      <Unknown index="121" dependencies="62 64 65 128 129 130 131"/>
+      <Unknown index="122" dependencies="64 65 68 69 128 129 130 131 132 133 134 135 136 137"/>
+      <Unknown index="123" dependencies="64 65 68 69 128 129 130 131 132 133 134 135 136 137"/>
+      <Unknown index="124" dependencies="61 66 67 128 129 130 131"/>
+      <Unknown index="125" dependencies="62 66 67 128 129 130 131"/>
+      <Unknown index="126" dependencies="66 67 70 71 128 129 130 131 132 133 134 135 136 137"/>
+      <Unknown index="127" dependencies="66 67 70 71 128 129 130 131 132 133 134 135 136 137"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="137" dependencies="127 128 129 130 134 135 136"/>
-      <Unknown index="138" dependencies="127 128 129 130 134 135 136"/>
-      <Unknown index="139" dependencies="127 128 129 130 134 135 136"/>
-      <Unknown index="140" dependencies="127 128 129 130 131 132 133"/>
-      <Unknown index="141" dependencies="127 128 129 130 131 132 133"/>
-      <Unknown index="142" dependencies="127 128 129 130 131 132 133"/>
-      <Unknown index="143" dependencies="127 128 129 130 131 132 133"/>
-      <Unknown index="144" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
-      <Unknown index="145" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
-      <Unknown index="146" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
-      <Unknown index="147" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
-      <Unknown index="148" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
-      <Unknown index="149" dependencies="63 64 65 66 67 68 69 70 131 132 133 134 135"/>
-      <Unknown index="150" dependencies="67"/>
+      <Unknown index="138" dependencies="128 129 130 131 135 136 137"/>
+      <Unknown index="139" dependencies="128 129 130 131 135 136 137"/>
+      <Unknown index="140" dependencies="128 129 130 131 135 136 137"/>
+      <Unknown index="141" dependencies="128 129 130 131 132 133 134"/>
+      <Unknown index="142" dependencies="128 129 130 131 132 133 134"/>
+      <Unknown index="143" dependencies="128 129 130 131 132 133 134"/>
+      <Unknown index="144" dependencies="128 129 130 131 132 133 134"/>
+      <Unknown index="145" dependencies="64 65 66 67 68 69 70 71 132 133 134 135 136"/>
+      <Unknown index="146" dependencies="64 65 66 67 68 69 70 71 132 133 134 135 136"/>
+      <Unknown index="147" dependencies="64 65 66 67 68 69 70 71 108 109 110 111 132 133 134 135 136 137"/>
+      <Unknown index="148" dependencies="64 65 66 67 68 69 70 71 108 109 110 111 132 133 134 135 136 137"/>
+      <Unknown index="149" dependencies="64 65 66 67 68 69 70 71 108 109 110 111 132 133 134 135 136 137"/>
+      <Unknown index="150" dependencies="64 65 66 67 68 69 70 71 132 133 134 135 136"/>
       <Unknown index="151" dependencies="68"/>
       <Unknown index="152" dependencies="69"/>
       <Unknown index="153" dependencies="70"/>
-      <Unknown index="154" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
-      <Unknown index="155" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
-      <Unknown index="156" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
-      <Unknown index="157" dependencies="63 64 65 66 67 68 69 70 107 108 109 110 131 132 133 134 135 136"/>
-      <Unknown index="158" dependencies="63 64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 107"/>
-      <Unknown index="159" dependencies="63 64 65 66 67 68 69 70 72 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 108"/>
-      <Unknown index="160" dependencies="63 64 65 66 67 68 69 70 73 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 109"/>
-      <Unknown index="161" dependencies="63 64 65 66 67 68 69 70 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 110"/>
+      <Unknown index="154" dependencies="71"/>
+      <Unknown index="155" dependencies="64 65 66 67 68 69 70 71 108 109 110 111 132 133 134 135 136 137"/>
+      <Unknown index="156" dependencies="64 65 66 67 68 69 70 71 108 109 110 111 132 133 134 135 136 137"/>
+      <Unknown index="157" dependencies="64 65 66 67 68 69 70 71 108 109 110 111 132 133 134 135 136 137"/>
+      <Unknown index="158" dependencies="64 65 66 67 68 69 70 71 108 109 110 111 132 133 134 135 136 137"/>
+      <Unknown index="159" dependencies="64 65 66 67 68 69 70 71 72 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 108"/>
+      <Unknown index="160" dependencies="64 65 66 67 68 69 70 71 73 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 109"/>
+      <Unknown index="161" dependencies="64 65 66 67 68 69 70 71 74 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 110"/>
+      <Unknown index="162" dependencies="64 65 66 67 68 69 70 71 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 111"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
@@ -876,6 +879,7 @@
       <Unknown index="159"/>
       <Unknown index="160"/>
       <Unknown index="161"/>
+      <Unknown index="162"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

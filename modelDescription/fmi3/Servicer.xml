@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{d382c4e5-7d8f-576e-8579-212872556938}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Servicer" instantiationToken="{b582062d-4d8c-5c13-bbb8-8edd8a537761}" description="Servicing spacecraft with a grapple arm, a tool arm and a camera boom (3D example robot of spacerobot-fmu)" version="0.1.0" license="MIT OR Apache-2.0" generationTool="spacerobot-fmu 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Servicer" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -317,221 +317,221 @@
     <Float64 name="servo.kd" valueReference="198" description="servo rate gain" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="10.0"/>
     <Float64 name="servo.kc" valueReference="199" description="servo current-loop bandwidth: V = R i_d + K N dq + L kc (i_d - i)" causality="parameter" variability="fixed" declaredType="1/s" min="0.0" start="200.0"/>
     <Float64 name="V_max" valueReference="200" description="motor voltage limit (servo drive)" causality="parameter" variability="fixed" declaredType="V" min="0.0" start="48.0"/>
-    <Float64 name="solver.rtol" valueReference="201" description="relative tolerance of the integrator; 0 = the fmi2SetupExperiment tolerance if defined, else 1e-10" causality="parameter" variability="fixed" declaredType="1" min="0.0" start="0.0"/>
-    <Float64 name="solver.atol" valueReference="202" description="absolute tolerance of the integrator (state units)" causality="parameter" variability="fixed" declaredType="1" min="0.0" start="1e-12"/>
-    <Float64 name="base.x" valueReference="203" description="base CM x (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
-    <Float64 name="base.y" valueReference="204" description="base CM y (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
-    <Float64 name="base.z" valueReference="205" description="base CM z (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
-    <Float64 name="base.roll" valueReference="206" description="base attitude: roll of the ZYX angles" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="base.pitch" valueReference="207" description="base attitude: pitch of the ZYX angles" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="base.theta" valueReference="208" description="base attitude: yaw of the ZYX angles (about z)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.q[1]" valueReference="209" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.q[2]" valueReference="210" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.4"/>
-    <Float64 name="grapple.q[3]" valueReference="211" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad" start="1.1"/>
-    <Float64 name="grapple.q[4]" valueReference="212" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q[1]" valueReference="213" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_roll" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q[2]" valueReference="214" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.6"/>
-    <Float64 name="tool.q[3]" valueReference="215" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.3"/>
-    <Float64 name="boom.q[1]" valueReference="216" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_base" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="boom.q[2]" valueReference="217" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_hinge" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.2"/>
-    <Float64 name="boom.q[3]" valueReference="218" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_pan" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.dq[1]" valueReference="219" description="joint rate; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq[2]" valueReference="220" description="joint rate; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq[3]" valueReference="221" description="joint rate; URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq[4]" valueReference="222" description="joint rate; URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq[1]" valueReference="223" description="joint rate; URDF joint tool_roll" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq[2]" valueReference="224" description="joint rate; URDF joint tool_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq[3]" valueReference="225" description="joint rate; URDF joint tool_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq[1]" valueReference="226" description="joint rate; URDF joint boom_base" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq[2]" valueReference="227" description="joint rate; URDF joint boom_hinge" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq[3]" valueReference="228" description="joint rate; URDF joint boom_pan" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.V[1]" valueReference="229" description="motor voltage (voltage drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.V[2]" valueReference="230" description="motor voltage (voltage drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.V[3]" valueReference="231" description="motor voltage (voltage drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.V[4]" valueReference="232" description="motor voltage (voltage drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="tool.V[1]" valueReference="233" description="motor voltage (voltage drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="tool.V[2]" valueReference="234" description="motor voltage (voltage drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="tool.V[3]" valueReference="235" description="motor voltage (voltage drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="boom.V[1]" valueReference="236" description="motor voltage (voltage drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="boom.V[2]" valueReference="237" description="motor voltage (voltage drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="boom.V[3]" valueReference="238" description="motor voltage (voltage drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="V" start="0.0"/>
-    <Float64 name="grapple.q_ref[1]" valueReference="239" description="reference joint angle (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.q_ref[2]" valueReference="240" description="reference joint angle (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad" start="-0.4"/>
-    <Float64 name="grapple.q_ref[3]" valueReference="241" description="reference joint angle (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad" start="1.1"/>
-    <Float64 name="grapple.q_ref[4]" valueReference="242" description="reference joint angle (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q_ref[1]" valueReference="243" description="reference joint angle (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="tool.q_ref[2]" valueReference="244" description="reference joint angle (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad" start="0.6"/>
-    <Float64 name="tool.q_ref[3]" valueReference="245" description="reference joint angle (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad" start="-0.3"/>
-    <Float64 name="boom.q_ref[1]" valueReference="246" description="reference joint angle (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="boom.q_ref[2]" valueReference="247" description="reference joint angle (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad" start="0.2"/>
-    <Float64 name="boom.q_ref[3]" valueReference="248" description="reference joint angle (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
-    <Float64 name="grapple.dq_ref[1]" valueReference="249" description="reference joint rate (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq_ref[2]" valueReference="250" description="reference joint rate (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq_ref[3]" valueReference="251" description="reference joint rate (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.dq_ref[4]" valueReference="252" description="reference joint rate (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq_ref[1]" valueReference="253" description="reference joint rate (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq_ref[2]" valueReference="254" description="reference joint rate (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="tool.dq_ref[3]" valueReference="255" description="reference joint rate (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq_ref[1]" valueReference="256" description="reference joint rate (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq_ref[2]" valueReference="257" description="reference joint rate (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="boom.dq_ref[3]" valueReference="258" description="reference joint rate (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[1]" valueReference="259" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[2]" valueReference="260" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[3]" valueReference="261" description="reference joint acceleration (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.ddq_ref[4]" valueReference="262" description="reference joint acceleration (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="tool.ddq_ref[1]" valueReference="263" description="reference joint acceleration (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="tool.ddq_ref[2]" valueReference="264" description="reference joint acceleration (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="tool.ddq_ref[3]" valueReference="265" description="reference joint acceleration (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="boom.ddq_ref[1]" valueReference="266" description="reference joint acceleration (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="boom.ddq_ref[2]" valueReference="267" description="reference joint acceleration (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="boom.ddq_ref[3]" valueReference="268" description="reference joint acceleration (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[1]" valueReference="269" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[2]" valueReference="270" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[3]" valueReference="271" description="reference joint jerk (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.dddq_ref[4]" valueReference="272" description="reference joint jerk (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="tool.dddq_ref[1]" valueReference="273" description="reference joint jerk (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="tool.dddq_ref[2]" valueReference="274" description="reference joint jerk (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="tool.dddq_ref[3]" valueReference="275" description="reference joint jerk (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="boom.dddq_ref[1]" valueReference="276" description="reference joint jerk (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="boom.dddq_ref[2]" valueReference="277" description="reference joint jerk (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="boom.dddq_ref[3]" valueReference="278" description="reference joint jerk (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[1]" valueReference="279" description="reference joint snap (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[2]" valueReference="280" description="reference joint snap (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[3]" valueReference="281" description="reference joint snap (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="grapple.ddddq_ref[4]" valueReference="282" description="reference joint snap (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="tool.ddddq_ref[1]" valueReference="283" description="reference joint snap (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="tool.ddddq_ref[2]" valueReference="284" description="reference joint snap (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="tool.ddddq_ref[3]" valueReference="285" description="reference joint snap (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="boom.ddddq_ref[1]" valueReference="286" description="reference joint snap (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="boom.ddddq_ref[2]" valueReference="287" description="reference joint snap (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="boom.ddddq_ref[3]" valueReference="288" description="reference joint snap (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
-    <Float64 name="base.quaternion.w" valueReference="289" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.quaternion.x" valueReference="290" description="base attitude quaternion, x" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.quaternion.y" valueReference="291" description="base attitude quaternion, y" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.quaternion.z" valueReference="292" description="base attitude quaternion, z" causality="output" variability="continuous" declaredType="1"/>
-    <Float64 name="base.omega.x" valueReference="293" description="base angular velocity (inertial) x" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="base.omega.y" valueReference="294" description="base angular velocity (inertial) y" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="base.omega.z" valueReference="295" description="base angular velocity (inertial) z" causality="output" variability="continuous" declaredType="rad/s"/>
-    <Float64 name="system.cm.x" valueReference="296" description="system CM x" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.cm.y" valueReference="297" description="system CM y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.cm.z" valueReference="298" description="system CM z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="system.p.x" valueReference="299" description="linear momentum x" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.p.y" valueReference="300" description="linear momentum y" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.p.z" valueReference="301" description="linear momentum z" causality="output" variability="continuous" declaredType="kg.m/s"/>
-    <Float64 name="system.L.x" valueReference="302" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous" declaredType="kg.m2/s"/>
-    <Float64 name="system.L.y" valueReference="303" description="angular momentum about the system CM, y" causality="output" variability="continuous" declaredType="kg.m2/s"/>
-    <Float64 name="system.L.z" valueReference="304" description="angular momentum about the system CM, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
-    <Float64 name="system.energy" valueReference="305" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
-    <Float64 name="grapple.current[1]" valueReference="306" description="armature current; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[2]" valueReference="307" description="armature current; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[3]" valueReference="308" description="armature current; URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.current[4]" valueReference="309" description="armature current; URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[1]" valueReference="310" description="armature current; URDF joint tool_roll" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[2]" valueReference="311" description="armature current; URDF joint tool_pitch" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="tool.current[3]" valueReference="312" description="armature current; URDF joint tool_yaw" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[1]" valueReference="313" description="armature current; URDF joint boom_base" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[2]" valueReference="314" description="armature current; URDF joint boom_hinge" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="boom.current[3]" valueReference="315" description="armature current; URDF joint boom_pan" causality="output" variability="continuous" declaredType="A"/>
-    <Float64 name="grapple.torque[1]" valueReference="316" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[2]" valueReference="317" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[3]" valueReference="318" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.torque[4]" valueReference="319" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[1]" valueReference="320" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_roll" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[2]" valueReference="321" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_pitch" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="tool.torque[3]" valueReference="322" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_yaw" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[1]" valueReference="323" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_base" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[2]" valueReference="324" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_hinge" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="boom.torque[3]" valueReference="325" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_pan" causality="output" variability="continuous" declaredType="N.m"/>
-    <Float64 name="grapple.voltage[1]" valueReference="326" description="voltage applied to the motor; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[2]" valueReference="327" description="voltage applied to the motor; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[3]" valueReference="328" description="voltage applied to the motor; URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.voltage[4]" valueReference="329" description="voltage applied to the motor; URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[1]" valueReference="330" description="voltage applied to the motor; URDF joint tool_roll" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[2]" valueReference="331" description="voltage applied to the motor; URDF joint tool_pitch" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="tool.voltage[3]" valueReference="332" description="voltage applied to the motor; URDF joint tool_yaw" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[1]" valueReference="333" description="voltage applied to the motor; URDF joint boom_base" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[2]" valueReference="334" description="voltage applied to the motor; URDF joint boom_hinge" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="boom.voltage[3]" valueReference="335" description="voltage applied to the motor; URDF joint boom_pan" causality="output" variability="continuous" declaredType="V"/>
-    <Float64 name="grapple.tip.x" valueReference="336" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="grapple.tip.y" valueReference="337" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="grapple.tip.z" valueReference="338" description="tip z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="grapple.tip.vx" valueReference="339" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="grapple.tip.vy" valueReference="340" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="grapple.tip.vz" valueReference="341" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="tool.tip.x" valueReference="342" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="tool.tip.y" valueReference="343" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="tool.tip.z" valueReference="344" description="tip z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="tool.tip.vx" valueReference="345" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="tool.tip.vy" valueReference="346" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="tool.tip.vz" valueReference="347" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="boom.tip.x" valueReference="348" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="boom.tip.y" valueReference="349" description="tip y" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="boom.tip.z" valueReference="350" description="tip z" causality="output" variability="continuous" declaredType="m"/>
-    <Float64 name="boom.tip.vx" valueReference="351" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="boom.tip.vy" valueReference="352" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="boom.tip.vz" valueReference="353" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
-    <Float64 name="base.attitude.w" valueReference="354" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.x" valueReference="355" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.y" valueReference="356" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.attitude.z" valueReference="357" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
-    <Float64 name="base.body.omega.x" valueReference="358" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.omega.y" valueReference="359" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.omega.z" valueReference="360" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
-    <Float64 name="base.body.v.x" valueReference="361" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="base.body.v.y" valueReference="362" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="base.body.v.z" valueReference="363" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="der(base.x)" valueReference="364" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="203"/>
-    <Float64 name="der(base.y)" valueReference="365" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="204"/>
-    <Float64 name="der(base.z)" valueReference="366" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="205"/>
-    <Float64 name="der(base.attitude.w)" valueReference="367" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="354"/>
-    <Float64 name="der(base.attitude.x)" valueReference="368" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="355"/>
-    <Float64 name="der(base.attitude.y)" valueReference="369" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="356"/>
-    <Float64 name="der(base.attitude.z)" valueReference="370" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="357"/>
-    <Float64 name="der(base.body.omega.x)" valueReference="371" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="358"/>
-    <Float64 name="der(base.body.omega.y)" valueReference="372" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="359"/>
-    <Float64 name="der(base.body.omega.z)" valueReference="373" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="360"/>
-    <Float64 name="der(base.body.v.x)" valueReference="374" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="361"/>
-    <Float64 name="der(base.body.v.y)" valueReference="375" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="362"/>
-    <Float64 name="der(base.body.v.z)" valueReference="376" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="363"/>
-    <Float64 name="der(grapple.q[1])" valueReference="377" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="209"/>
-    <Float64 name="der(grapple.q[2])" valueReference="378" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="210"/>
-    <Float64 name="der(grapple.q[3])" valueReference="379" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="211"/>
-    <Float64 name="der(grapple.q[4])" valueReference="380" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="212"/>
-    <Float64 name="der(tool.q[1])" valueReference="381" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="213"/>
-    <Float64 name="der(tool.q[2])" valueReference="382" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="214"/>
-    <Float64 name="der(tool.q[3])" valueReference="383" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="215"/>
-    <Float64 name="der(boom.q[1])" valueReference="384" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="216"/>
-    <Float64 name="der(boom.q[2])" valueReference="385" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="217"/>
-    <Float64 name="der(boom.q[3])" valueReference="386" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="218"/>
-    <Float64 name="der(grapple.dq[1])" valueReference="387" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="219"/>
-    <Float64 name="der(grapple.dq[2])" valueReference="388" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="220"/>
-    <Float64 name="der(grapple.dq[3])" valueReference="389" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="221"/>
-    <Float64 name="der(grapple.dq[4])" valueReference="390" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="222"/>
-    <Float64 name="der(tool.dq[1])" valueReference="391" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="223"/>
-    <Float64 name="der(tool.dq[2])" valueReference="392" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="224"/>
-    <Float64 name="der(tool.dq[3])" valueReference="393" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="225"/>
-    <Float64 name="der(boom.dq[1])" valueReference="394" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="226"/>
-    <Float64 name="der(boom.dq[2])" valueReference="395" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="227"/>
-    <Float64 name="der(boom.dq[3])" valueReference="396" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="228"/>
-    <Float64 name="der(grapple.current[1])" valueReference="397" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="306"/>
-    <Float64 name="der(grapple.current[2])" valueReference="398" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="307"/>
-    <Float64 name="der(grapple.current[3])" valueReference="399" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="308"/>
-    <Float64 name="der(grapple.current[4])" valueReference="400" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="309"/>
-    <Float64 name="der(tool.current[1])" valueReference="401" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="310"/>
-    <Float64 name="der(tool.current[2])" valueReference="402" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="311"/>
-    <Float64 name="der(tool.current[3])" valueReference="403" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="312"/>
-    <Float64 name="der(boom.current[1])" valueReference="404" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="313"/>
-    <Float64 name="der(boom.current[2])" valueReference="405" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="314"/>
-    <Float64 name="der(boom.current[3])" valueReference="406" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="315"/>
+    <Float64 name="servo.ref_tol" valueReference="201" description="servo: new references that part from the extrapolation of those in use by at most ref_tol (1 rad + |q_ref|) over 4 ms continue the integrator&apos;s step; 0 = only references held bit for bit do" causality="parameter" variability="fixed" declaredType="1" min="0.0" start="1e-14"/>
+    <Float64 name="solver.rtol" valueReference="202" description="relative tolerance of the integrator; 0 = the fmi2SetupExperiment tolerance if defined, else 1e-10" causality="parameter" variability="fixed" declaredType="1" min="0.0" start="0.0"/>
+    <Float64 name="solver.atol" valueReference="203" description="absolute tolerance of the integrator (state units)" causality="parameter" variability="fixed" declaredType="1" min="0.0" start="1e-12"/>
+    <Float64 name="base.x" valueReference="204" description="base CM x (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
+    <Float64 name="base.y" valueReference="205" description="base CM y (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
+    <Float64 name="base.z" valueReference="206" description="base CM z (inertial)" causality="output" variability="continuous" initial="exact" declaredType="m" start="0.0"/>
+    <Float64 name="base.roll" valueReference="207" description="base attitude: roll of the ZYX angles" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="base.pitch" valueReference="208" description="base attitude: pitch of the ZYX angles" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="base.theta" valueReference="209" description="base attitude: yaw of the ZYX angles (about z)" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.q[1]" valueReference="210" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.q[2]" valueReference="211" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.4"/>
+    <Float64 name="grapple.q[3]" valueReference="212" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad" start="1.1"/>
+    <Float64 name="grapple.q[4]" valueReference="213" description="joint angle (the URDF joint&apos;s coordinate); URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q[1]" valueReference="214" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_roll" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q[2]" valueReference="215" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.6"/>
+    <Float64 name="tool.q[3]" valueReference="216" description="joint angle (the URDF joint&apos;s coordinate); URDF joint tool_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad" start="-0.3"/>
+    <Float64 name="boom.q[1]" valueReference="217" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_base" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="boom.q[2]" valueReference="218" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_hinge" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.2"/>
+    <Float64 name="boom.q[3]" valueReference="219" description="joint angle (the URDF joint&apos;s coordinate); URDF joint boom_pan" causality="output" variability="continuous" initial="exact" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.dq[1]" valueReference="220" description="joint rate; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq[2]" valueReference="221" description="joint rate; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq[3]" valueReference="222" description="joint rate; URDF joint grapple_elbow" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq[4]" valueReference="223" description="joint rate; URDF joint grapple_wrist_roll" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq[1]" valueReference="224" description="joint rate; URDF joint tool_roll" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq[2]" valueReference="225" description="joint rate; URDF joint tool_pitch" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq[3]" valueReference="226" description="joint rate; URDF joint tool_yaw" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq[1]" valueReference="227" description="joint rate; URDF joint boom_base" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq[2]" valueReference="228" description="joint rate; URDF joint boom_hinge" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq[3]" valueReference="229" description="joint rate; URDF joint boom_pan" causality="output" variability="continuous" initial="exact" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.V[1]" valueReference="230" description="motor voltage (voltage drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.V[2]" valueReference="231" description="motor voltage (voltage drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.V[3]" valueReference="232" description="motor voltage (voltage drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.V[4]" valueReference="233" description="motor voltage (voltage drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="tool.V[1]" valueReference="234" description="motor voltage (voltage drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="tool.V[2]" valueReference="235" description="motor voltage (voltage drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="tool.V[3]" valueReference="236" description="motor voltage (voltage drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="boom.V[1]" valueReference="237" description="motor voltage (voltage drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="boom.V[2]" valueReference="238" description="motor voltage (voltage drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="boom.V[3]" valueReference="239" description="motor voltage (voltage drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="V" start="0.0"/>
+    <Float64 name="grapple.q_ref[1]" valueReference="240" description="reference joint angle (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.q_ref[2]" valueReference="241" description="reference joint angle (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad" start="-0.4"/>
+    <Float64 name="grapple.q_ref[3]" valueReference="242" description="reference joint angle (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad" start="1.1"/>
+    <Float64 name="grapple.q_ref[4]" valueReference="243" description="reference joint angle (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q_ref[1]" valueReference="244" description="reference joint angle (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="tool.q_ref[2]" valueReference="245" description="reference joint angle (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad" start="0.6"/>
+    <Float64 name="tool.q_ref[3]" valueReference="246" description="reference joint angle (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad" start="-0.3"/>
+    <Float64 name="boom.q_ref[1]" valueReference="247" description="reference joint angle (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="boom.q_ref[2]" valueReference="248" description="reference joint angle (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad" start="0.2"/>
+    <Float64 name="boom.q_ref[3]" valueReference="249" description="reference joint angle (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad" start="0.0"/>
+    <Float64 name="grapple.dq_ref[1]" valueReference="250" description="reference joint rate (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq_ref[2]" valueReference="251" description="reference joint rate (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq_ref[3]" valueReference="252" description="reference joint rate (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.dq_ref[4]" valueReference="253" description="reference joint rate (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq_ref[1]" valueReference="254" description="reference joint rate (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq_ref[2]" valueReference="255" description="reference joint rate (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="tool.dq_ref[3]" valueReference="256" description="reference joint rate (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq_ref[1]" valueReference="257" description="reference joint rate (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq_ref[2]" valueReference="258" description="reference joint rate (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="boom.dq_ref[3]" valueReference="259" description="reference joint rate (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[1]" valueReference="260" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[2]" valueReference="261" description="reference joint acceleration (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[3]" valueReference="262" description="reference joint acceleration (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.ddq_ref[4]" valueReference="263" description="reference joint acceleration (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="tool.ddq_ref[1]" valueReference="264" description="reference joint acceleration (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="tool.ddq_ref[2]" valueReference="265" description="reference joint acceleration (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="tool.ddq_ref[3]" valueReference="266" description="reference joint acceleration (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="boom.ddq_ref[1]" valueReference="267" description="reference joint acceleration (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="boom.ddq_ref[2]" valueReference="268" description="reference joint acceleration (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="boom.ddq_ref[3]" valueReference="269" description="reference joint acceleration (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s2" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[1]" valueReference="270" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[2]" valueReference="271" description="reference joint jerk (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[3]" valueReference="272" description="reference joint jerk (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.dddq_ref[4]" valueReference="273" description="reference joint jerk (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="tool.dddq_ref[1]" valueReference="274" description="reference joint jerk (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="tool.dddq_ref[2]" valueReference="275" description="reference joint jerk (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="tool.dddq_ref[3]" valueReference="276" description="reference joint jerk (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="boom.dddq_ref[1]" valueReference="277" description="reference joint jerk (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="boom.dddq_ref[2]" valueReference="278" description="reference joint jerk (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="boom.dddq_ref[3]" valueReference="279" description="reference joint jerk (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s3" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[1]" valueReference="280" description="reference joint snap (servo drive); URDF joint grapple_shoulder_yaw" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[2]" valueReference="281" description="reference joint snap (servo drive); URDF joint grapple_shoulder_pitch" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[3]" valueReference="282" description="reference joint snap (servo drive); URDF joint grapple_elbow" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="grapple.ddddq_ref[4]" valueReference="283" description="reference joint snap (servo drive); URDF joint grapple_wrist_roll" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[1]" valueReference="284" description="reference joint snap (servo drive); URDF joint tool_roll" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[2]" valueReference="285" description="reference joint snap (servo drive); URDF joint tool_pitch" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="tool.ddddq_ref[3]" valueReference="286" description="reference joint snap (servo drive); URDF joint tool_yaw" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[1]" valueReference="287" description="reference joint snap (servo drive); URDF joint boom_base" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[2]" valueReference="288" description="reference joint snap (servo drive); URDF joint boom_hinge" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="boom.ddddq_ref[3]" valueReference="289" description="reference joint snap (servo drive); URDF joint boom_pan" causality="input" variability="continuous" declaredType="rad/s4" start="0.0"/>
+    <Float64 name="base.quaternion.w" valueReference="290" description="base attitude quaternion (base to inertial), w" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.quaternion.x" valueReference="291" description="base attitude quaternion, x" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.quaternion.y" valueReference="292" description="base attitude quaternion, y" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.quaternion.z" valueReference="293" description="base attitude quaternion, z" causality="output" variability="continuous" declaredType="1"/>
+    <Float64 name="base.omega.x" valueReference="294" description="base angular velocity (inertial) x" causality="output" variability="continuous" declaredType="rad/s"/>
+    <Float64 name="base.omega.y" valueReference="295" description="base angular velocity (inertial) y" causality="output" variability="continuous" declaredType="rad/s"/>
+    <Float64 name="base.omega.z" valueReference="296" description="base angular velocity (inertial) z" causality="output" variability="continuous" declaredType="rad/s"/>
+    <Float64 name="system.cm.x" valueReference="297" description="system CM x" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.cm.y" valueReference="298" description="system CM y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.cm.z" valueReference="299" description="system CM z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="system.p.x" valueReference="300" description="linear momentum x" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.p.y" valueReference="301" description="linear momentum y" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.p.z" valueReference="302" description="linear momentum z" causality="output" variability="continuous" declaredType="kg.m/s"/>
+    <Float64 name="system.L.x" valueReference="303" description="angular momentum about the system CM, rotors included, x" causality="output" variability="continuous" declaredType="kg.m2/s"/>
+    <Float64 name="system.L.y" valueReference="304" description="angular momentum about the system CM, y" causality="output" variability="continuous" declaredType="kg.m2/s"/>
+    <Float64 name="system.L.z" valueReference="305" description="angular momentum about the system CM, z" causality="output" variability="continuous" declaredType="kg.m2/s"/>
+    <Float64 name="system.energy" valueReference="306" description="kinetic energy, rotors included" causality="output" variability="continuous" declaredType="J"/>
+    <Float64 name="grapple.current[1]" valueReference="307" description="armature current; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[2]" valueReference="308" description="armature current; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[3]" valueReference="309" description="armature current; URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.current[4]" valueReference="310" description="armature current; URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[1]" valueReference="311" description="armature current; URDF joint tool_roll" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[2]" valueReference="312" description="armature current; URDF joint tool_pitch" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="tool.current[3]" valueReference="313" description="armature current; URDF joint tool_yaw" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[1]" valueReference="314" description="armature current; URDF joint boom_base" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[2]" valueReference="315" description="armature current; URDF joint boom_hinge" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="boom.current[3]" valueReference="316" description="armature current; URDF joint boom_pan" causality="output" variability="continuous" declaredType="A"/>
+    <Float64 name="grapple.torque[1]" valueReference="317" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[2]" valueReference="318" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[3]" valueReference="319" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.torque[4]" valueReference="320" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[1]" valueReference="321" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_roll" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[2]" valueReference="322" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_pitch" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="tool.torque[3]" valueReference="323" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint tool_yaw" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[1]" valueReference="324" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_base" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[2]" valueReference="325" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_hinge" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="boom.torque[3]" valueReference="326" description="joint torque on the link (motor through the gear, minus rotor friction; constraint torque when locked); URDF joint boom_pan" causality="output" variability="continuous" declaredType="N.m"/>
+    <Float64 name="grapple.voltage[1]" valueReference="327" description="voltage applied to the motor; URDF joint grapple_shoulder_yaw" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[2]" valueReference="328" description="voltage applied to the motor; URDF joint grapple_shoulder_pitch" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[3]" valueReference="329" description="voltage applied to the motor; URDF joint grapple_elbow" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.voltage[4]" valueReference="330" description="voltage applied to the motor; URDF joint grapple_wrist_roll" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[1]" valueReference="331" description="voltage applied to the motor; URDF joint tool_roll" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[2]" valueReference="332" description="voltage applied to the motor; URDF joint tool_pitch" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="tool.voltage[3]" valueReference="333" description="voltage applied to the motor; URDF joint tool_yaw" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[1]" valueReference="334" description="voltage applied to the motor; URDF joint boom_base" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[2]" valueReference="335" description="voltage applied to the motor; URDF joint boom_hinge" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="boom.voltage[3]" valueReference="336" description="voltage applied to the motor; URDF joint boom_pan" causality="output" variability="continuous" declaredType="V"/>
+    <Float64 name="grapple.tip.x" valueReference="337" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="grapple.tip.y" valueReference="338" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="grapple.tip.z" valueReference="339" description="tip z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="grapple.tip.vx" valueReference="340" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="grapple.tip.vy" valueReference="341" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="grapple.tip.vz" valueReference="342" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="tool.tip.x" valueReference="343" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="tool.tip.y" valueReference="344" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="tool.tip.z" valueReference="345" description="tip z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="tool.tip.vx" valueReference="346" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="tool.tip.vy" valueReference="347" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="tool.tip.vz" valueReference="348" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="boom.tip.x" valueReference="349" description="tip (the arm&apos;s end point) x, inertial" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="boom.tip.y" valueReference="350" description="tip y" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="boom.tip.z" valueReference="351" description="tip z" causality="output" variability="continuous" declaredType="m"/>
+    <Float64 name="boom.tip.vx" valueReference="352" description="tip velocity x" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="boom.tip.vy" valueReference="353" description="tip velocity y" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="boom.tip.vz" valueReference="354" description="tip velocity z" causality="output" variability="continuous" declaredType="m/s"/>
+    <Float64 name="base.attitude.w" valueReference="355" description="base attitude quaternion (base to inertial) as integrated, w (the outputs use it normalized)" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.x" valueReference="356" description="base attitude quaternion as integrated, x" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.y" valueReference="357" description="base attitude quaternion as integrated, y" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.attitude.z" valueReference="358" description="base attitude quaternion as integrated, z" causality="local" variability="continuous" initial="calculated" declaredType="1"/>
+    <Float64 name="base.body.omega.x" valueReference="359" description="base angular velocity in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.omega.y" valueReference="360" description="base angular velocity in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.omega.z" valueReference="361" description="base angular velocity in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="base.body.v.x" valueReference="362" description="velocity of the base CM in the base frame, x" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="base.body.v.y" valueReference="363" description="velocity of the base CM in the base frame, y" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="base.body.v.z" valueReference="364" description="velocity of the base CM in the base frame, z" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="der(base.x)" valueReference="365" description="time derivative of base.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="204"/>
+    <Float64 name="der(base.y)" valueReference="366" description="time derivative of base.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="205"/>
+    <Float64 name="der(base.z)" valueReference="367" description="time derivative of base.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="206"/>
+    <Float64 name="der(base.attitude.w)" valueReference="368" description="time derivative of base.attitude.w" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="355"/>
+    <Float64 name="der(base.attitude.x)" valueReference="369" description="time derivative of base.attitude.x" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="356"/>
+    <Float64 name="der(base.attitude.y)" valueReference="370" description="time derivative of base.attitude.y" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="357"/>
+    <Float64 name="der(base.attitude.z)" valueReference="371" description="time derivative of base.attitude.z" causality="local" variability="continuous" initial="calculated" declaredType="1/s" derivative="358"/>
+    <Float64 name="der(base.body.omega.x)" valueReference="372" description="time derivative of base.body.omega.x" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="359"/>
+    <Float64 name="der(base.body.omega.y)" valueReference="373" description="time derivative of base.body.omega.y" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="360"/>
+    <Float64 name="der(base.body.omega.z)" valueReference="374" description="time derivative of base.body.omega.z" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="361"/>
+    <Float64 name="der(base.body.v.x)" valueReference="375" description="time derivative of base.body.v.x" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="362"/>
+    <Float64 name="der(base.body.v.y)" valueReference="376" description="time derivative of base.body.v.y" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="363"/>
+    <Float64 name="der(base.body.v.z)" valueReference="377" description="time derivative of base.body.v.z" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="364"/>
+    <Float64 name="der(grapple.q[1])" valueReference="378" description="time derivative of grapple.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="210"/>
+    <Float64 name="der(grapple.q[2])" valueReference="379" description="time derivative of grapple.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="211"/>
+    <Float64 name="der(grapple.q[3])" valueReference="380" description="time derivative of grapple.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="212"/>
+    <Float64 name="der(grapple.q[4])" valueReference="381" description="time derivative of grapple.q[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="213"/>
+    <Float64 name="der(tool.q[1])" valueReference="382" description="time derivative of tool.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="214"/>
+    <Float64 name="der(tool.q[2])" valueReference="383" description="time derivative of tool.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="215"/>
+    <Float64 name="der(tool.q[3])" valueReference="384" description="time derivative of tool.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="216"/>
+    <Float64 name="der(boom.q[1])" valueReference="385" description="time derivative of boom.q[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="217"/>
+    <Float64 name="der(boom.q[2])" valueReference="386" description="time derivative of boom.q[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="218"/>
+    <Float64 name="der(boom.q[3])" valueReference="387" description="time derivative of boom.q[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="219"/>
+    <Float64 name="der(grapple.dq[1])" valueReference="388" description="time derivative of grapple.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="220"/>
+    <Float64 name="der(grapple.dq[2])" valueReference="389" description="time derivative of grapple.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="221"/>
+    <Float64 name="der(grapple.dq[3])" valueReference="390" description="time derivative of grapple.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="222"/>
+    <Float64 name="der(grapple.dq[4])" valueReference="391" description="time derivative of grapple.dq[4]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="223"/>
+    <Float64 name="der(tool.dq[1])" valueReference="392" description="time derivative of tool.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="224"/>
+    <Float64 name="der(tool.dq[2])" valueReference="393" description="time derivative of tool.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="225"/>
+    <Float64 name="der(tool.dq[3])" valueReference="394" description="time derivative of tool.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="226"/>
+    <Float64 name="der(boom.dq[1])" valueReference="395" description="time derivative of boom.dq[1]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="227"/>
+    <Float64 name="der(boom.dq[2])" valueReference="396" description="time derivative of boom.dq[2]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="228"/>
+    <Float64 name="der(boom.dq[3])" valueReference="397" description="time derivative of boom.dq[3]" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="229"/>
+    <Float64 name="der(grapple.current[1])" valueReference="398" description="time derivative of grapple.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="307"/>
+    <Float64 name="der(grapple.current[2])" valueReference="399" description="time derivative of grapple.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="308"/>
+    <Float64 name="der(grapple.current[3])" valueReference="400" description="time derivative of grapple.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="309"/>
+    <Float64 name="der(grapple.current[4])" valueReference="401" description="time derivative of grapple.current[4]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="310"/>
+    <Float64 name="der(tool.current[1])" valueReference="402" description="time derivative of tool.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="311"/>
+    <Float64 name="der(tool.current[2])" valueReference="403" description="time derivative of tool.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="312"/>
+    <Float64 name="der(tool.current[3])" valueReference="404" description="time derivative of tool.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="313"/>
+    <Float64 name="der(boom.current[1])" valueReference="405" description="time derivative of boom.current[1]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="314"/>
+    <Float64 name="der(boom.current[2])" valueReference="406" description="time derivative of boom.current[2]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="315"/>
+    <Float64 name="der(boom.current[3])" valueReference="407" description="time derivative of boom.current[3]" causality="local" variability="continuous" initial="calculated" declaredType="A/s" derivative="316"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="203" dependencies="203"/>
     <Output valueReference="204" dependencies="204"/>
     <Output valueReference="205" dependencies="205"/>
-    <Output valueReference="206" dependencies="354 355 356 357"/>
-    <Output valueReference="207" dependencies="354 355 356 357"/>
-    <Output valueReference="208" dependencies="354 355 356 357"/>
-    <Output valueReference="209" dependencies="209"/>
+    <Output valueReference="206" dependencies="206"/>
+    <Output valueReference="207" dependencies="355 356 357 358"/>
+    <Output valueReference="208" dependencies="355 356 357 358"/>
+    <Output valueReference="209" dependencies="355 356 357 358"/>
     <Output valueReference="210" dependencies="210"/>
     <Output valueReference="211" dependencies="211"/>
     <Output valueReference="212" dependencies="212"/>
@@ -551,24 +551,24 @@
     <Output valueReference="226" dependencies="226"/>
     <Output valueReference="227" dependencies="227"/>
     <Output valueReference="228" dependencies="228"/>
-    <Output valueReference="289" dependencies="354 355 356 357"/>
-    <Output valueReference="290" dependencies="354 355 356 357"/>
-    <Output valueReference="291" dependencies="354 355 356 357"/>
-    <Output valueReference="292" dependencies="354 355 356 357"/>
-    <Output valueReference="293" dependencies="354 355 356 357 358 359 360"/>
-    <Output valueReference="294" dependencies="354 355 356 357 358 359 360"/>
-    <Output valueReference="295" dependencies="354 355 356 357 358 359 360"/>
-    <Output valueReference="296" dependencies="203 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
-    <Output valueReference="297" dependencies="204 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
-    <Output valueReference="298" dependencies="205 209 210 211 212 213 214 215 216 217 218 354 355 356 357"/>
-    <Output valueReference="299" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="300" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="301" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="302" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
-    <Output valueReference="303" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
-    <Output valueReference="304" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 354 355 356 357 358 359 360"/>
-    <Output valueReference="305" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 358 359 360 361 362 363"/>
-    <Output valueReference="306" dependencies="306"/>
+    <Output valueReference="229" dependencies="229"/>
+    <Output valueReference="290" dependencies="355 356 357 358"/>
+    <Output valueReference="291" dependencies="355 356 357 358"/>
+    <Output valueReference="292" dependencies="355 356 357 358"/>
+    <Output valueReference="293" dependencies="355 356 357 358"/>
+    <Output valueReference="294" dependencies="355 356 357 358 359 360 361"/>
+    <Output valueReference="295" dependencies="355 356 357 358 359 360 361"/>
+    <Output valueReference="296" dependencies="355 356 357 358 359 360 361"/>
+    <Output valueReference="297" dependencies="204 210 211 212 213 214 215 216 217 218 219 355 356 357 358"/>
+    <Output valueReference="298" dependencies="205 210 211 212 213 214 215 216 217 218 219 355 356 357 358"/>
+    <Output valueReference="299" dependencies="206 210 211 212 213 214 215 216 217 218 219 355 356 357 358"/>
+    <Output valueReference="300" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="301" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="302" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="303" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361"/>
+    <Output valueReference="304" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361"/>
+    <Output valueReference="305" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 355 356 357 358 359 360 361"/>
+    <Output valueReference="306" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 359 360 361 362 363 364"/>
     <Output valueReference="307" dependencies="307"/>
     <Output valueReference="308" dependencies="308"/>
     <Output valueReference="309" dependencies="309"/>
@@ -578,7 +578,7 @@
     <Output valueReference="313" dependencies="313"/>
     <Output valueReference="314" dependencies="314"/>
     <Output valueReference="315" dependencies="315"/>
-    <Output valueReference="316" dependencies="219 306"/>
+    <Output valueReference="316" dependencies="316"/>
     <Output valueReference="317" dependencies="220 307"/>
     <Output valueReference="318" dependencies="221 308"/>
     <Output valueReference="319" dependencies="222 309"/>
@@ -588,48 +588,48 @@
     <Output valueReference="323" dependencies="226 313"/>
     <Output valueReference="324" dependencies="227 314"/>
     <Output valueReference="325" dependencies="228 315"/>
-    <Output valueReference="326" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 306"/>
-    <Output valueReference="327" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 230 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 307"/>
-    <Output valueReference="328" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 231 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 308"/>
-    <Output valueReference="329" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 232 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 309"/>
-    <Output valueReference="330" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 233 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 310"/>
-    <Output valueReference="331" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 234 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 311"/>
-    <Output valueReference="332" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 235 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 312"/>
-    <Output valueReference="333" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 236 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 313"/>
-    <Output valueReference="334" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 237 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 314"/>
-    <Output valueReference="335" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 315"/>
-    <Output valueReference="336" dependencies="203 209 210 211 354 355 356 357"/>
-    <Output valueReference="337" dependencies="204 209 210 211 354 355 356 357"/>
-    <Output valueReference="338" dependencies="205 209 210 211 354 355 356 357"/>
-    <Output valueReference="339" dependencies="209 210 211 219 220 221 222 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="340" dependencies="209 210 211 219 220 221 222 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="341" dependencies="209 210 211 219 220 221 222 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="342" dependencies="203 213 214 215 354 355 356 357"/>
-    <Output valueReference="343" dependencies="204 213 214 215 354 355 356 357"/>
-    <Output valueReference="344" dependencies="205 213 214 215 354 355 356 357"/>
-    <Output valueReference="345" dependencies="213 214 215 223 224 225 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="346" dependencies="213 214 215 223 224 225 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="347" dependencies="213 214 215 223 224 225 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="348" dependencies="203 216 217 218 354 355 356 357"/>
-    <Output valueReference="349" dependencies="204 216 217 218 354 355 356 357"/>
-    <Output valueReference="350" dependencies="205 216 217 218 354 355 356 357"/>
-    <Output valueReference="351" dependencies="216 217 218 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="352" dependencies="216 217 218 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <Output valueReference="353" dependencies="216 217 218 226 227 228 354 355 356 357 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="364" dependencies="354 355 356 357 361 362 363"/>
-    <ContinuousStateDerivative valueReference="365" dependencies="354 355 356 357 361 362 363"/>
-    <ContinuousStateDerivative valueReference="366" dependencies="354 355 356 357 361 362 363"/>
-    <ContinuousStateDerivative valueReference="367" dependencies="354 355 356 357 358 359 360"/>
-    <ContinuousStateDerivative valueReference="368" dependencies="354 355 356 357 358 359 360"/>
-    <ContinuousStateDerivative valueReference="369" dependencies="354 355 356 357 358 359 360"/>
-    <ContinuousStateDerivative valueReference="370" dependencies="354 355 356 357 358 359 360"/>
-    <ContinuousStateDerivative valueReference="371" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="372" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="373" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="374" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="375" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="376" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="377" dependencies="219"/>
+    <Output valueReference="326" dependencies="229 316"/>
+    <Output valueReference="327" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 307"/>
+    <Output valueReference="328" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 231 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 308"/>
+    <Output valueReference="329" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 232 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 309"/>
+    <Output valueReference="330" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 233 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 310"/>
+    <Output valueReference="331" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 234 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 311"/>
+    <Output valueReference="332" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 235 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 312"/>
+    <Output valueReference="333" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 236 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 313"/>
+    <Output valueReference="334" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 237 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 314"/>
+    <Output valueReference="335" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 238 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 315"/>
+    <Output valueReference="336" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 316"/>
+    <Output valueReference="337" dependencies="204 210 211 212 355 356 357 358"/>
+    <Output valueReference="338" dependencies="205 210 211 212 355 356 357 358"/>
+    <Output valueReference="339" dependencies="206 210 211 212 355 356 357 358"/>
+    <Output valueReference="340" dependencies="210 211 212 220 221 222 223 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="341" dependencies="210 211 212 220 221 222 223 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="342" dependencies="210 211 212 220 221 222 223 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="343" dependencies="204 214 215 216 355 356 357 358"/>
+    <Output valueReference="344" dependencies="205 214 215 216 355 356 357 358"/>
+    <Output valueReference="345" dependencies="206 214 215 216 355 356 357 358"/>
+    <Output valueReference="346" dependencies="214 215 216 224 225 226 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="347" dependencies="214 215 216 224 225 226 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="348" dependencies="214 215 216 224 225 226 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="349" dependencies="204 217 218 219 355 356 357 358"/>
+    <Output valueReference="350" dependencies="205 217 218 219 355 356 357 358"/>
+    <Output valueReference="351" dependencies="206 217 218 219 355 356 357 358"/>
+    <Output valueReference="352" dependencies="217 218 219 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="353" dependencies="217 218 219 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+    <Output valueReference="354" dependencies="217 218 219 227 228 229 355 356 357 358 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="365" dependencies="355 356 357 358 362 363 364"/>
+    <ContinuousStateDerivative valueReference="366" dependencies="355 356 357 358 362 363 364"/>
+    <ContinuousStateDerivative valueReference="367" dependencies="355 356 357 358 362 363 364"/>
+    <ContinuousStateDerivative valueReference="368" dependencies="355 356 357 358 359 360 361"/>
+    <ContinuousStateDerivative valueReference="369" dependencies="355 356 357 358 359 360 361"/>
+    <ContinuousStateDerivative valueReference="370" dependencies="355 356 357 358 359 360 361"/>
+    <ContinuousStateDerivative valueReference="371" dependencies="355 356 357 358 359 360 361"/>
+    <ContinuousStateDerivative valueReference="372" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="373" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="374" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="375" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="376" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="377" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
     <ContinuousStateDerivative valueReference="378" dependencies="220"/>
     <ContinuousStateDerivative valueReference="379" dependencies="221"/>
     <ContinuousStateDerivative valueReference="380" dependencies="222"/>
@@ -639,27 +639,27 @@
     <ContinuousStateDerivative valueReference="384" dependencies="226"/>
     <ContinuousStateDerivative valueReference="385" dependencies="227"/>
     <ContinuousStateDerivative valueReference="386" dependencies="228"/>
-    <ContinuousStateDerivative valueReference="387" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="388" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="389" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="390" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="391" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="392" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="393" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="394" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="395" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="396" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 306 307 308 309 310 311 312 313 314 315 358 359 360 361 362 363"/>
-    <ContinuousStateDerivative valueReference="397" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 306"/>
-    <ContinuousStateDerivative valueReference="398" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 230 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 307"/>
-    <ContinuousStateDerivative valueReference="399" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 231 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 308"/>
-    <ContinuousStateDerivative valueReference="400" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 232 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 309"/>
-    <ContinuousStateDerivative valueReference="401" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 233 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 310"/>
-    <ContinuousStateDerivative valueReference="402" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 234 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 311"/>
-    <ContinuousStateDerivative valueReference="403" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 235 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 312"/>
-    <ContinuousStateDerivative valueReference="404" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 236 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 313"/>
-    <ContinuousStateDerivative valueReference="405" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 237 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 314"/>
-    <ContinuousStateDerivative valueReference="406" dependencies="209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 315"/>
-    <InitialUnknown valueReference="289"/>
+    <ContinuousStateDerivative valueReference="387" dependencies="229"/>
+    <ContinuousStateDerivative valueReference="388" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="389" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="390" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="391" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="392" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="393" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="394" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="395" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="396" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="397" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 307 308 309 310 311 312 313 314 315 316 359 360 361 362 363 364"/>
+    <ContinuousStateDerivative valueReference="398" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 307"/>
+    <ContinuousStateDerivative valueReference="399" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 231 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 308"/>
+    <ContinuousStateDerivative valueReference="400" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 232 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 309"/>
+    <ContinuousStateDerivative valueReference="401" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 233 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 310"/>
+    <ContinuousStateDerivative valueReference="402" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 234 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 311"/>
+    <ContinuousStateDerivative valueReference="403" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 235 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 312"/>
+    <ContinuousStateDerivative valueReference="404" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 236 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 313"/>
+    <ContinuousStateDerivative valueReference="405" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 237 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 314"/>
+    <ContinuousStateDerivative valueReference="406" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 238 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 315"/>
+    <ContinuousStateDerivative valueReference="407" dependencies="210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 316"/>
     <InitialUnknown valueReference="290"/>
     <InitialUnknown valueReference="291"/>
     <InitialUnknown valueReference="292"/>
@@ -777,5 +777,6 @@
     <InitialUnknown valueReference="404"/>
     <InitialUnknown valueReference="405"/>
     <InitialUnknown valueReference="406"/>
+    <InitialUnknown valueReference="407"/>
   </ModelStructure>
 </fmiModelDescription>

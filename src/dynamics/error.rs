@@ -16,13 +16,16 @@ pub enum Setting {
     VMax,
     Rtol,
     Atol,
+    ReferenceTolerance,
 }
 
 impl Setting {
     /// The rule the setting's value must keep (besides being finite).
     fn rule(self) -> &'static str {
         match self {
-            Setting::Kp | Setting::Kd | Setting::CurrentGain => ">= 0",
+            Setting::Kp | Setting::Kd | Setting::CurrentGain | Setting::ReferenceTolerance => {
+                ">= 0"
+            }
             Setting::VMax | Setting::Rtol | Setting::Atol => "> 0",
         }
     }
@@ -65,6 +68,7 @@ impl SignalNames for FieldNames {
                 Setting::VMax => "v_max",
                 Setting::Rtol => "rtol",
                 Setting::Atol => "atol",
+                Setting::ReferenceTolerance => "reference_tolerance",
             }
             .to_string(),
         }

@@ -14,10 +14,17 @@ pub(crate) trait Ode {
     /// After an accepted step: bring `y` back onto the manifold and `dy`, evaluated before,
     /// to `f(y)` again (exactly, so that the next step may start from it).
     fn project(&mut self, y: &mut [f64], dy: &mut [f64]);
+    /// Where the integrated variable is `y = x - r(t)` for a known motion `r`: writes `r(t)`
+    /// and returns true, so that the error is measured relative to `x`. False (the default):
+    /// `y` is the state itself.
+    fn offset(&mut self, _t: f64, _r: &mut [f64]) -> Result<bool, String> {
+        Ok(false)
+    }
 }
 
 /// Error control: a step is accepted when the RMS over the state of
-/// `err_i / (atol + rtol max(|y_i|, |y_new_i|))` is at most 1.
+/// `err_i / (atol + rtol max(|x_i|, |x_new_i|))` is at most 1 (`x = y + r(t)`, see
+/// [`Ode::offset`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerance {
     pub rtol: f64,
@@ -168,6 +175,8 @@ pub(crate) struct DormandPrince {
     /// The last step's continuous extension of order 4, `r2..r5` of
     /// `y(θh) = y0 + θ (r2 + (1-θ) (r3 + θ (r4 + (1-θ) r5)))`.
     extension: [Vec<f64>; 4],
+    /// [`Ode::offset`] at the start and the end of the step being tried.
+    offsets: [Vec<f64>; 2],
     /// Accumulated until reset by the caller.
     pub stats: AdvanceStats,
 }
@@ -181,6 +190,7 @@ impl DormandPrince {
             y_stage: vec![0.0; len],
             y_new: vec![0.0; len],
             extension: std::array::from_fn(|_| vec![0.0; len]),
+            offsets: std::array::from_fn(|_| vec![0.0; len]),
             stats: AdvanceStats::default(),
         }
     }
@@ -392,11 +402,22 @@ impl DormandPrince {
                 *e += E[j] * kj;
             }
         }
+        let [r0, r1] = &mut self.offsets;
+        let offset = ode.offset(tau, r0)? && ode.offset(tau + hs, r1)?;
         let mut sum = 0.0;
-        for ((e, yi), yn) in e.iter().zip(y).zip(&self.y_new) {
-            let scale = self.tol.atol + self.tol.rtol * yi.abs().max(yn.abs());
+        let mut add = |e: f64, x0: f64, x1: f64| {
+            let scale = self.tol.atol + self.tol.rtol * x0.abs().max(x1.abs());
             let r = hs * e / scale;
             sum += r * r;
+        };
+        if offset {
+            for ((((e, yi), yn), r0), r1) in e.iter().zip(y).zip(&self.y_new).zip(&*r0).zip(&*r1) {
+                add(*e, yi + r0, yn + r1);
+            }
+        } else {
+            for ((e, yi), yn) in e.iter().zip(y).zip(&self.y_new) {
+                add(*e, *yi, *yn);
+            }
         }
         let err = (sum / len as f64).sqrt();
         Ok(if err.is_finite() { err } else { f64::INFINITY })

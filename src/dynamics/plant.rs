@@ -145,6 +145,29 @@ impl<T: Real> Plant<T> {
         Ok(())
     }
 
+    /// Servo drive: the reference motion as a state vector `tau` seconds into the
+    /// communication step whose inputs are `inputs` ([`Servo::reference_state`] in the joint
+    /// parts, which alone it writes), and its rate.
+    pub fn reference_offset(
+        &mut self,
+        tau: f64,
+        inputs: &Inputs<T>,
+        offset: &mut [T],
+        rate: &mut [T],
+    ) -> Result<(), String> {
+        let n = self.layout.n;
+        let (q, dq, current) = joint_parts_mut(offset, n);
+        let (dq_rate, ddq_rate, current_rate) = joint_parts_mut(rate, n);
+        self.servo.reference_state(
+            &self.model,
+            &self.motors,
+            inputs,
+            inputs.age + tau,
+            [q, dq, current],
+            [dq_rate, ddq_rate, current_rate],
+        )
+    }
+
     /// Everything published about state `x` whose yaw branch is `theta_branch`; `rhs` must
     /// have just been evaluated at `x` (servo voltages, constraint torques).
     pub fn outputs(&mut self, x: &[T], theta_branch: f64, out: &mut Outputs<T>) {

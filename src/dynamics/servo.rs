@@ -25,7 +25,7 @@
 use super::algorithms::{inverse_free_floating, zero_momentum_inverse_dynamics};
 use super::data::MultibodyData;
 use super::error::{Setting, SimError};
-use super::model::{MotorModel, MultibodyModel};
+use super::model::{JointModel, MotorModel, MultibodyModel};
 use super::real::{Real, clamp, same_slices};
 use super::signals::Inputs;
 
@@ -41,7 +41,16 @@ pub struct ServoGains {
     pub current_gain: f64,
     /// Voltage limit in V; default 24.
     pub v_max: f64,
+    /// How far new references may part from the extrapolation of those in use and still
+    /// continue the integrator's step ([`references_continue`]); 0: only references held bit
+    /// for bit do. Default [`DEFAULT_REFERENCE_TOLERANCE`].
+    pub reference_tolerance: f64,
 }
+
+/// Default of [`ServoGains::reference_tolerance`]: a hundredth of the integrator's default
+/// `rtol` (1e-10) and its `atol` (1e-12, rad for the angles), ten thousand times the rounding
+/// of a reference sample of order 1 rad.
+pub const DEFAULT_REFERENCE_TOLERANCE: f64 = 1e-14;
 
 impl Default for ServoGains {
     fn default() -> Self {
@@ -50,6 +59,7 @@ impl Default for ServoGains {
             kd: 20.0,
             current_gain: 200.0,
             v_max: 24.0,
+            reference_tolerance: DEFAULT_REFERENCE_TOLERANCE,
         }
     }
 }
@@ -60,6 +70,7 @@ impl ServoGains {
             (Setting::Kp, self.kp),
             (Setting::Kd, self.kd),
             (Setting::CurrentGain, self.current_gain),
+            (Setting::ReferenceTolerance, self.reference_tolerance),
         ];
         for (setting, value) in gains {
             if !(value.is_finite() && value >= 0.0) {
@@ -76,8 +87,18 @@ impl ServoGains {
     }
 }
 
-/// Length of reference time over which the feedforward is one cubic (s).
-pub const SEGMENT: f64 = 4e-3;
+/// Length of reference time over which the feedforward is one cubic (s): short enough that
+/// the cubic's rate, which the voltage feeds forward through the inductance, is the torque's
+/// rate to about 1e-6 V on the paper's motions.
+pub const SEGMENT: f64 = 2e-3;
+
+/// The longest integrator step in servo drive (s): the feedforward is only C⁰ where its
+/// cubics join, and the error estimate of a step across many joins would miss their kinks.
+pub const MAX_STEP: f64 = 4e-3;
+
+/// How many feedforward segments are kept: an integrator step may span several, and the
+/// dense output goes back inside the last.
+const SEGMENTS_KEPT: usize = 4;
 
 /// Chebyshev–Lobatto nodes of a segment, as fractions of it: `(1 - cos(kπ/3)) / 2`.
 const NODES: [f64; 4] = [0.0, 0.25, 0.75, 1.0];
@@ -100,6 +121,43 @@ pub fn extrapolate<T: Real>(inputs: &Inputs<T>, k: usize, tau: f64) -> (T, T, T,
     )
 }
 
+/// How far references `new` part from the motion of `old` (sampled `old_age` before `new`
+/// was), relative to the mixed scale of the integrator's error norm: the largest over the
+/// joints of `Σ_k |Δ_k| H^k / k! / (1 rad + |q_ref|)`, a bound on how far their extrapolated
+/// angles part over the longest servo step `H` = [`MAX_STEP`] (`Δ_k` the difference of the
+/// `k`-th derivatives at the instant `new` describes). A locked joint holds `q_ref`
+/// unextrapolated: its `q_ref` counts alone.
+pub(crate) fn references_parting(
+    joints: &[JointModel],
+    (old, old_age): (&Inputs, f64),
+    new: &Inputs,
+) -> f64 {
+    const H: f64 = MAX_STEP;
+    const WEIGHTS: [f64; 5] = [1.0, H, H * H / 2.0, H * H * H / 6.0, H * H * H * H / 24.0];
+    let parting = |k: usize, joint: &JointModel| {
+        let scale = 1.0 + new.q_ref[k].abs();
+        if joint.locked {
+            return (new.q_ref[k] - old.q_ref[k]).abs() / scale;
+        }
+        let (q0, dq0, ddq0, dddq0) = extrapolate(old, k, old_age);
+        let (q1, dq1, ddq1, dddq1) = extrapolate(new, k, new.age);
+        let differences = [
+            q1 - q0,
+            dq1 - dq0,
+            ddq1 - ddq0,
+            dddq1 - dddq0,
+            new.ddddq_ref[k] - old.ddddq_ref[k],
+        ];
+        let bound: f64 = (0..5).map(|i| WEIGHTS[i] * differences[i].abs()).sum();
+        bound / scale
+    };
+    let per_joint = joints
+        .iter()
+        .enumerate()
+        .map(|(k, joint)| parting(k, joint));
+    per_joint.fold(0.0, f64::max)
+}
+
 /// The feedforward torque on one segment of reference time: its value at the nodes, per joint.
 struct Segment<T> {
     index: i64,
@@ -107,14 +165,23 @@ struct Segment<T> {
     torque: Vec<T>,
 }
 
+/// The feedforward segments of one set of references.
+struct Segments<T> {
+    references: Inputs<T>,
+    kept: [Segment<T>; SEGMENTS_KEPT],
+    /// When they were last used (a count of [`Servo::feedforward`] calls).
+    last_use: u64,
+}
+
 /// The servo and its workspace.
 pub(crate) struct Servo<T = f64> {
     gains: ServoGains,
     /// The reference motion's own multibody workspace (the feedforward is evaluated on it).
     reference: MultibodyData<T>,
-    /// The two most recent feedforward segments, and the references they were computed for.
-    segments: [Segment<T>; 2],
-    computed_for: Inputs<T>,
+    /// The feedforward segments of the two references used last: continued references are
+    /// integrated with those of the kept step while their outputs are read with their own.
+    segments: [Segments<T>; 2],
+    uses: u64,
     q_r: Vec<T>,
     dq_r: Vec<T>,
     ddq_r: Vec<T>,
@@ -141,8 +208,12 @@ impl<T: Real> Servo<T> {
         Servo {
             gains,
             reference: MultibodyData::new(model),
-            segments: [segment(), segment()],
-            computed_for: Inputs::zeros(n),
+            segments: std::array::from_fn(|_| Segments {
+                references: Inputs::zeros(n),
+                kept: std::array::from_fn(|_| segment()),
+                last_use: 0,
+            }),
+            uses: 0,
             q_r: zeros(),
             dq_r: zeros(),
             ddq_r: zeros(),
@@ -190,45 +261,106 @@ impl<T: Real> Servo<T> {
         inputs: &Inputs<T>,
         tau: f64,
     ) -> Result<(), String> {
-        if !same_references(&self.computed_for, inputs) {
-            for s in &mut self.segments {
-                s.index = i64::MIN;
-            }
-            for (dst, src) in [
-                (&mut self.computed_for.q_ref, &inputs.q_ref),
-                (&mut self.computed_for.dq_ref, &inputs.dq_ref),
-                (&mut self.computed_for.ddq_ref, &inputs.ddq_ref),
-                (&mut self.computed_for.dddq_ref, &inputs.dddq_ref),
-                (&mut self.computed_for.ddddq_ref, &inputs.ddddq_ref),
-            ] {
-                dst.copy_from_slice(src);
-            }
-        }
-        let index = (tau / SEGMENT).floor() as i64;
-        let slot = match self.segments.iter().position(|s| s.index == index) {
-            Some(slot) => slot,
+        let set = match (0..2).find(|&c| same_references(&self.segments[c].references, inputs)) {
+            Some(set) => set,
             None => {
-                // replace the older one: the other is the segment just before or after
-                let slot = usize::from(self.segments[0].index > self.segments[1].index);
-                let n = model.n;
-                for (node, frac) in NODES.iter().enumerate() {
-                    self.reference_torque(model, inputs, (index as f64 + frac) * SEGMENT)?;
-                    for k in 0..n {
-                        self.segments[slot].torque[4 * k + node] = self.node_torque[k];
-                    }
+                let set = usize::from(self.segments[1].last_use < self.segments[0].last_use);
+                let Segments {
+                    references, kept, ..
+                } = &mut self.segments[set];
+                for s in kept {
+                    s.index = i64::MIN;
                 }
-                self.segments[slot].index = index;
-                slot
+                references.copy_from(inputs);
+                set
             }
+        };
+        self.uses += 1;
+        self.segments[set].last_use = self.uses;
+        let index = (tau / SEGMENT).floor() as i64;
+        let kept = self.segments[set]
+            .kept
+            .iter()
+            .position(|s| s.index == index);
+        let slot = match kept {
+            Some(slot) => slot,
+            None => self.compute_segment(model, inputs, set, index)?,
         };
         // cubic Lagrange interpolation on the nodes, and its derivative
         let x = tau / SEGMENT - index as f64;
         let (weights, slopes) = lagrange(x);
-        let nodes = self.segments[slot].torque.chunks_exact(4);
+        let nodes = self.segments[set].kept[slot].torque.chunks_exact(4);
         for ((values, torque), rate) in nodes.zip(&mut self.ff_torque).zip(&mut self.ff_rate) {
             let at = |w: &[f64; 4]| (0..4).fold(T::zero(), |sum, i| sum + values[i] * w[i]);
             *torque = at(&weights);
             *rate = at(&slopes) / SEGMENT;
+        }
+        Ok(())
+    }
+
+    /// Computes segment `index` of the references of `set` in the slot of its kept segment
+    /// farthest from it; a node it shares with a kept neighbour (the same reference time) is
+    /// copied, not recomputed.
+    fn compute_segment(
+        &mut self,
+        model: &MultibodyModel<T>,
+        inputs: &Inputs<T>,
+        set: usize,
+        index: i64,
+    ) -> Result<usize, String> {
+        let distance = |s: &Segment<T>| s.index.abs_diff(index);
+        let kept = &self.segments[set].kept;
+        let slot = (0..SEGMENTS_KEPT)
+            .max_by_key(|&slot| distance(&kept[slot]))
+            .expect("segments are kept");
+        let n = model.n;
+        let neighbour = |after: i64| kept.iter().position(|s| s.index == index + after);
+        let shared = [(0, neighbour(-1), 3), (3, neighbour(1), 0)];
+        for (node, frac) in NODES.iter().enumerate() {
+            let copied = shared
+                .iter()
+                .find(|(at, from, _)| *at == node && from.is_some());
+            if let Some(&(_, Some(from), from_node)) = copied {
+                let kept = &mut self.segments[set].kept;
+                for k in 0..n {
+                    kept[slot].torque[4 * k + node] = kept[from].torque[4 * k + from_node];
+                }
+                continue;
+            }
+            self.reference_torque(model, inputs, (index as f64 + frac) * SEGMENT)?;
+            for k in 0..n {
+                self.segments[set].kept[slot].torque[4 * k + node] = self.node_torque[k];
+            }
+        }
+        self.segments[set].kept[slot].index = index;
+        Ok(slot)
+    }
+
+    /// The reference motion as joint states `age` after the references were sampled, for
+    /// the integrator's deviation coordinates: per unlocked joint its angle, rate and
+    /// feedforward current `(τ_ff / N + b N dq_r) / K`, with their rates; 0 for a locked one.
+    pub fn reference_state(
+        &mut self,
+        model: &MultibodyModel<T>,
+        motors: &[MotorModel],
+        inputs: &Inputs<T>,
+        age: f64,
+        [q, dq, current]: [&mut [T]; 3],
+        [dq_rate, ddq_rate, current_rate]: [&mut [T]; 3],
+    ) -> Result<(), String> {
+        self.feedforward(model, inputs, age)?;
+        for k in 0..model.n {
+            let ((q_r, dq_r, ddq_r), (i, di)) = if model.joints[k].locked {
+                let zero = T::zero();
+                ((zero, zero, zero), (zero, zero))
+            } else {
+                let (q_r, dq_r, ddq_r, _) = extrapolate(inputs, k, age);
+                let torque = (self.ff_torque[k], self.ff_rate[k]);
+                let current = feedforward_current(&motors[k], torque, (dq_r, ddq_r));
+                ((q_r, dq_r, ddq_r), current)
+            };
+            (q[k], dq[k], current[k]) = (q_r, dq_r, i);
+            (dq_rate[k], ddq_rate[k], current_rate[k]) = (dq_r, ddq_r, di);
         }
         Ok(())
     }

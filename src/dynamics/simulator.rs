@@ -14,7 +14,7 @@ use super::error::{Setting, Signal, SimError};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Plant, StateLayout, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
 use super::real::{Lanes, Real};
-use super::servo::{SEGMENT, ServoGains};
+use super::servo::{MAX_STEP, ServoGains, references_parting};
 use super::signals::{Drive, Input, Inputs, Outputs};
 #[cfg(test)]
 use super::spatial::Motion;
@@ -31,9 +31,10 @@ pub struct State {
     pub h_guess: f64,
     /// The unwrapped base yaw of `x`, used to unwrap `base_theta` continuously.
     pub theta_branch: f64,
-    /// The integrator's last accepted step, `x` being its dense output `elapsed` after its
-    /// start (its end when `elapsed == step.h`). With the inputs held, `advance` continues
-    /// it across communication points. None (`step.h == 0`) at the start and after an error.
+    /// The integrator's last accepted step (in its integrated variable, see [`Driven`]), `x`
+    /// being its dense output `elapsed` after its start (its end when `elapsed == step.h`).
+    /// With the inputs held or continued, `advance` continues it across communication points.
+    /// None (`step.h == 0`) at the start and after an error.
     pub(super) step: Step,
     pub(super) elapsed: f64,
     /// The inputs of the last `advance` (`age` as at the start of `step`), and the age with
@@ -50,15 +51,61 @@ pub struct BasePose {
     pub rpy: [f64; 3],
 }
 
-/// The plant driven by fixed inputs, as the integrator sees it.
+/// The plant driven by fixed inputs, as the integrator sees it. In servo drive the
+/// integrated variable is the state's deviation from the reference motion, `y = x - r(t)`
+/// ([`Plant::reference_offset`]: the joints' reference angles and rates and the feedforward
+/// current). The same solution, but what the integrator's steps must resolve is the small
+/// tracking error rather than the motion the fast current loop is forced along: steps of
+/// milliseconds instead of a fraction of one at the same tolerance.
 struct Driven<'a> {
     plant: &'a mut Plant,
     inputs: &'a Inputs,
+    deviation: Option<&'a mut Deviation>,
+}
+
+/// The servo drive's reference motion as a state vector, and the state it gives.
+struct Deviation {
+    /// `r(t)` and `dr/dt`, zero outside the joints' parts.
+    offset: Vec<f64>,
+    rate: Vec<f64>,
+    /// `x = y + r(t)`.
+    x: Vec<f64>,
+}
+
+impl Deviation {
+    fn new(len: usize) -> Self {
+        Deviation {
+            offset: vec![0.0; len],
+            rate: vec![0.0; len],
+            x: vec![0.0; len],
+        }
+    }
 }
 
 impl Ode for Driven<'_> {
     fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), String> {
-        self.plant.rhs(t, y, self.inputs, dy)
+        let Some(d) = self.deviation.as_deref_mut() else {
+            return self.plant.rhs(t, y, self.inputs, dy);
+        };
+        self.plant
+            .reference_offset(t, self.inputs, &mut d.offset, &mut d.rate)?;
+        for ((x, y), r) in d.x.iter_mut().zip(y).zip(&d.offset) {
+            *x = y + r;
+        }
+        self.plant.rhs(t, &d.x, self.inputs, dy)?;
+        for (dy, dr) in dy.iter_mut().zip(&d.rate) {
+            *dy -= dr;
+        }
+        Ok(())
+    }
+
+    fn offset(&mut self, t: f64, r: &mut [f64]) -> Result<bool, String> {
+        let Some(d) = self.deviation.as_deref_mut() else {
+            return Ok(false);
+        };
+        self.plant
+            .reference_offset(t, self.inputs, r, &mut d.rate)?;
+        Ok(true)
     }
 
     /// Only the base pose rates depend on the quaternion: recomputed after normalizing, the
@@ -74,6 +121,11 @@ impl Ode for Driven<'_> {
 pub struct Simulator {
     plant: Plant,
     integrator: DormandPrince,
+    /// The integrated variable, and (servo drive) the reference motion it deviates from.
+    y: Vec<f64>,
+    deviation: Option<Deviation>,
+    /// [`ServoGains::reference_tolerance`].
+    reference_tolerance: f64,
     /// Scratch for the right-hand side the outputs need.
     dx: Vec<f64>,
     out: Outputs,
@@ -103,15 +155,17 @@ impl Simulator {
         let plant = Plant::new(robot, drive, gains);
         let mut integrator = DormandPrince::new(plant.layout.state_len(), tol);
         if drive == Drive::Servo {
-            // The feedforward is a piecewise cubic in reference time, only C¹ where the
-            // pieces join: the error estimate of a step across several joins misses their kinks.
-            integrator.h_max = SEGMENT;
+            integrator.h_max = MAX_STEP;
         }
         let (n, len) = (plant.layout.n_joints(), plant.layout.state_len());
         let n_tips = plant.model.tips.len();
+        let deviation = (drive == Drive::Servo).then(|| Deviation::new(len));
         Ok(Simulator {
             plant,
             integrator,
+            y: vec![0.0; len],
+            deviation,
+            reference_tolerance: gains.reference_tolerance,
             dx: vec![0.0; len],
             out: Outputs::zeros(n, n_tips),
             tangent: Plant::new(robot, drive, gains),
@@ -282,13 +336,15 @@ impl Simulator {
     /// state. The system is autonomous: `t` only labels messages.
     ///
     /// When the inputs are those of the previous call (bit for bit; the servo's references
-    /// also sampled `h` longer ago), the integrator's steps ignore the communication points:
-    /// the step that reaches past `t + h` is kept in the state and `x` is its dense output
-    /// there (quaternion normalized). Otherwise that step is first ended exactly at `t`
-    /// (re-integrated from its start with its own inputs, so that every state the dynamics
-    /// continue from is an integrated one, not an interpolated one) and the new inputs are
-    /// integrated to land exactly on `t + h`, as inputs that just changed will likely change
-    /// again. On error the state is at the last accepted step.
+    /// also sampled `h` longer ago), or the servo's new references continue the motion of
+    /// those the kept step follows (within the reference tolerance, see [`ServoGains`]), the
+    /// integrator's steps ignore the communication points: the step that reaches past `t + h`
+    /// is kept in the state and `x` is its dense output there (quaternion normalized); the
+    /// steps after it follow the new references. Otherwise that step is first ended exactly
+    /// at `t` (re-integrated from its start with its own inputs, so that every state the
+    /// dynamics continue from is an integrated one, not an interpolated one) and the new
+    /// inputs are integrated to land exactly on `t + h`, as inputs that just changed will
+    /// likely change again. On error `x` is an integrated point and no step is kept.
     pub fn advance(
         &mut self,
         state: &mut State,
@@ -303,10 +359,14 @@ impl Simulator {
         self.check_inputs(inputs)?;
         self.integrator.stats = AdvanceStats::default();
         let result = if self.held(state, inputs) {
-            self.step_across(state, t, h, inputs)
+            self.step_across(state, t, h, inputs.age, None)
+        } else if self.continued(state, inputs) {
+            let age = state.inputs.age + state.elapsed;
+            self.step_across(state, t, h, age, Some(inputs))
         } else {
             self.end_step(state, t).and_then(|()| {
-                self.first_stage(&state.x, inputs)?;
+                self.enter(&state.x, 0.0, inputs)?;
+                self.first_stage(0.0, inputs)?;
                 let start = self.integrate(state, t, 0.0, h, inputs, false)?;
                 state.inputs.copy_from(inputs);
                 state.inputs.age = inputs.age + start;
@@ -333,38 +393,84 @@ impl Simulator {
         }
     }
 
-    /// Held inputs: interpolates in the current step if it reaches past `t + h`, else
-    /// continues from its end with steps across `t + h`.
+    /// The servo's new references continue the motion the kept step follows (its references
+    /// extrapolated to `t`, `elapsed` after the step's start): they part from it by at most
+    /// the reference tolerance ([`references_parting`]).
+    fn continued(&self, state: &State, inputs: &Inputs) -> bool {
+        let tol = self.reference_tolerance;
+        let in_use = (&state.inputs, state.inputs.age + state.elapsed);
+        self.plant.drive == Drive::Servo
+            && tol > 0.0
+            && references_parting(&self.plant.model.joints, in_use, inputs) <= tol
+    }
+
+    /// Held or continued inputs: the kept step's own inputs go on, their references `age` old
+    /// at `t`. Interpolates in the kept step if it reaches past `t + h`, else continues from
+    /// its end with steps across `t + h`, with the inputs `next` if given (re-anchored).
     fn step_across(
         &mut self,
         state: &mut State,
         t: f64,
         h: f64,
-        inputs: &Inputs,
+        age: f64,
+        next: Option<&Inputs>,
     ) -> Result<(), String> {
-        let from = if state.step.h > 0.0 {
-            let end = state.step.h - state.elapsed;
-            if end > h {
-                state.elapsed += h;
-                interpolate(state);
-                return Ok(());
-            }
-            state.x.copy_from_slice(&state.step.y1);
-            state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
-            self.integrator.set_first_stage(&state.step.f1);
-            end
+        let mut inputs = std::mem::take(&mut state.inputs);
+        let result = if state.step.h > 0.0 && state.step.h - state.elapsed > h {
+            state.elapsed += h;
+            self.interpolate(state, &inputs, state.elapsed)
         } else {
-            self.first_stage(&state.x, inputs)?;
+            let step_age = inputs.age;
+            inputs.age = age;
+            let result = self.continue_step(state, t, h, &mut inputs, next);
+            match result {
+                Ok(Some(start)) => inputs.age += start,
+                _ => inputs.age = step_age,
+            }
+            result.map(|_| ())
+        };
+        state.inputs = inputs;
+        result
+    }
+
+    /// From the kept step's end (or, with none, from `x` at `t`) steps across `t + h` with
+    /// `inputs` (at `t`), or with `next` copied into them; returns the last step's local
+    /// start, None if the kept step ends at `t + h`.
+    fn continue_step(
+        &mut self,
+        state: &mut State,
+        t: f64,
+        h: f64,
+        inputs: &mut Inputs,
+        next: Option<&Inputs>,
+    ) -> Result<Option<f64>, String> {
+        let from = if state.step.h > 0.0 {
+            state.step.h - state.elapsed
+        } else {
             0.0
         };
-        if from < h {
-            let start = self.integrate(state, t, from, h, inputs, true)?;
-            state.inputs.age = inputs.age + start;
-            Ok(())
-        } else {
-            state.elapsed = state.step.h;
-            Ok(())
+        if state.step.h > 0.0 {
+            self.y.copy_from_slice(&state.step.y1);
+            state.theta_branch += wrap_pi(yaw_of(&self.y) - state.theta_branch);
+            if from >= h {
+                state.elapsed = state.step.h;
+                self.leave(h, inputs, &mut state.x)?;
+                return Ok(None);
+            }
+            if next.is_none() {
+                self.integrator.set_first_stage(&state.step.f1);
+            } else {
+                self.leave(from, inputs, &mut state.x)?;
+            }
         }
+        if state.step.h == 0.0 || next.is_some() {
+            if let Some(next) = next {
+                inputs.copy_from(next);
+            }
+            self.enter(&state.x, from, inputs)?;
+            self.first_stage(from, inputs)?;
+        }
+        self.integrate(state, t, from, h, inputs, true).map(Some)
     }
 
     /// Brings `x` exactly to the communication point inside the current step, if it is inside:
@@ -373,28 +479,70 @@ impl Simulator {
         if state.elapsed >= state.step.h {
             return Ok(());
         }
-        state.x.copy_from_slice(&state.step.y0);
+        self.y.copy_from_slice(&state.step.y0);
         let inputs = std::mem::take(&mut state.inputs);
         let elapsed = state.elapsed;
         let result = self
-            .first_stage(&state.x, &inputs)
+            .first_stage(0.0, &inputs)
             .and_then(|()| self.integrate(state, t - elapsed, 0.0, elapsed, &inputs, false));
         state.inputs = inputs;
         result.map(|_| ())
     }
 
-    /// The integrator's first stage at `x`, the start of the communication step.
-    fn first_stage(&mut self, x: &[f64], inputs: &Inputs) -> Result<(), String> {
+    /// The integrated variable for the state vector `x`, `tau` into the communication step
+    /// whose inputs are `inputs`, into `y`.
+    fn enter(&mut self, x: &[f64], tau: f64, inputs: &Inputs) -> Result<(), String> {
+        self.y.copy_from_slice(x);
+        if let Some(d) = &mut self.deviation {
+            self.plant
+                .reference_offset(tau, inputs, &mut d.offset, &mut d.rate)?;
+            for (y, r) in self.y.iter_mut().zip(&d.offset) {
+                *y -= r;
+            }
+        }
+        Ok(())
+    }
+
+    /// The state vector for the integrated variable `y`, `tau` into the communication step
+    /// whose inputs are `inputs`.
+    fn leave(&mut self, tau: f64, inputs: &Inputs, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(&self.y);
+        if let Some(d) = &mut self.deviation {
+            self.plant
+                .reference_offset(tau, inputs, &mut d.offset, &mut d.rate)?;
+            for (x, r) in x.iter_mut().zip(&d.offset) {
+                *x += r;
+            }
+        }
+        Ok(())
+    }
+
+    /// The integrator's first stage at `y`, `tau` into the communication step.
+    fn first_stage(&mut self, tau: f64, inputs: &Inputs) -> Result<(), String> {
         let mut driven = Driven {
             plant: &mut self.plant,
             inputs,
+            deviation: self.deviation.as_mut(),
         };
-        self.integrator.first_stage(&mut driven, 0.0, x)
+        self.integrator.first_stage(&mut driven, tau, &self.y)
     }
 
-    /// Integrates `x` from local time `from` to `to` (the first stage set), `across` or
-    /// landing on `to`, and records the last step in the state; returns the step's local
-    /// start time (the caller records the inputs).
+    /// `x` at `elapsed` on the kept step, `tau` into the communication step whose inputs are
+    /// `inputs`: its dense output, with the quaternion normalized (as at every integrated
+    /// point) and the yaw branch carried along.
+    fn interpolate(&mut self, state: &mut State, inputs: &Inputs, tau: f64) -> Result<(), String> {
+        let step = &state.step;
+        step.interpolate(state.elapsed / step.h, &mut self.y);
+        normalize_quaternion(&mut self.y);
+        self.leave(tau, inputs, &mut state.x)?;
+        state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
+        Ok(())
+    }
+
+    /// Integrates `y` from local time `from` to `to` (the first stage set), `across` or
+    /// landing on `to`, records the last step in the state and `x` at `to`; returns the step's
+    /// local start time (the caller records the inputs). On error `x` stays where it was and
+    /// no step is kept.
     fn integrate(
         &mut self,
         state: &mut State,
@@ -405,18 +553,18 @@ impl Simulator {
         across: bool,
     ) -> Result<f64, String> {
         let State {
-            x,
             h_guess,
             theta_branch,
             step,
             ..
         } = state;
-        // on error, `x` is an integrated point and no step is kept
+        let branch = *theta_branch;
         step.h = 0.0;
         state.elapsed = 0.0;
         let mut driven = Driven {
             plant: &mut self.plant,
             inputs,
+            deviation: self.deviation.as_mut(),
         };
         let span = Span {
             label: t,
@@ -426,22 +574,24 @@ impl Simulator {
         };
         let start = self
             .integrator
-            .advance(&mut driven, x, h_guess, span, step, |y| {
+            .advance(&mut driven, &mut self.y, h_guess, span, step, |y| {
                 *theta_branch += wrap_pi(yaw_of(y) - *theta_branch);
-            })?;
+            })
+            .inspect_err(|_| state.theta_branch = branch)?;
         state.elapsed = to - start;
         if state.elapsed < state.step.h {
             let refined = self
                 .integrator
                 .refine_dense_output(&mut driven, start, &mut state.step);
             if let Err(e) = refined {
-                // `x` is the step's end: an integrated point, but past `to`
                 state.step.h = 0.0;
                 state.elapsed = 0.0;
+                state.theta_branch = branch;
                 return Err(e);
             }
-            interpolate(state);
+            return self.interpolate(state, inputs, to).map(|()| start);
         }
+        self.leave(to, inputs, &mut state.x)?;
         Ok(start)
     }
 
@@ -585,15 +735,6 @@ impl Simulator {
     pub fn accept_state(&self, state: &mut State) {
         state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
     }
-}
-
-/// `x` at `elapsed` on the state's step: its dense output, with the quaternion normalized (as
-/// at every integrated point) and the yaw branch carried along.
-fn interpolate(state: &mut State) {
-    let step = &state.step;
-    step.interpolate(state.elapsed / step.h, &mut state.x);
-    normalize_quaternion(&mut state.x);
-    state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {

@@ -9,7 +9,6 @@
 //! saves (framed by [`super::fmu_state`]); the model's own continuation is whatever its
 //! `save_state` writes.
 
-use std::collections::HashMap;
 use std::ffi::CString;
 use std::fmt;
 use std::path::PathBuf;
@@ -185,8 +184,9 @@ pub struct Instance<S> {
     pub visible: bool,
     /// One per variable of the description, in its order.
     vars: Vec<VarInfo>,
-    /// (base type, value reference in this FMI version) → index in `vars`.
-    by_vr: HashMap<(VarType, u32), usize>,
+    /// Per base type, by value reference (in this FMI version): the index in `vars`, or
+    /// `usize::MAX`. A table, not a map: every get and set looks each value reference up.
+    by_vr: [Vec<usize>; VarType::COUNT],
     /// Keeps the strings returned by fmi*GetString alive until the next call.
     pub string_buffer: Vec<CString>,
     /// Model Exchange: the nominal of every continuous state, in the order of `x`.
@@ -238,11 +238,15 @@ impl<S: Mode> Instance<S> {
                 VarInfo::new(v, vr, state_of(i), derivative_of(i))
             })
             .collect();
-        let by_vr = vars
-            .iter()
-            .enumerate()
-            .map(|(i, info)| ((info.ty, info.vr), i))
-            .collect();
+        let mut by_vr: [Vec<usize>; VarType::COUNT] = Default::default();
+        for (i, info) in vars.iter().enumerate() {
+            let table = &mut by_vr[info.ty.index()];
+            let vr = info.vr as usize;
+            if table.len() <= vr {
+                table.resize(vr + 1, usize::MAX);
+            }
+            table[vr] = i;
+        }
         let nominals = states
             .iter()
             .map(|&(s, _)| description.variables[s].nominal.unwrap_or(1.0))
@@ -286,7 +290,11 @@ impl<S: Mode> Instance<S> {
     /// The variable of this base type with this value reference, or a message that names the
     /// value reference (and the variable of another type that has it, if any).
     pub fn var(&self, ty: VarType, vr: u32) -> Result<&VarInfo, String> {
-        if let Some(&i) = self.by_vr.get(&(ty, vr)) {
+        let index = |ty: VarType| {
+            let i = *self.by_vr[ty.index()].get(vr as usize)?;
+            (i != usize::MAX).then_some(i)
+        };
+        if let Some(i) = index(ty) {
             return Ok(&self.vars[i]);
         }
         let other = [
@@ -297,7 +305,7 @@ impl<S: Mode> Instance<S> {
         ]
         .into_iter()
         .filter(|&t| t != ty)
-        .find_map(|t| self.by_vr.get(&(t, vr)).map(|&i| &self.vars[i]));
+        .find_map(|t| index(t).map(|i| &self.vars[i]));
         Err(match other {
             Some(o) => format!(
                 "no {ty:?} variable with value reference {vr} ({vr} is the {:?} variable \"{}\")",

@@ -14,6 +14,15 @@ pub enum VarType {
     String,
 }
 
+impl VarType {
+    pub const COUNT: usize = 4;
+
+    /// Its position in the order above, for tables per base type.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Causality {
     Parameter,

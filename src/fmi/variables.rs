@@ -369,15 +369,6 @@ pub struct Declarations<M> {
     by_vr: [Vec<usize>; 4],
 }
 
-fn type_index(ty: VarType) -> usize {
-    match ty {
-        VarType::Real => 0,
-        VarType::Integer => 1,
-        VarType::Boolean => 2,
-        VarType::String => 3,
-    }
-}
-
 impl<M: DeclaredModel> Declarations<M> {
     /// The declarations, followed by the derivative `der(<name>)` of every declaration marked
     /// as a continuous state, in the order of the state vector.
@@ -420,7 +411,7 @@ impl<M: DeclaredModel> Declarations<M> {
         }
         let mut by_vr: [Vec<usize>; 4] = Default::default();
         for (i, d) in list.iter().enumerate() {
-            by_vr[type_index(d.ty())].push(i);
+            by_vr[d.ty().index()].push(i);
         }
         let states = list.iter().filter(|d| d.state.is_some()).count();
         Declarations {
@@ -431,7 +422,7 @@ impl<M: DeclaredModel> Declarations<M> {
     }
 
     fn vr_of(&self, index: usize) -> u32 {
-        let ty = type_index(self.list[index].ty());
+        let ty = self.list[index].ty().index();
         self.by_vr[ty]
             .iter()
             .position(|&i| i == index)
@@ -439,7 +430,7 @@ impl<M: DeclaredModel> Declarations<M> {
     }
 
     fn find(&self, ty: VarType, vr: u32) -> Result<&Declaration<M>, String> {
-        self.by_vr[type_index(ty)]
+        self.by_vr[ty.index()]
             .get(vr as usize)
             .map(|&i| &self.list[i])
             .ok_or_else(|| format!("no {ty:?} variable with value reference {vr}"))

@@ -271,7 +271,8 @@ def test_libcosim_gets_the_robot_start_state_it_would_skip(scenario, tmp_path):
 
 def test_robot_voltage_output_is_the_voltage_of_eq_26(scenario):
     """The voltage output agrees with eq. (26) rebuilt from the recorded current and joint rate,
-    V = L di/dt + R i + K N dq, to 1e-3 V at 1 ms steps (observed 1.3e-6 V): the servo feeds the
+    V = L di/dt + R i + K N dq, to 1e-5 V at 1 ms steps (observed 6.1e-6 V, 1.3e-6 V with
+    servo.ref_tol = 0, as a kept step follows references up to 4 ms old): the servo feeds the
     current's rate forward and extrapolates its references with their jerk and snap, so there is
     no voltage jump at the communication points. Left out if recorded: the two samples after the
     motion's end, whose difference stencil spans the instant where the quintic's jerk, and with

@@ -600,21 +600,23 @@ fn locked_joint_behaves_as_one_rigid_link() {
     assert!(a.joints[1].torque.abs() > 1e-6);
 }
 
-/// The rest-to-rest quintic from `q0` to `q1` over `duration`: `(q, dq, ddq, dddq)` at `t`.
-fn quintic(q0: f64, q1: f64, t: f64, duration: f64) -> (f64, f64, f64, f64) {
+/// The rest-to-rest quintic from `q0` to `q1` over `duration`: `(q, dq, ddq, dddq, ddddq)`
+/// at `t`.
+fn quintic(q0: f64, q1: f64, t: f64, duration: f64) -> (f64, f64, f64, f64, f64) {
     let s = (t / duration).clamp(0.0, 1.0);
     let d = q1 - q0;
-    let (p, v, a, j) = if t >= duration {
-        (1.0, 0.0, 0.0, 0.0)
+    let (p, v, a, j, snap) = if t >= duration {
+        (1.0, 0.0, 0.0, 0.0, 0.0)
     } else {
         (
             s * s * s * (10.0 - 15.0 * s + 6.0 * s * s),
             30.0 * s * s * (1.0 - s) * (1.0 - s) / duration,
-            60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (duration * duration),
-            60.0 * (1.0 - 6.0 * s + 6.0 * s * s) / (duration * duration * duration),
+            60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / duration.powi(2),
+            60.0 * (1.0 - 6.0 * s + 6.0 * s * s) / duration.powi(3),
+            360.0 * (2.0 * s - 1.0) / duration.powi(4),
         )
     };
-    (q0 + d * p, d * v, d * a, d * j)
+    (q0 + d * p, d * v, d * a, d * j, d * snap)
 }
 
 /// The servo on the paper robot following quintics of every joint over 10 s at 1 ms
@@ -637,6 +639,7 @@ fn servo_run(gains: ServoGains) -> (f64, f64, f64, f64) {
                 inputs.dq_ref[k],
                 inputs.ddq_ref[k],
                 inputs.dddq_ref[k],
+                inputs.ddddq_ref[k],
             ) = quintic(Q_PAPER[k], q_final[k], t, duration);
         }
         inputs.age = 0.0;
@@ -684,15 +687,15 @@ fn servo_tracks_a_quintic_rest_to_rest_motion() {
         "servo: max error {worst:.2e} rad, final {final_err:.2e} rad, peak |V| {worst_v:.3} V, \
          V jump at communication points {worst_jump:.1e} V"
     );
-    // observed: 6.4e-10 rad, 4.4e-13 rad, 0.33 V, 2.2e-4 V
-    assert!(worst < 2e-9, "tracking error {worst:e} rad");
-    assert!(final_err < 2e-12, "final error {final_err:e} rad");
+    // observed: 8.2e-13 rad, 4.9e-15 rad, 0.33 V, 2.1e-8 V (with the references' snap)
+    assert!(worst < 1e-11, "tracking error {worst:e} rad");
+    assert!(final_err < 1e-13, "final error {final_err:e} rad");
     assert!(worst_v <= ServoGains::default().v_max);
-    // The references are extrapolated with their jerk and the current's rate is fed forward,
+    // The references are extrapolated with their snap and the current's rate is fed forward,
     // so the voltage is continuous across communication points but for the jerk's change
-    // over a step (the quintic's snap, h·q⁽⁴⁾), which the current's rate carries: O(h).
+    // over a step the extrapolation misses (h²/2·q⁽⁵⁾), which the current's rate carries.
     assert!(
-        worst_jump < 5e-4,
+        worst_jump < 1e-6,
         "servo voltage jumps by {worst_jump:e} V between steps"
     );
 }
@@ -787,6 +790,7 @@ fn restored_state_replays_bit_identically() {
                     inputs.dq_ref[k],
                     inputs.ddq_ref[k],
                     inputs.dddq_ref[k],
+                    inputs.ddddq_ref[k],
                 ) = quintic(Q_PAPER[k], Q_PAPER[k] + 0.3, t, 4.0);
             }
             sim.advance(state, t, 0.01, inputs).unwrap();

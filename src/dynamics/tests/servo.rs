@@ -240,3 +240,172 @@ fn servo_voltages_do_not_depend_on_earlier_references() {
         );
     }
 }
+
+/// A rest-to-rest quintic of `amplitude` over `duration` from `q0`, per joint, sampled at `t`
+/// with all five references (`age` 0).
+fn quintic_references(q0: &[f64], amplitude: f64, duration: f64, t: f64) -> Inputs {
+    let s = (t / duration).clamp(0.0, 1.0);
+    let derivatives = [
+        s * s * s * (10.0 - 15.0 * s + 6.0 * s * s),
+        30.0 * s * s * (1.0 - s) * (1.0 - s),
+        60.0 * s * (1.0 - s) * (1.0 - 2.0 * s),
+        60.0 * (1.0 - 6.0 * s + 6.0 * s * s),
+        360.0 * (2.0 * s - 1.0),
+    ];
+    let mut inputs = Inputs::zeros(q0.len());
+    for (k, &q) in q0.iter().enumerate() {
+        let a = amplitude * (1.0 + 0.5 * k as f64);
+        for (order, d) in derivatives.iter().enumerate() {
+            let value = a * d / duration.powi(order as i32);
+            let input = [
+                Input::QRef,
+                Input::DqRef,
+                Input::DdqRef,
+                Input::DddqRef,
+                Input::DdddqRef,
+            ][order];
+            inputs.signal_mut(input)[k] = value + if order == 0 { q } else { 0.0 };
+        }
+    }
+    inputs
+}
+
+const Q_START: [f64; 4] = [0.1, 0.5, 3.0, -0.4];
+/// A reference tolerance at which a 2 s quintic's samples continue the step.
+const CONTINUING: f64 = 1e-12;
+const DT: f64 = 1e-3;
+
+fn servo_with_reference_tolerance(tolerance: f64) -> Simulator {
+    let gains = ServoGains {
+        reference_tolerance: tolerance,
+        ..ServoGains::default()
+    };
+    let robot = crate::robot::tests::paper();
+    Simulator::new(&robot, Drive::Servo, gains, Tolerance::default()).unwrap()
+}
+
+/// `steps` communication steps from step `first` on, new references of the quintic every
+/// step; returns how many kept an integrator step across their end.
+fn follow(
+    sim: &mut Simulator,
+    state: &mut State,
+    first: usize,
+    steps: usize,
+    duration: f64,
+) -> usize {
+    let mut kept = 0;
+    for i in first..first + steps {
+        let t = i as f64 * DT;
+        let inputs = quintic_references(&Q_START, 0.3, duration, t);
+        sim.advance(state, t, DT, &inputs).unwrap();
+        kept += usize::from(state.elapsed < state.step.h);
+    }
+    kept
+}
+
+/// Follows the quintic (2 s) for at least `warm_up` steps, until a step is kept across the
+/// communication point; returns the next step's index.
+fn first_kept_step(sim: &mut Simulator, state: &mut State, warm_up: usize) -> usize {
+    for i in 0..warm_up + 100 {
+        if follow(sim, state, i, 1, 2.0) > 0 && i >= warm_up {
+            return i + 1;
+        }
+    }
+    panic!(
+        "no step kept across a communication point in {} steps",
+        warm_up + 100
+    );
+}
+
+/// Bit for bit, everything the state carries.
+fn same_state(a: &State, b: &State) -> bool {
+    postcard::to_stdvec(a).unwrap() == postcard::to_stdvec(b).unwrap()
+}
+
+/// Samples of one smooth motion (the paper's duration, 10 s) every 1 ms: with the default
+/// reference tolerance most communication steps keep the integrator's step (with
+/// `ref_tol = 0` none does), and after 1 s the angles agree with the bit-exact rule's to
+/// 1e-10 rad (they move because a kept step follows references up to 4 ms old).
+#[test]
+fn references_that_continue_the_motion_continue_the_step() {
+    let base = super::base(0.0, 0.0, 0.0);
+    let (steps, duration) = (1000, 10.0);
+    let last = quintic_references(&Q_START, 0.3, duration, steps as f64 * DT);
+    let run = |reference_tolerance: f64| -> (usize, Vec<f64>) {
+        let mut sim = servo_with_reference_tolerance(reference_tolerance);
+        let mut state = sim.initial_state(&base, &Q_START, &[0.0; 4]).unwrap();
+        let kept = follow(&mut sim, &mut state, 0, steps, duration);
+        let out = sim.outputs(&state, &last).unwrap();
+        let angles = out.joints.iter().map(|j| j.q).chain([out.base_theta]);
+        (kept, angles.collect())
+    };
+    let (kept, continued) = run(DEFAULT_REFERENCE_TOLERANCE);
+    println!("{kept} of {steps} continued");
+    let (kept_exact, exact) = run(0.0);
+    assert_eq!(kept_exact, 0);
+    assert!(kept > steps / 2, "only {kept} of {steps} steps continued");
+    let apart = continued
+        .iter()
+        .zip(&exact)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    println!("{apart:e} rad apart");
+    assert!(
+        apart < 1e-10,
+        "continued {continued:?}, exact {exact:?}: {apart:e} rad apart"
+    );
+    assert!(
+        exact[1] - Q_START[1] > 1e-3,
+        "the joints must move: {exact:?}"
+    );
+}
+
+/// From inside a continued step, references that depart from the motion (a step in one
+/// `q_ref`, the motion with a new duration) end it exactly at the communication point: the
+/// continuation, with these references held afterwards, is bit for bit the one of the
+/// bit-exact rule.
+#[test]
+fn references_that_depart_end_the_step_at_the_communication_point() {
+    let mut continued = servo_with_reference_tolerance(CONTINUING);
+    let mut exact = servo_with_reference_tolerance(0.0);
+    let base = super::base(0.0, 0.0, 0.0);
+    let mut inside = continued.initial_state(&base, &Q_START, &[0.0; 4]).unwrap();
+    let first = first_kept_step(&mut continued, &mut inside, 150);
+    let t = first as f64 * DT;
+    let mut stepped = quintic_references(&Q_START, 0.3, 2.0, t);
+    stepped.q_ref[1] += 1e-3;
+    let slower = quintic_references(&Q_START, 0.3, 2.5, t);
+    for (label, mut departed) in [("q_ref step", stepped), ("new T", slower)] {
+        let (mut a, mut b) = (inside.clone(), inside.clone());
+        for i in 0..30 {
+            let t = (first + i) as f64 * DT;
+            continued.advance(&mut a, t, DT, &departed).unwrap();
+            exact.advance(&mut b, t, DT, &departed).unwrap();
+            if i == 0 {
+                assert_eq!(a.elapsed, a.step.h, "{label}: the step must end at t + h");
+            }
+            assert!(
+                same_state(&a, &b),
+                "{label}: step {i} differs from the bit-exact rule"
+            );
+            departed.age += DT;
+        }
+    }
+}
+
+/// A state saved inside a continued step (through its bytes) continues bit for bit in a
+/// fresh simulator.
+#[test]
+fn a_state_saved_inside_a_continued_step_continues_bit_for_bit() {
+    let mut sim = servo_with_reference_tolerance(CONTINUING);
+    let base = super::base(0.0, 0.0, 0.0);
+    let mut state = sim.initial_state(&base, &Q_START, &[0.0; 4]).unwrap();
+    let first = first_kept_step(&mut sim, &mut state, 100);
+    let bytes = postcard::to_stdvec(&state).unwrap();
+    let mut restored: State = postcard::from_bytes(&bytes).unwrap();
+    let mut fresh = servo_with_reference_tolerance(CONTINUING);
+    let kept = follow(&mut sim, &mut state, first, 40, 2.0);
+    assert_eq!(follow(&mut fresh, &mut restored, first, 40, 2.0), kept);
+    assert!(kept > 0);
+    assert!(same_state(&state, &restored));
+}

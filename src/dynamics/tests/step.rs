@@ -119,20 +119,20 @@ fn a_state_saved_inside_a_step_continues_bit_identically() {
         let mut sim = simulator(&params, drive);
         let (mut state, mut inputs) = servo_state(&mut sim);
         inputs.voltage.copy_from_slice(&[0.3, -0.2, 0.1, 0.25]);
-        run(&mut sim, &mut state, &mut inputs, 0, 25);
+        run(&mut sim, &mut state, &mut inputs, 0, 27);
         assert!(
             state.elapsed < state.step.h,
             "{drive:?}: the state must lie inside a step"
         );
         let saved = postcard::to_allocvec(&state).unwrap();
         let saved_inputs = inputs.clone();
-        run(&mut sim, &mut state, &mut inputs, 25, 100);
+        run(&mut sim, &mut state, &mut inputs, 27, 100);
 
         let mut fresh = simulator(&params, drive);
         let mut restored: State = postcard::from_bytes(&saved).unwrap();
         let mut inputs = saved_inputs;
         fresh.check_state(&restored).unwrap();
-        run(&mut fresh, &mut restored, &mut inputs, 25, 100);
+        run(&mut fresh, &mut restored, &mut inputs, 27, 100);
         let bits = |s: &State| s.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&restored), bits(&state), "{drive:?}: replay differs");
         assert_eq!(restored, state);

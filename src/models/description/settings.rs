@@ -26,6 +26,10 @@ pub struct Servo {
     pub kc: f64,
     #[serde(default = "default_v_max")]
     pub V_max: f64,
+    /// How far new references may part from the extrapolation of those in use and still
+    /// continue the integrator's step (relative; 0: only references held bit for bit do).
+    #[serde(default = "default_ref_tol")]
+    pub ref_tol: f64,
 }
 
 /// Integrator tolerances; `rtol = 0`: the importer's tolerance if it gives one, else 1e-10.
@@ -67,6 +71,9 @@ fn default_kc() -> f64 {
 fn default_v_max() -> f64 {
     24.0
 }
+fn default_ref_tol() -> f64 {
+    1e-14
+}
 fn default_atol() -> f64 {
     1e-12
 }
@@ -88,6 +95,7 @@ impl Default for Servo {
             kd: default_kd(),
             kc: default_kc(),
             V_max: default_v_max(),
+            ref_tol: default_ref_tol(),
         }
     }
 }
@@ -115,7 +123,13 @@ impl Default for Experiment {
 /// The rules on the servo, solver and experiment defaults.
 pub(super) fn check(servo: &Servo, solver: &Solver, experiment: &Experiment) -> Result<(), String> {
     let s = servo;
-    for (key, v) in [("servo.kp", s.kp), ("servo.kd", s.kd), ("servo.kc", s.kc)] {
+    let gains = [
+        ("servo.kp", s.kp),
+        ("servo.kd", s.kd),
+        ("servo.kc", s.kc),
+        ("servo.ref_tol", s.ref_tol),
+    ];
+    for (key, v) in gains {
         if !(v.is_finite() && v >= 0.0) {
             return Err(format!("{key} = {v}: must be finite and >= 0"));
         }

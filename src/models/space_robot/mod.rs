@@ -132,6 +132,7 @@ impl SpaceRobot {
                 kd: s.kd,
                 current_gain: s.kc,
                 v_max: s.V_max,
+                reference_tolerance: s.ref_tol,
             },
             tol: Tolerance {
                 rtol: desc.solver.rtol,

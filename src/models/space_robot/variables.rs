@@ -47,7 +47,7 @@ const LOCK: &str = "lock";
 type SettingField = fn(&mut SpaceRobot) -> &mut f64;
 
 /// The settings of the simulator: name, unit, description.
-const SETTINGS: [(Setting, &str, &str, &str, SettingField); 6] = [
+const SETTINGS: [(Setting, &str, &str, &str, SettingField); 7] = [
     (
         Setting::Kp,
         "servo.kp",
@@ -71,6 +71,13 @@ const SETTINGS: [(Setting, &str, &str, &str, SettingField); 6] = [
         "V",
         "motor voltage limit (servo drive)",
         |m| &mut m.gains.v_max,
+    ),
+    (
+        Setting::ReferenceTolerance,
+        "servo.ref_tol",
+        "1",
+        "servo: new references that part from the extrapolation of those in use by at most ref_tol (1 rad + |q_ref|) over 4 ms continue the integrator's step; 0 = only references held bit for bit do",
+        |m| &mut m.gains.reference_tolerance,
     ),
     (
         Setting::Rtol,

@@ -21,6 +21,7 @@ fn every_name_a_refusal_uses_is_a_variable_of_the_fmu() {
                 Setting::VMax,
                 Setting::Rtol,
                 Setting::Atol,
+                Setting::ReferenceTolerance,
             ]
             .map(Signal::Setting),
         );

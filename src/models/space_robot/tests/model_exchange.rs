@@ -56,6 +56,7 @@ fn derivatives_are_the_simulators_right_hand_side_through_the_state_map() {
             kd: s.kd,
             current_gain: s.kc,
             v_max: s.V_max,
+            reference_tolerance: s.ref_tol,
         };
         let mut sim = Simulator::new(robot, Drive::Voltage, gains, Tolerance::default()).unwrap();
         let layout = sim.state_offsets();
