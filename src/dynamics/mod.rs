@@ -102,6 +102,6 @@ pub use integrator::{AdvanceStats, Tolerance};
 pub use momentum_map::MomentumMap;
 pub use plant::{StateLayout, normalize_quaternion};
 pub use real::{LANES, Lanes, Real, add_to_lane, constant, lane};
-pub use servo::{DEFAULT_REFERENCE_TOLERANCE, ServoGains, feedforward_voltage};
+pub use servo::{ServoGains, feedforward_voltage};
 pub use signals::{Drive, Input, Inputs, JointOutputs, Outputs, TipOutputs};
 pub use simulator::{BasePose, Simulator, State};

@@ -11,8 +11,9 @@
 //!   one for `dq_r`), and its rate `τ̇_ff`: the motor current that produces it,
 //!   `i_ff = (τ_ff / N + b N dq) / K`, and its rate `di_ff/dt = (τ̇_ff / N + b N q̈_r) / K`.
 //!   `τ_ff` is a function of the reference time alone, so it is evaluated on a grid of
-//!   reference time (four Chebyshev–Lobatto nodes per [`SEGMENT`]) and interpolated with its
-//!   derivative: one inverse dynamics per millisecond, whatever the integrator does.
+//!   reference time (four Chebyshev–Lobatto nodes per [`SEGMENT`], the end node shared with
+//!   the next segment) and interpolated with its derivative: 1.5 inverse dynamics per
+//!   millisecond of reference time, whatever the integrator does.
 //! - Feedback: `q̈_fb = kd (dq_r - dq) + kp (q_r - q)` through the free-floating inverse
 //!   dynamics at the actual state (the linear part, no bias), as a current `i_fb` bounded by
 //!   what `V_max` can slew at the position loop's bandwidth.

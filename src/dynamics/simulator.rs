@@ -444,12 +444,13 @@ impl Simulator {
         inputs: &mut Inputs,
         next: Option<&Inputs>,
     ) -> Result<Option<f64>, String> {
-        let from = if state.step.h > 0.0 {
+        let kept = state.step.h > 0.0;
+        let from = if kept {
             state.step.h - state.elapsed
         } else {
             0.0
         };
-        if state.step.h > 0.0 {
+        if kept {
             self.y.copy_from_slice(&state.step.y1);
             state.theta_branch += wrap_pi(yaw_of(&self.y) - state.theta_branch);
             if from >= h {
@@ -457,18 +458,20 @@ impl Simulator {
                 self.leave(h, inputs, &mut state.x)?;
                 return Ok(None);
             }
-            if next.is_none() {
-                self.integrator.set_first_stage(&state.step.f1);
-            } else {
-                self.leave(from, inputs, &mut state.x)?;
-            }
         }
-        if state.step.h == 0.0 || next.is_some() {
-            if let Some(next) = next {
-                inputs.copy_from(next);
+        match next {
+            None if kept => self.integrator.set_first_stage(&state.step.f1),
+            _ => {
+                if kept {
+                    // the kept step's end as a state, entered again with the new references
+                    self.leave(from, inputs, &mut state.x)?;
+                }
+                if let Some(next) = next {
+                    inputs.copy_from(next);
+                }
+                self.enter(&state.x, from, inputs)?;
+                self.first_stage(from, inputs)?;
             }
-            self.enter(&state.x, from, inputs)?;
-            self.first_stage(from, inputs)?;
         }
         self.integrate(state, t, from, h, inputs, true).map(Some)
     }

@@ -1,7 +1,7 @@
 //! Tests of the servo drive written for the mutation run (`make mutants`): the reference
 //! extrapolation against exact polynomials, and the feedforward with a snap reference.
 
-use crate::dynamics::servo::extrapolate;
+use crate::dynamics::servo::{DEFAULT_REFERENCE_TOLERANCE, extrapolate};
 use crate::dynamics::*;
 
 /// A quartic in time, `q(t) = Σ c_i t^i`: its value and first three derivatives at `t`,
