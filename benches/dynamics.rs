@@ -25,7 +25,9 @@
 //! kind of motion.
 
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
-use spacerobot_fmu::dynamics::{BasePose, Drive, Inputs, ServoGains, Simulator, State, Tolerance};
+use spacerobot_fmu::dynamics::{
+    BasePose, CpuPath, Drive, Inputs, ServoGains, Simulator, State, Tolerance,
+};
 use spacerobot_fmu::fmi::fmi2::types::{
     fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2String,
 };
@@ -133,12 +135,15 @@ fn shipped_robots(c: &mut Criterion) {
         let mut sim = simulator(&example, drive);
         let (state, inputs) = moving_state(&mut sim);
         let mut dx = vec![0.0; sim.state_len()];
-        c.bench_function(&format!("rhs/example3d/{drive_name}"), |b| {
-            b.iter(|| {
-                sim.rhs(0.0, black_box(&state.x), &inputs, &mut dx).unwrap();
-                black_box(dx[20])
-            })
-        });
+        for path in [sim.cpu_path(), CpuPath::Baseline] {
+            sim.set_cpu_path(path);
+            c.bench_function(&format!("rhs/example3d/{drive_name}/{path:?}"), |b| {
+                b.iter(|| {
+                    sim.rhs(0.0, black_box(&state.x), &inputs, &mut dx).unwrap();
+                    black_box(dx[20])
+                })
+            });
+        }
     }
     let params = paper().robot;
     for (name, drive) in [("voltage", Drive::Voltage), ("servo", Drive::Servo)] {
@@ -150,12 +155,17 @@ fn shipped_robots(c: &mut Criterion) {
                 .unwrap();
         }
         let mut dx = vec![0.0; sim.state_len()];
-        c.bench_function(&format!("rhs/default/{name}"), |b| {
-            b.iter(|| {
-                sim.rhs(0.0, black_box(&state.x), &inputs, &mut dx).unwrap();
-                black_box(dx[20])
-            })
-        });
+        // the detected path (AVX2+FMA where the CPU has them), then the baseline
+        for path in [sim.cpu_path(), CpuPath::Baseline] {
+            sim.set_cpu_path(path);
+            c.bench_function(&format!("rhs/default/{name}/{path:?}"), |b| {
+                b.iter(|| {
+                    sim.rhs(0.0, black_box(&state.x), &inputs, &mut dx).unwrap();
+                    black_box(dx[20])
+                })
+            });
+        }
+        sim.set_cpu_path(CpuPath::detected());
         let start = state.clone();
         let mut run = |label: &str, new_inputs: bool, c: &mut Criterion| {
             let mut inputs = inputs.clone();

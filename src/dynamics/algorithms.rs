@@ -38,6 +38,7 @@ fn turn_about_coordinate_axis<T: Real>(
 
 /// Poses of all bodies, joint twists and body inertias (into `comp`, which [`crba`]
 /// accumulates), all in base coordinates.
+#[inline(always)]
 pub(crate) fn kinematics<T: Real>(model: &MultibodyModel<T>, data: &mut MultibodyData<T>, q: &[T]) {
     let q = &q[..model.n];
     let (bodies, cols) = (&mut data.bodies[..model.n + 1], &mut data.cols[..model.n]);
@@ -78,6 +79,7 @@ pub(crate) fn kinematics<T: Real>(model: &MultibodyModel<T>, data: &mut Multibod
 /// CRBA: the compact `H` (base block in the base body's composite inertia, the base columns
 /// and diagonal in `cols`, the arm blocks in `block_h`); needs [`kinematics`] just before (it
 /// accumulates the body inertias in place). [`dense_mass_matrix`] expands it into the dense `h`.
+#[inline(always)]
 pub(crate) fn crba<T: Real>(model: &MultibodyModel<T>, data: &mut MultibodyData<T>) {
     data.bodies[0].comp = model.base;
     // Children have higher indices than their parents: one backward sweep accumulates.
@@ -144,6 +146,7 @@ pub(crate) fn dense_mass_matrix<T: Real>(model: &MultibodyModel<T>, data: &mut M
 }
 
 /// RNEA with `dν/dt = 0`: fills `c` and the body twists `vel` (needs [`kinematics`]).
+#[inline(always)]
 pub(crate) fn rnea_bias<T: Real>(
     model: &MultibodyModel<T>,
     data: &mut MultibodyData<T>,
@@ -220,6 +223,7 @@ pub(crate) fn rnea_bias<T: Real>(
 /// each arm's free block `A`, coupling `H_ab` and `r_a = tau_a - C_a`, the base solves
 /// `(H_bb - Σ H_ba A⁻¹ H_ab) a_b = -C_b - Σ H_ba A⁻¹ r_a` (a 6×6 Schur complement) and then
 /// `q̈_a = A⁻¹ (r_a - H_ab a_b)`: linear in the number of arms.
+#[inline(always)]
 pub(crate) fn forward_dynamics<T: Real>(
     model: &MultibodyModel<T>,
     data: &mut MultibodyData<T>,
@@ -299,6 +303,7 @@ pub(crate) fn forward_dynamics<T: Real>(
 /// then linear in `qdd` (the servo's feedback part). Needs [`crba`], and [`rnea_bias`] when
 /// `with_bias` (it reads the unfactored blocks, so it may run before or after
 /// [`forward_dynamics`]).
+#[inline(always)]
 pub(crate) fn inverse_free_floating<T: Real>(
     model: &MultibodyModel<T>,
     data: &MultibodyData<T>,

@@ -26,7 +26,8 @@
 //! - `plant`: robot + motors + drive as an ODE and the outputs of a state; `servo`: the
 //!   servo drive; `integrator`: Dormand–Prince 5(4) with its dense output; `signals`: the
 //!   drive, inputs and outputs; `simulator`: all of it over communication steps; `error`:
-//!   the simulator's refusals as data ([`SimError`]).
+//!   the simulator's refusals as data ([`SimError`]); `cpu`: the right-hand side's code
+//!   paths ([`CpuPath`]: baseline x86-64, or AVX2+FMA where the CPU has them).
 //!
 //! Runtime sizes: the number of arms and joints comes from the robot description, so every
 //! buffer is allocated once in [`Simulator::new`]; `rhs`, `advance`, `outputs` and their
@@ -82,6 +83,7 @@
 //!   only; the yaw `base_theta` is unwrapped continuously (the branch is part of the state).
 
 mod algorithms;
+mod cpu;
 mod data;
 mod error;
 mod integrator;
@@ -97,6 +99,7 @@ mod spatial;
 #[cfg(test)]
 mod tests;
 
+pub use cpu::CpuPath;
 pub use error::{FieldNames, Setting, Signal, SignalNames, SimError};
 pub use integrator::{AdvanceStats, Tolerance};
 pub use momentum_map::MomentumMap;

@@ -16,6 +16,7 @@ use super::algorithms::{
     crba, dense_mass_matrix, first_moment, forward_dynamics, kinematics, momentum, quadratic_form,
     rnea_bias,
 };
+use super::cpu::CpuPath;
 use super::data::MultibodyData;
 use super::model::{MotorModel, MultibodyModel};
 use super::real::{Real, clamp};
@@ -74,6 +75,8 @@ pub(crate) struct Plant<T = f64> {
     /// Per-joint motor voltage and generalized motor force of the last evaluation.
     pub voltage: Vec<T>,
     pub tau: Vec<T>,
+    /// The code path of [`Plant::rhs`]: only ever one this CPU runs.
+    pub cpu_path: CpuPath,
 }
 
 impl<T: Real> Plant<T> {
@@ -90,13 +93,45 @@ impl<T: Real> Plant<T> {
             drive,
             voltage: vec![T::zero(); n],
             tau: vec![T::zero(); n],
+            cpu_path: CpuPath::detected(),
             model,
             data,
         }
     }
 
-    /// `dx/dt` at `x`, `tau` seconds into the communication step whose inputs are `inputs`.
+    /// `dx/dt` at `x`, `tau` seconds into the communication step whose inputs are `inputs`,
+    /// on the plant's [`CpuPath`].
     pub fn rhs(
+        &mut self,
+        tau: f64,
+        x: &[T],
+        inputs: &Inputs<T>,
+        dx: &mut [T],
+    ) -> Result<(), String> {
+        match self.cpu_path {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `cpu_path` is only ever a path this CPU runs (`CpuPath::runs_here`).
+            CpuPath::Avx2Fma => unsafe { self.rhs_avx2_fma(tau, x, inputs, dx) },
+            _ => self.rhs_inlined(tau, x, inputs, dx),
+        }
+    }
+
+    /// [`Plant::rhs`] compiled for AVX2 and FMA: the algorithms it calls are inlined into
+    /// it, so they are compiled for them too.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn rhs_avx2_fma(
+        &mut self,
+        tau: f64,
+        x: &[T],
+        inputs: &Inputs<T>,
+        dx: &mut [T],
+    ) -> Result<(), String> {
+        self.rhs_inlined(tau, x, inputs, dx)
+    }
+
+    #[inline(always)]
+    fn rhs_inlined(
         &mut self,
         tau: f64,
         x: &[T],

@@ -369,6 +369,7 @@ impl<T: Real> Servo<T> {
     /// The motor voltages at `(q, dq, current)`, `age` seconds after the references were
     /// sampled. Needs `crba` at this state in `data`.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn voltages(
         &mut self,
         model: &MultibodyModel<T>,

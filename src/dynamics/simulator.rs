@@ -10,6 +10,7 @@ use super::algorithms::{crba, kinematics, zero_momentum_base_twist};
 use super::algorithms::{
     dense_mass_matrix, forward_dynamics, inverse_free_floating, momentum, quadratic_form, rnea_bias,
 };
+use super::cpu::CpuPath;
 use super::error::{Setting, Signal, SimError};
 use super::integrator::{AdvanceStats, DormandPrince, Ode, Span, Step, Tolerance};
 use super::plant::{Plant, StateLayout, base_pose_rates, normalize_quaternion, wrap_pi, yaw_of};
@@ -183,6 +184,22 @@ impl Simulator {
 
     pub fn drive(&self) -> Drive {
         self.plant.drive
+    }
+
+    /// The code path of the right-hand side (at first [`CpuPath::detected`]).
+    pub fn cpu_path(&self) -> CpuPath {
+        self.plant.cpu_path
+    }
+
+    /// Evaluates the right-hand side (and its tangent) on `path` from now on, if this CPU
+    /// runs it; otherwise returns false and keeps the path.
+    pub fn set_cpu_path(&mut self, path: CpuPath) -> bool {
+        let runs = path.runs_here();
+        if runs {
+            self.plant.cpu_path = path;
+            self.tangent.cpu_path = path;
+        }
+        runs
     }
 
     /// Steps and right-hand-side evaluations of the last `advance`.

@@ -4,6 +4,7 @@
 // Index loops over parallel per-joint arrays read closer to the equations than zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+mod cpu;
 mod energy;
 mod fig2;
 mod servo;
