@@ -129,21 +129,40 @@ fn voltage(k: usize, step: u64) -> f64 {
     0.2 + 0.01 * ((step % 7) as f64 - 3.0) + 0.01 * k as f64
 }
 
+/// The right-hand side at `state` on the detected path (AVX2+FMA where the CPU has them),
+/// then on the baseline; leaves the simulator on the detected path.
+fn bench_rhs_paths(
+    c: &mut Criterion,
+    name: &str,
+    sim: &mut Simulator,
+    state: &State,
+    inputs: &Inputs,
+) {
+    let mut dx = vec![0.0; sim.state_len()];
+    for path in [CpuPath::detected(), CpuPath::Baseline] {
+        sim.set_cpu_path(path);
+        c.bench_function(&format!("{name}/{path:?}"), |b| {
+            b.iter(|| {
+                sim.rhs(0.0, black_box(&state.x), inputs, &mut dx).unwrap();
+                black_box(dx[20])
+            })
+        });
+    }
+    sim.set_cpu_path(CpuPath::detected());
+}
+
 fn shipped_robots(c: &mut Criterion) {
     let example = load(&shipped("example3d.toml")).unwrap().robot;
     for (drive_name, drive) in [("voltage", Drive::Voltage), ("servo", Drive::Servo)] {
         let mut sim = simulator(&example, drive);
         let (state, inputs) = moving_state(&mut sim);
-        let mut dx = vec![0.0; sim.state_len()];
-        for path in [sim.cpu_path(), CpuPath::Baseline] {
-            sim.set_cpu_path(path);
-            c.bench_function(&format!("rhs/example3d/{drive_name}/{path:?}"), |b| {
-                b.iter(|| {
-                    sim.rhs(0.0, black_box(&state.x), &inputs, &mut dx).unwrap();
-                    black_box(dx[20])
-                })
-            });
-        }
+        bench_rhs_paths(
+            c,
+            &format!("rhs/example3d/{drive_name}"),
+            &mut sim,
+            &state,
+            &inputs,
+        );
     }
     let params = paper().robot;
     for (name, drive) in [("voltage", Drive::Voltage), ("servo", Drive::Servo)] {
@@ -154,18 +173,7 @@ fn shipped_robots(c: &mut Criterion) {
             sim.advance(&mut state, step as f64 * 1e-3, 1e-3, &inputs)
                 .unwrap();
         }
-        let mut dx = vec![0.0; sim.state_len()];
-        // the detected path (AVX2+FMA where the CPU has them), then the baseline
-        for path in [sim.cpu_path(), CpuPath::Baseline] {
-            sim.set_cpu_path(path);
-            c.bench_function(&format!("rhs/default/{name}/{path:?}"), |b| {
-                b.iter(|| {
-                    sim.rhs(0.0, black_box(&state.x), &inputs, &mut dx).unwrap();
-                    black_box(dx[20])
-                })
-            });
-        }
-        sim.set_cpu_path(CpuPath::detected());
+        bench_rhs_paths(c, &format!("rhs/default/{name}"), &mut sim, &state, &inputs);
         let start = state.clone();
         let mut run = |label: &str, new_inputs: bool, c: &mut Criterion| {
             let mut inputs = inputs.clone();
