@@ -301,7 +301,8 @@ impl<T: Real> Servo<T> {
 
     /// Computes segment `index` of the references of `set` in the slot of its kept segment
     /// farthest from it; a node it shares with a kept neighbour (the same reference time) is
-    /// copied, not recomputed.
+    /// copied, not recomputed, and references at rest are one posture at every reference
+    /// time, so all their nodes are one inverse dynamics.
     fn compute_segment(
         &mut self,
         model: &MultibodyModel<T>,
@@ -315,6 +316,22 @@ impl<T: Real> Servo<T> {
             .max_by_key(|&slot| distance(&kept[slot]))
             .expect("segments are kept");
         let n = model.n;
+        if at_rest(model, inputs) {
+            match kept.iter().position(|s| s.index != i64::MIN) {
+                Some(from) => {
+                    for k in 0..n {
+                        self.node_torque[k] = kept[from].torque[4 * k];
+                    }
+                }
+                None => self.reference_torque(model, inputs, index as f64 * SEGMENT)?,
+            }
+            let segment = &mut self.segments[set].kept[slot];
+            for k in 0..n {
+                segment.torque[4 * k..4 * k + 4].fill(self.node_torque[k]);
+            }
+            segment.index = index;
+            return Ok(slot);
+        }
         let neighbour = |after: i64| kept.iter().position(|s| s.index == index + after);
         let shared = [(0, neighbour(-1), 3), (3, neighbour(1), 0)];
         for (node, frac) in NODES.iter().enumerate() {
@@ -478,6 +495,19 @@ fn lagrange(x: f64) -> ([f64; 4], [f64; 4]) {
         slope[i] = (a * b + a * c + b * c) * INVERSE_DENOMINATORS[i];
     }
     (w, slope)
+}
+
+/// Whether `inputs` hold every unlocked joint at rest: all its reference rates are `+0.0`
+/// (compared bit for bit, so that the extrapolated posture is `q_ref` at every
+/// non-negative reference time exactly).
+fn at_rest<T: Real>(model: &MultibodyModel<T>, inputs: &Inputs<T>) -> bool {
+    let rates = [
+        &inputs.dq_ref,
+        &inputs.ddq_ref,
+        &inputs.dddq_ref,
+        &inputs.ddddq_ref,
+    ];
+    (0..model.n).all(|k| model.joints[k].locked || rates.iter().all(|r| r[k].same(T::zero())))
 }
 
 fn same_references<T: Real>(a: &Inputs<T>, b: &Inputs<T>) -> bool {

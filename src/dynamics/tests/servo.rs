@@ -409,3 +409,48 @@ fn a_state_saved_inside_a_continued_step_continues_bit_for_bit() {
     assert!(kept > 0);
     assert!(same_state(&state, &restored));
 }
+
+/// References at rest compute one inverse dynamics for all their feedforward nodes (the
+/// posture is the same at every reference time). Rates of `-0.0` are at rest to the physics
+/// but not to that bit-for-bit check, so they take the node-by-node path: 0.1 s of held
+/// references, crossing 50 feedforward segments, must give the same state and voltages bit
+/// for bit.
+#[test]
+fn references_at_rest_give_the_node_by_node_feedforward_bit_for_bit() {
+    let params = crate::robot::tests::paper();
+    let q0 = [0.1, 0.5, 3.0, -0.4];
+    let run = |rate: f64| {
+        let mut sim = super::simulator(&params, Drive::Servo);
+        let mut state = sim
+            .initial_state(&super::base(0.0, 0.0, 0.2), &q0, &[0.01, -0.02, 0.0, 0.03])
+            .unwrap();
+        let mut inputs = Inputs::zeros(4);
+        for k in 0..4 {
+            inputs.q_ref[k] = q0[k] + 0.01 * (k as f64 - 1.5);
+            inputs.dq_ref[k] = rate;
+            inputs.ddq_ref[k] = rate;
+            inputs.dddq_ref[k] = rate;
+            inputs.ddddq_ref[k] = rate;
+        }
+        let mut voltages = Vec::new();
+        for step in 0..100 {
+            sim.advance(&mut state, step as f64 * 1e-3, 1e-3, &inputs)
+                .unwrap();
+            inputs.age += 1e-3;
+            let out = sim.outputs(&state, &inputs).unwrap();
+            voltages.extend(out.joints.iter().map(|j| j.voltage.to_bits()));
+        }
+        (state, voltages)
+    };
+    let (at_rest, at_rest_voltages) = run(0.0);
+    let (node_by_node, node_by_node_voltages) = run(-0.0);
+    // (the states differ in the references they hold, the signs of their zeros)
+    let bits = |s: &State| s.x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&at_rest), bits(&node_by_node));
+    assert_eq!(at_rest_voltages, node_by_node_voltages);
+    assert!(
+        at_rest_voltages
+            .iter()
+            .any(|&v| f64::from_bits(v).abs() > 1e-3)
+    );
+}
