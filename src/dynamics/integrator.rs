@@ -24,7 +24,7 @@ pub(crate) trait Ode {
 
 /// Error control: a step is accepted when the RMS over the state of
 /// `err_i / (atol + rtol max(|x_i|, |x_new_i|))` is at most 1 (`x = y + r(t)`, see
-/// [`Ode::offset`]).
+/// `Ode::offset`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tolerance {
     pub rtol: f64,

@@ -13,7 +13,8 @@
 //!   `τ_ff` is a function of the reference time alone, so it is evaluated on a grid of
 //!   reference time (four Chebyshev–Lobatto nodes per [`SEGMENT`], the end node shared with
 //!   the next segment) and interpolated with its derivative: 1.5 inverse dynamics per
-//!   millisecond of reference time, whatever the integrator does.
+//!   millisecond of reference time, whatever the integrator does (one in all for references
+//!   at rest).
 //! - Feedback: `q̈_fb = kd (dq_r - dq) + kp (q_r - q)` through the free-floating inverse
 //!   dynamics at the actual state (the linear part, no bias), as a current `i_fb` bounded by
 //!   what `V_max` can slew at the position loop's bandwidth.
@@ -43,8 +44,8 @@ pub struct ServoGains {
     /// Voltage limit in V; default 24.
     pub v_max: f64,
     /// How far new references may part from the extrapolation of those in use and still
-    /// continue the integrator's step ([`references_continue`]); 0: only references held bit
-    /// for bit do. Default [`DEFAULT_REFERENCE_TOLERANCE`].
+    /// continue the integrator's step (`references_parting`); 0: only references held bit
+    /// for bit do. Default `DEFAULT_REFERENCE_TOLERANCE`.
     pub reference_tolerance: f64,
 }
 

@@ -513,28 +513,21 @@ impl Simulator {
     /// whose inputs are `inputs`, into `y`.
     fn enter(&mut self, x: &[f64], tau: f64, inputs: &Inputs) -> Result<(), String> {
         self.y.copy_from_slice(x);
-        if let Some(d) = &mut self.deviation {
-            self.plant
-                .reference_offset(tau, inputs, &mut d.offset, &mut d.rate)?;
-            for (y, r) in self.y.iter_mut().zip(&d.offset) {
-                *y -= r;
-            }
-        }
-        Ok(())
+        shift_by_reference(
+            &mut self.plant,
+            &mut self.deviation,
+            tau,
+            inputs,
+            -1.0,
+            &mut self.y,
+        )
     }
 
     /// The state vector for the integrated variable `y`, `tau` into the communication step
     /// whose inputs are `inputs`.
     fn leave(&mut self, tau: f64, inputs: &Inputs, x: &mut [f64]) -> Result<(), String> {
         x.copy_from_slice(&self.y);
-        if let Some(d) = &mut self.deviation {
-            self.plant
-                .reference_offset(tau, inputs, &mut d.offset, &mut d.rate)?;
-            for (x, r) in x.iter_mut().zip(&d.offset) {
-                *x += r;
-            }
-        }
-        Ok(())
+        shift_by_reference(&mut self.plant, &mut self.deviation, tau, inputs, 1.0, x)
     }
 
     /// The integrator's first stage at `y`, `tau` into the communication step.
@@ -755,6 +748,25 @@ impl Simulator {
     pub fn accept_state(&self, state: &mut State) {
         state.theta_branch += wrap_pi(yaw_of(&state.x) - state.theta_branch);
     }
+}
+
+/// Adds `sign` (±1) times the servo's reference motion `tau` into the communication step
+/// whose inputs are `inputs` to `v` (`r(t)` of [`Driven`]); nothing outside servo drive.
+fn shift_by_reference(
+    plant: &mut Plant,
+    deviation: &mut Option<Deviation>,
+    tau: f64,
+    inputs: &Inputs,
+    sign: f64,
+    v: &mut [f64],
+) -> Result<(), String> {
+    if let Some(d) = deviation {
+        plant.reference_offset(tau, inputs, &mut d.offset, &mut d.rate)?;
+        for (v, r) in v.iter_mut().zip(&d.offset) {
+            *v += sign * r;
+        }
+    }
+    Ok(())
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
